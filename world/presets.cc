@@ -11,13 +11,16 @@ namespace {
 
 // p calibrated by world/tools/calibrate_presets.cc (antsar_calibrate) so that
 // the mean complexity over layouts 0..9 is within 10% of the paper's value;
-// tests/world/presets_test.cc checks it.
+// tests/world/presets_test.cc checks it. Measured means (paper):
+// M1 21.3 (22), M2 47.8 (47), M3 77.6 (81), M4 122.4 (129), M5 212.3 (210).
+// The mean over 10 layouts is noisy in p; the tool picks p on the trend.
+// B8 and B15 have no paper complexity; p = 0.8 is a middle setting.
 constexpr Preset kPresets[] = {
-    {"M1", 27, 27, 22.0, 0.53},
-    {"M2", 39, 39, 47.0, 0.80},
-    {"M3", 51, 51, 81.0, 0.95},
+    {"M1", 27, 27, 22.0, 0.57},
+    {"M2", 39, 39, 47.0, 0.88},
+    {"M3", 51, 51, 81.0, 0.935},
     {"M4", 63, 63, 129.0, 0.94},
-    {"M5", 75, 75, 210.0, 0.99},
+    {"M5", 75, 75, 210.0, 0.995},
     {"B8", 17, 17, 0.0, 0.80},
     {"B15", 31, 31, 0.0, 0.80},
 };

@@ -3,10 +3,15 @@
 // whose mean complexity over layouts 0..9 (seeds from layout_seed) is closest
 // to the paper's value, next to the mean of the p currently in presets.cc.
 //
-// usage: antsar_calibrate [step=0.01] [lo=0.0] [hi=1.0]
+// usage: antsar_calibrate [--step 0.005] [--lo 0.0] [--hi 1.0] [--window 0.03] [--scan]
+//   --scan also prints the mean complexity of every scanned p per preset.
+// Exit status 0 iff every current p is within 10% of the paper.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "world/complexity.h"
 #include "world/generator.h"
@@ -36,11 +41,21 @@ double mean_complexity(const antsar::Preset& preset, double p, int* min_out = nu
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double step = argc > 1 ? std::atof(argv[1]) : 0.01;
-  const double lo = argc > 2 ? std::atof(argv[2]) : 0.0;
-  const double hi = argc > 3 ? std::atof(argv[3]) : 1.0;
-  if (!(step > 0) || lo < 0 || hi > 1 || lo > hi) {
-    std::fprintf(stderr, "usage: %s [step>0] [lo>=0] [hi<=1]\n", argv[0]);
+  double step = 0.005, lo = 0.0, hi = 1.0, window = 0.03;
+  bool scan = false, bad = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--scan") {
+      scan = true;
+    } else if ((a == "--step" || a == "--lo" || a == "--hi" || a == "--window") && i + 1 < argc) {
+      const double v = std::atof(argv[++i]);
+      (a == "--step" ? step : a == "--lo" ? lo : a == "--hi" ? hi : window) = v;
+    } else {
+      bad = true;
+    }
+  }
+  if (bad || !(step > 0) || lo < 0 || hi > 1 || lo > hi) {
+    std::fprintf(stderr, "usage: %s [--step S>0] [--lo L>=0] [--hi H<=1] [--window W] [--scan]\n", argv[0]);
     return 2;
   }
   std::printf("%-6s %-7s %7s | %8s %9s %7s | %8s %9s %7s %9s\n", "preset", "grid", "paper", "cur_p", "cur_mean",
@@ -49,16 +64,38 @@ int main(int argc, char** argv) {
   for (const antsar::Preset& preset : antsar::presets()) {
     if (preset.paper_complexity <= 0) continue;
     const double cur = mean_complexity(preset, preset.p);
-    double best_p = lo, best_mean = 0, best_err = INFINITY;
+    // The mean over 10 layouts is noisy in p, so among the p whose own mean
+    // is within 10% the pick minimises |own mean - paper| + |trend - paper|,
+    // the trend being the average of the means over p +- window: a p on the
+    // trend, not on a noise spike. If no p is within 10%, the closest one.
     const int n = static_cast<int>(std::floor((hi - lo) / step + 1e-9));
+    std::vector<double> ps, means;
     for (int k = 0; k <= n; ++k) {
       const double p = std::min(hi, lo + k * step);
-      const double m = mean_complexity(preset, p);
-      const double err = std::fabs(m - preset.paper_complexity) / preset.paper_complexity;
-      if (err < best_err) {
-        best_err = err;
-        best_p = p;
-        best_mean = m;
+      ps.push_back(p);
+      means.push_back(mean_complexity(preset, p));
+      if (scan) std::printf("  %s p=%.3f mean=%.1f\n", preset.name, p, means.back());
+    }
+    const int w = std::max(1, static_cast<int>(std::lround(window / step)));
+    double best_p = lo, best_mean = 0, best_score = INFINITY;
+    bool best_ok = false;
+    for (size_t k = 0; k < ps.size(); ++k) {
+      double sum = 0;
+      int cnt = 0;
+      for (int j = -w; j <= w; ++j) {
+        const long i = static_cast<long>(k) + j;
+        if (i < 0 || i >= static_cast<long>(ps.size())) continue;
+        sum += means[static_cast<size_t>(i)];
+        ++cnt;
+      }
+      const double err = std::fabs(means[k] - preset.paper_complexity) / preset.paper_complexity;
+      const bool ok = err <= 0.10;
+      const double score = ok ? std::fabs(sum / cnt - preset.paper_complexity) + std::fabs(means[k] - preset.paper_complexity) : err;
+      if ((ok && !best_ok) || (ok == best_ok && score < best_score)) {
+        best_ok = ok;
+        best_score = score;
+        best_p = ps[k];
+        best_mean = means[k];
       }
     }
     int mn = 0, mx = 0;
