@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.20)
+project(antsar VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ANTSAR_DDS "Build the Cyclone DDS emulation" ON)
+option(ANTSAR_TESTS "Build the tests" ON)
+option(ANTSAR_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(world)
+add_subdirectory(agent)
+add_subdirectory(relay)
+if(ANTSAR_DDS)
+  find_package(CycloneDDS REQUIRED)
+  add_subdirectory(idl)
+endif()
+add_subdirectory(launcher)
+
+if(ANTSAR_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,9 @@
+add_library(antsar_agent
+  model.cc
+  pheromone_map.cc
+  roulette.cc
+  energy.cc
+  home_path.cc
+  controller.cc)
+target_include_directories(antsar_agent PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(antsar_agent PUBLIC antsar_world)

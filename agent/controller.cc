@@ -1,0 +1,141 @@
+#include "agent/controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agent/home_path.h"
+#include "agent/roulette.h"
+
+namespace antsar {
+
+const char* state_name(AgentState s) {
+  switch (s) {
+    case AgentState::Searching: return "searching";
+    case AgentState::Stopped: return "stopped";
+    case AgentState::Holding: return "holding";
+    case AgentState::Returning: return "returning";
+    case AgentState::Home: return "home";
+  }
+  return "?";
+}
+
+AgentController::AgentController(const AgentConfig& config)
+    : config_(config),
+      rng_(Rng::stream(config.run_seed, static_cast<uint64_t>(config.id))),
+      map_(config.width * config.height),
+      last_exchange_(static_cast<size_t>(std::max(config.agents, 0)), 0) {}
+
+double AgentController::read(int cell) const {
+  const ModelParams& m = config_.model;
+  double v = map_.value(cell);
+  if (m.model == Model::AA && m.aa_cap > 0.0) v = std::min(v, m.aa_cap);
+  if (m.cap > 0.0) v = std::min(v, m.cap);
+  return v;
+}
+
+// (c + n)^alpha for AA, (c + n)^-alpha for the repulsive models.
+double AgentController::weight(Cell cell) const {
+  const ModelParams& m = config_.model;
+  if (m.model == Model::Random) return 1.0;
+  const int w = config_.width;
+  const int idx = cell.y * w + cell.x;
+  double n;
+  if (m.model == Model::IAAR) {
+    // Mean over the cells within Chebyshev distance r that the agent knows
+    // to be open: the candidate itself and every cell its map holds.
+    double sum = 0.0;
+    int count = 0;
+    for (int dy = -m.range_r; dy <= m.range_r; ++dy) {
+      for (int dx = -m.range_r; dx <= m.range_r; ++dx) {
+        const Cell c{cell.x + dx, cell.y + dy};
+        if (c.x < 0 || c.y < 0 || c.x >= w || c.y >= config_.height) continue;
+        const int ci = c.y * w + c.x;
+        if (ci != idx && !map_.known(ci)) continue;
+        sum += read(ci);
+        ++count;
+      }
+    }
+    n = sum / count;
+  } else {
+    n = read(idx);
+    if (m.model == Model::IAAB && config_.prior) n += (*config_.prior)[idx];
+  }
+  const double base = m.c + n;
+  const double mag = m.alpha == 2.0 ? base * base : std::pow(base, m.alpha);
+  return m.model == Model::AA ? mag : 1.0 / mag;
+}
+
+Dir AgentController::decide(const Sense& here) {
+  if (state_ == AgentState::Returning) {
+    if (home_next_ < home_.size()) return dir_between(here.pos, home_[home_next_]);
+    return Dir::Stay;
+  }
+  if (state_ != AgentState::Searching) return Dir::Stay;
+  Dir candidates[5];
+  double weights[5];
+  int n = 0;
+  if (config_.model.allow_stay) {
+    candidates[n] = Dir::Stay;
+    weights[n++] = weight(here.pos);
+  }
+  for (Dir d : kSteps) {
+    if (!here.open(d)) continue;
+    candidates[n] = d;
+    weights[n++] = weight(step(here.pos, d));
+  }
+  if (n == 0) return Dir::Stay;
+  const int pick = roulette(std::span<const double>(weights, n), rng_.uniform());
+  return pick < 0 ? Dir::Stay : candidates[pick];
+}
+
+void AgentController::moved(Dir done, Cell now, uint32_t tick) {
+  if (state_ == AgentState::Home) return;  // landed: no more energy
+  const double cost = motion_.apply(done, config_.energy);
+  energy_ += cost;
+  if (state_ == AgentState::Returning) return_energy_ += cost;
+  if (state_ == AgentState::Returning) {
+    if (home_next_ < home_.size() && home_[home_next_] == now) ++home_next_;
+    if (now == config_.base) state_ = AgentState::Home;
+    return;
+  }
+  if (state_ != AgentState::Searching) return;
+  const ModelParams& m = config_.model;
+  if (m.evaporation > 0.0) map_.scale(static_cast<float>(1.0 - m.evaporation));
+  const int idx = now.y * config_.width + now.x;
+  map_.deposit(idx, static_cast<float>(m.tau), deposit_stamp(tick));
+  last_deposit_ = {static_cast<uint32_t>(idx), map_.value(idx)};
+}
+
+void AgentController::catch_up(int peer, uint32_t tick, std::vector<PheromoneEntry>& out) {
+  if (peer < 0 || peer >= static_cast<int>(last_exchange_.size())) return;
+  map_.changes_since(last_exchange_[peer], out);
+  last_exchange_[peer] = deposit_stamp(tick);
+}
+
+int AgentController::receive(std::span<const PheromoneEntry> entries, uint32_t tick) {
+  int ignored = 0;
+  const uint32_t stamp = merge_stamp(tick);
+  for (const auto& e : entries) {
+    if (e.cell >= static_cast<uint32_t>(map_.size()) || !(e.value >= 0.0f) || std::isinf(e.value)) {
+      ++ignored;
+      continue;
+    }
+    map_.merge(static_cast<int>(e.cell), e.value, stamp);
+  }
+  return ignored;
+}
+
+bool AgentController::release(Cell here) {
+  if (here == config_.base) {
+    state_ = AgentState::Home;
+    return true;
+  }
+  std::vector<Cell> path = home_path(map_, config_.width, here, config_.base);
+  if (path.empty()) return false;
+  home_.assign(path.begin() + 1, path.end());
+  home_next_ = 0;
+  state_ = AgentState::Returning;
+  return true;
+}
+
+}  // namespace antsar

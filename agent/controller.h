@@ -1,0 +1,100 @@
+// The agent's decision logic: its own pheromone map, its RNG stream, its
+// motion and energy. Transport-free and maze-free: it sees only Sense values
+// and pheromone entries, and answers with moves and entries, so the same
+// object runs inside the in-process engine and inside an agent process.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "agent/energy.h"
+#include "agent/model.h"
+#include "agent/pheromone_map.h"
+#include "agent/sense.h"
+#include "world/cell.h"
+#include "world/rng.h"
+
+namespace antsar {
+
+enum class AgentState : uint8_t {
+  Searching = 0,  // moving with the Phase I model (also during Phase II)
+  Stopped = 1,    // stopped by the relay procedure, hovering
+  Holding = 2,    // on the final route, hovering until the run ends
+  Returning = 3,  // released, flying home along its own known cells
+  Home = 4,       // released and back at base
+};
+const char* state_name(AgentState s);
+
+// Stamps order map changes: the deposit of tick t is stamp 2t, merges during
+// tick t are stamp 2t + 1 (tick 0 is the start, before any change).
+constexpr uint32_t deposit_stamp(uint32_t tick) { return 2 * tick; }
+constexpr uint32_t merge_stamp(uint32_t tick) { return 2 * tick + 1; }
+
+struct AgentConfig {
+  int id = 0;
+  int agents = 1;  // team size (peer ids are 0..agents-1)
+  int width = 0;   // grid size, told by the world at start
+  int height = 0;
+  Cell base;
+  uint64_t run_seed = 1;
+  ModelParams model;
+  EnergyParams energy;
+  // iAA-B: the beacon prior n0 per grid cell (shared, never merged).
+  std::shared_ptr<const std::vector<float>> prior;
+};
+
+class AgentController {
+ public:
+  explicit AgentController(const AgentConfig& config);
+
+  int id() const { return config_.id; }
+  AgentState state() const { return state_; }
+  const PheromoneMap& map() const { return map_; }
+  double energy() const { return energy_; }
+  double return_energy() const { return return_energy_; }
+  const Motion& motion() const { return motion_; }
+
+  // Searching: draws the move for this tick from the model (one RNG draw).
+  // Returning: the next step home. Other states: Stay.
+  Dir decide(const Sense& here);
+
+  // The world performed `done` (a refused move is Stay) and the agent now
+  // stands at `now` at the end of tick `tick`: pays the energy and, when
+  // searching, evaporates and deposits.
+  void moved(Dir done, Cell now, uint32_t tick);
+
+  // The entry of this tick's own deposit (valid after moved() while searching).
+  PheromoneEntry last_deposit() const { return last_deposit_; }
+  // Every change since the last catch-up with `peer` (the whole non-zero map
+  // the first time), then records this tick as that exchange.
+  void catch_up(int peer, uint32_t tick, std::vector<PheromoneEntry>& out);
+  // Merges entries received during tick `tick`. Entries naming cells outside
+  // the map are ignored; returns how many were ignored.
+  int receive(std::span<const PheromoneEntry> entries, uint32_t tick);
+
+  // Relay commands.
+  void stop() { if (state_ == AgentState::Searching) state_ = AgentState::Stopped; }
+  void hold() { state_ = AgentState::Holding; }
+  // Released at cell `here`: plans the way home over its own known cells.
+  // False (and the agent stays put) if its map knows no way.
+  bool release(Cell here);
+
+ private:
+  double read(int cell) const;  // the model's n_i for a cell (before iAA-R averaging)
+  double weight(Cell cell) const;
+
+  AgentConfig config_;
+  Rng rng_;
+  PheromoneMap map_;
+  Motion motion_;
+  AgentState state_ = AgentState::Searching;
+  double energy_ = 0.0;
+  double return_energy_ = 0.0;
+  PheromoneEntry last_deposit_{0, 0.0f};
+  std::vector<uint32_t> last_exchange_;  // per peer, the stamp of the last catch-up
+  std::vector<Cell> home_;               // remaining way home, next step first
+  size_t home_next_ = 0;
+};
+
+}  // namespace antsar

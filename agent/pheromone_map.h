@@ -1,0 +1,58 @@
+// An agent's pheromone map: one value per grid cell, merged with peers by
+// cell-wise maximum, with a change log that answers "every cell changed
+// since stamp s" for catch-up exchanges.
+// Invariants: values are >= 0 and only open cells the agent has heard of are
+// non-zero; merge is idempotent, commutative and associative; the log holds
+// every changed cell with the stamp of its latest change, in stamp order.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace antsar {
+
+struct PheromoneEntry {
+  uint32_t cell;  // grid index
+  float value;
+  friend bool operator==(const PheromoneEntry&, const PheromoneEntry&) = default;
+};
+
+class PheromoneMap {
+ public:
+  PheromoneMap() = default;
+  explicit PheromoneMap(int cells);
+
+  int size() const { return static_cast<int>(values_.size()); }
+  float value(int cell) const { return values_[cell]; }
+  bool known(int cell) const { return values_[cell] > 0.0f; }
+  const std::vector<float>& values() const { return values_; }
+
+  // Adds tau at cell; the change is stamped `stamp` (stamps never decrease).
+  void deposit(int cell, float tau, uint32_t stamp);
+  // values[cell] = max(values[cell], value); true (and logged) if it grew.
+  bool merge(int cell, float value, uint32_t stamp);
+  void merge(std::span<const PheromoneEntry> entries, uint32_t stamp);
+  // Multiplies every value by factor (not logged: it never adds knowledge).
+  void scale(float factor);
+
+  // Appends (cell, current value) for every cell whose latest change has a
+  // stamp > since, in order of change. since = 0 gives the whole non-zero map
+  // (stamps start at 1).
+  void changes_since(uint32_t since, std::vector<PheromoneEntry>& out) const;
+  int known_count() const;
+
+ private:
+  struct LogEntry {
+    uint32_t stamp;
+    uint32_t cell;
+  };
+  void log(int cell, uint32_t stamp);
+  void compact();
+
+  std::vector<float> values_;
+  std::vector<uint32_t> stamp_;  // stamp of the latest change per cell, 0 = never
+  std::vector<LogEntry> log_;    // stamp order; stale entries removed by compact()
+};
+
+}  // namespace antsar

@@ -1,0 +1,29 @@
+// The in-process engine: runs a whole scenario (search, relay, return) with
+// the world, medium, agent and relay libraries wired together directly.
+// Invariant: the result depends only on the scenario, never on the thread
+// count or timing.
+#pragma once
+
+#include <functional>
+
+#include "launcher/result.h"
+#include "launcher/scenario.h"
+
+namespace antsar {
+
+struct Progress {
+  int64_t tick = 0;
+  const char* phase = "";  // "search", "relay", "return", "done"
+  int searching = 0;
+  double coverage = 0.0;
+};
+
+struct RunOptions {
+  int threads = 1;
+  int64_t progress_every = 0;  // ticks between progress callbacks; 0 = never
+  std::function<void(const Progress&)> progress;
+};
+
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});
+
+}  // namespace antsar

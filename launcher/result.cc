@@ -1,0 +1,130 @@
+#include "launcher/result.h"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace antsar {
+namespace {
+
+nlohmann::json cell_json(Cell c) { return nlohmann::json::array({c.x, c.y}); }
+
+nlohmann::json scenario_json(const Scenario& s) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const ParamInfo& k : scenario_keys()) {
+    const std::string v = get_param(s, k.key);
+    j[k.key] = v;
+  }
+  // Typed where it helps scripts.
+  j["agents"] = s.agents;
+  j["seed"] = s.seed;
+  j["layout"] = s.layout;
+  j["max_ticks"] = s.max_ticks;
+  j["range"] = s.radio.range;
+  j["sharing"] = s.sharing;
+  if (s.base) j["base"] = cell_json(*s.base);
+  if (s.target) j["target"] = cell_json(*s.target);
+  return j;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, double>> flat_metrics(const RunResult& r) {
+  return {
+      {"found", r.found ? 1.0 : 0.0},
+      {"ok", r.ok ? 1.0 : 0.0},
+      {"ticks", static_cast<double>(r.ticks)},
+      {"phase1.ticks", static_cast<double>(r.phase1.ticks)},
+      {"phase1.team_steps", static_cast<double>(r.phase1.team_steps)},
+      {"phase1.team_energy", r.phase1.team_energy},
+      {"phase1.coverage", r.phase1.coverage},
+      {"phase1.mapped_coverage", r.phase1.mapped_coverage},
+      {"phase2.closed", r.phase2.closed ? 1.0 : 0.0},
+      {"phase2.ticks", static_cast<double>(r.phase2.ticks)},
+      {"phase2.hops", static_cast<double>(r.phase2.hops)},
+      {"phase2.cost", r.phase2.cost},
+      {"phase2.stopped", static_cast<double>(r.phase2.stopped)},
+      {"phase2.energy", r.phase2.energy},
+      {"return.ticks", static_cast<double>(r.ret.ticks)},
+      {"return.energy", r.ret.energy},
+      {"return.hover_energy", r.ret.hover_energy},
+      {"messages.sent", static_cast<double>(r.messages.sent)},
+      {"messages.bytes", static_cast<double>(r.messages.bytes)},
+      {"messages.sent_per_agent", r.messages.sent_per_agent},
+      {"messages.bytes_per_agent", r.messages.bytes_per_agent},
+      {"total_energy", r.total_energy},
+      {"complexity", static_cast<double>(r.complexity)},
+  };
+}
+
+std::string result_json(const RunResult& r, int indent) {
+  nlohmann::json j;
+  j["found"] = r.found;
+  j["ok"] = r.ok;
+  j["reason"] = r.reason;
+  j["ticks"] = r.ticks;
+  j["phase1"] = {{"ticks", r.phase1.ticks},
+                 {"team_steps", r.phase1.team_steps},
+                 {"team_energy", r.phase1.team_energy},
+                 {"coverage", r.phase1.coverage},
+                 {"mapped_coverage", r.phase1.mapped_coverage},
+                 {"target_agent", r.phase1.target_agent}};
+  nlohmann::json cells = nlohmann::json::array();
+  for (Cell c : r.phase2.route_cells) cells.push_back(cell_json(c));
+  j["phase2"] = {{"closed", r.phase2.closed}, {"ticks", r.phase2.ticks},   {"hops", r.phase2.hops},
+                 {"cost", r.phase2.cost},     {"route", r.phase2.route},   {"route_cells", cells},
+                 {"stopped", r.phase2.stopped}, {"energy", r.phase2.energy}};
+  j["return"] = {{"ticks", r.ret.ticks},
+                 {"energy", r.ret.energy},
+                 {"hover_energy", r.ret.hover_energy},
+                 {"released", r.ret.released},
+                 {"stranded", r.ret.stranded}};
+  j["messages"] = {{"sent", r.messages.sent},
+                   {"bytes", r.messages.bytes},
+                   {"sent_per_agent", r.messages.sent_per_agent},
+                   {"bytes_per_agent", r.messages.bytes_per_agent},
+                   {"dropped", r.messages.dropped}};
+  j["total_energy"] = r.total_energy;
+  j["maze"] = {{"complexity", r.complexity}, {"open_cells", r.open_cells}};
+  j["scenario"] = scenario_json(r.scenario);
+  return j.dump(indent);
+}
+
+std::string result_summary(const RunResult& r) {
+  std::ostringstream o;
+  const Scenario& s = r.scenario;
+  o << "scenario: " << (s.maze_file.empty() ? s.preset + " layout " + std::to_string(s.layout) : s.maze_file)
+    << ", " << s.agents << " agents, " << model_name(s.model.model) << ", "
+    << (s.radio.walls == WallModel::Impenetrable ? "impenetrable" : "penetrable") << " walls, seed " << s.seed
+    << "\n";
+  o << "result:   " << (r.ok ? "ok" : "FAILED: " + r.reason) << " after " << r.ticks << " ticks\n";
+  if (r.found) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "search:   victim found at tick %lld by agent %d; team steps %lld, team energy %.1f, "
+                  "coverage %.1f%%, mapped %.1f%%\n",
+                  static_cast<long long>(r.phase1.ticks), r.phase1.target_agent,
+                  static_cast<long long>(r.phase1.team_steps), r.phase1.team_energy, 100 * r.phase1.coverage,
+                  100 * r.phase1.mapped_coverage);
+    o << buf;
+  }
+  if (r.phase2.closed) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "relay:    chain closed %lld ticks after discovery: %d hops, cost %.2f m, route",
+                  static_cast<long long>(r.phase2.ticks), r.phase2.hops, r.phase2.cost);
+    o << buf;
+    for (int a : r.phase2.route) o << ' ' << a;
+    o << " -> S\n";
+    std::snprintf(buf, sizeof buf, "return:   %d agents home in %lld ticks, energy %.1f\n", r.ret.released,
+                  static_cast<long long>(r.ret.ticks), r.ret.energy);
+    o << buf;
+  }
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "messages: %lld sent (%.1f per agent), %lld bytes\n",
+                static_cast<long long>(r.messages.sent), r.messages.sent_per_agent,
+                static_cast<long long>(r.messages.bytes));
+  o << buf;
+  return o.str();
+}
+
+}  // namespace antsar

@@ -1,0 +1,79 @@
+// The result of one run: what SPEC sections 3 and 4 call metrics, plus the
+// resolved scenario. Both engines (in-process and DDS) produce this.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "launcher/scenario.h"
+#include "world/cell.h"
+
+namespace antsar {
+
+struct RunResult {
+  bool found = false;
+  bool ok = false;           // found and the chain closed and everyone returned
+  std::string reason;        // "ok" or why the run failed
+  int64_t ticks = 0;         // ticks run in all
+
+  struct Phase1 {
+    int64_t ticks = 0;       // discovery tick
+    int64_t team_steps = 0;  // displacements summed over agents
+    double team_energy = 0.0;
+    double coverage = 0.0;         // share of open cells stood on
+    double mapped_coverage = 0.0;  // share of open cells in the union of maps
+    int target_agent = -1;
+  } phase1;
+
+  struct Phase2 {
+    bool closed = false;
+    int64_t ticks = 0;       // from discovery to a closed chain
+    int hops = 0;            // links in the route
+    double cost = 0.0;       // sum of link costs, m
+    std::vector<int> route;  // agent ids from the victim to the base
+    std::vector<Cell> route_cells;
+    int stopped = 0;         // agents the depth procedure stopped
+    double energy = 0.0;     // team energy spent from discovery to closing
+  } phase2;
+
+  struct Return {
+    int64_t ticks = 0;       // from closing to the last agent home
+    double energy = 0.0;     // released agents' energy on the way home
+    double hover_energy = 0.0;  // route relays hovering meanwhile
+    int released = 0;
+    int stranded = 0;        // released agents whose map knew no way home (they hold)
+  } ret;
+
+  struct Messages {
+    int64_t sent = 0;
+    int64_t bytes = 0;
+    double sent_per_agent = 0.0;
+    double bytes_per_agent = 0.0;
+    int64_t dropped = 0;     // invalid entries ignored by receivers
+  } messages;
+
+  double total_energy = 0.0;
+  int complexity = -1;
+  int open_cells = 0;
+  Scenario scenario;
+
+  // For pictures (not in the JSON): final positions and visit counts.
+  std::vector<Cell> final_positions;
+  std::vector<uint32_t> visits;  // per grid cell
+};
+
+// Flat (name, value) metrics for tables: found, phase1.ticks, ... in a fixed order.
+std::vector<std::pair<std::string, double>> flat_metrics(const RunResult& r);
+
+// The JSON text of a result (indent < 0: one line).
+std::string result_json(const RunResult& r, int indent = 2);
+// A short human summary, several lines.
+std::string result_summary(const RunResult& r);
+
+// The bytes a pheromone message counts on the wire model both engines use:
+// a 16-byte header (sender, receiver, tick, kind, count) + 8 bytes an entry.
+constexpr int64_t message_bytes(int64_t entries) { return 16 + 8 * entries; }
+
+}  // namespace antsar

@@ -1,0 +1,311 @@
+#include "launcher/scenario.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "world/maze_io.h"
+#include "world/presets.h"
+
+namespace antsar {
+namespace {
+
+// A key: how to set it from text and how to print it.
+struct Key {
+  ParamInfo info;
+  std::function<std::string(Scenario&, std::string_view)> set;
+  std::function<std::string(const Scenario&)> get;
+};
+
+std::string fmt_double(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+
+std::optional<double> to_double(std::string_view t) {
+  double v = 0;
+  auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec != std::errc() || p != t.data() + t.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<int64_t> to_int(std::string_view t) {
+  int64_t v = 0;
+  auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec != std::errc() || p != t.data() + t.size()) return std::nullopt;
+  return v;
+}
+
+std::optional<bool> to_bool(std::string_view t) {
+  if (t == "true" || t == "1" || t == "yes" || t == "on") return true;
+  if (t == "false" || t == "0" || t == "no" || t == "off") return false;
+  return std::nullopt;
+}
+
+std::optional<Cell> to_cell(std::string_view t) {
+  const auto comma = t.find(',');
+  if (comma == std::string_view::npos) return std::nullopt;
+  auto x = to_int(t.substr(0, comma)), y = to_int(t.substr(comma + 1));
+  if (!x || !y || *x < 0 || *y < 0 || *x > 1 << 20 || *y > 1 << 20) return std::nullopt;
+  return Cell{static_cast<int32_t>(*x), static_cast<int32_t>(*y)};
+}
+
+Key real(const char* key, const char* help, double lo, double hi,
+         std::function<double&(Scenario&)> ref) {
+  Key k;
+  k.info = {key, help};
+  k.set = [ref, lo, hi, key](Scenario& s, std::string_view t) -> std::string {
+    auto v = to_double(t);
+    if (!v) return std::string(key) + " must be a number, got '" + std::string(t) + "'";
+    if (*v < lo || *v > hi)
+      return std::string(key) + " must be in [" + fmt_double(lo) + ", " + fmt_double(hi) + "], got " + std::string(t);
+    ref(s) = *v;
+    return "";
+  };
+  k.get = [ref](const Scenario& s) { return fmt_double(ref(const_cast<Scenario&>(s))); };
+  return k;
+}
+
+template <class Int>
+Key integer(const char* key, const char* help, int64_t lo, int64_t hi, std::function<Int&(Scenario&)> ref) {
+  Key k;
+  k.info = {key, help};
+  k.set = [ref, lo, hi, key](Scenario& s, std::string_view t) -> std::string {
+    auto v = to_int(t);
+    if (!v) return std::string(key) + " must be a whole number, got '" + std::string(t) + "'";
+    if (*v < lo || *v > hi)
+      return std::string(key) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+             std::string(t);
+    ref(s) = static_cast<Int>(*v);
+    return "";
+  };
+  k.get = [ref](const Scenario& s) { return std::to_string(ref(const_cast<Scenario&>(s))); };
+  return k;
+}
+
+Key boolean(const char* key, const char* help, std::function<bool&(Scenario&)> ref) {
+  Key k;
+  k.info = {key, help};
+  k.set = [ref, key](Scenario& s, std::string_view t) -> std::string {
+    auto v = to_bool(t);
+    if (!v) return std::string(key) + " must be true or false, got '" + std::string(t) + "'";
+    ref(s) = *v;
+    return "";
+  };
+  k.get = [ref](const Scenario& s) { return std::string(ref(const_cast<Scenario&>(s)) ? "true" : "false"); };
+  return k;
+}
+
+Key cell(const char* key, const char* help, std::function<std::optional<Cell>&(Scenario&)> ref) {
+  Key k;
+  k.info = {key, help};
+  k.set = [ref, key](Scenario& s, std::string_view t) -> std::string {
+    if (t.empty()) {
+      ref(s).reset();
+      return "";
+    }
+    auto v = to_cell(t);
+    if (!v) return std::string(key) + " must be a cell 'x,y' (or [x, y] in TOML), got '" + std::string(t) + "'";
+    ref(s) = *v;
+    return "";
+  };
+  k.get = [ref](const Scenario& s) {
+    const auto& c = ref(const_cast<Scenario&>(s));
+    return c ? std::to_string(c->x) + "," + std::to_string(c->y) : std::string();
+  };
+  return k;
+}
+
+#define REF(expr) [](Scenario& s) -> auto& { return s.expr; }
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> table = [] {
+    std::vector<Key> t;
+    {
+      Key k;
+      k.info = {"preset", "maze preset: M1..M5, B8, B15 (default M1)"};
+      k.set = [](Scenario& s, std::string_view v) -> std::string {
+        if (!find_preset(std::string(v)))
+          return "preset must be one of M1, M2, M3, M4, M5, B8, B15, got '" + std::string(v) + "'";
+        s.preset = std::string(v);
+        return "";
+      };
+      k.get = [](const Scenario& s) { return s.preset; };
+      t.push_back(k);
+    }
+    t.push_back(integer<int>("layout", "preset layout 0..9 (default 0)", 0, kLayoutsPerPreset - 1, REF(layout)));
+    {
+      Key k;
+      k.info = {"maze", "maze text file; overrides preset/layout (default none)"};
+      k.set = [](Scenario& s, std::string_view v) -> std::string {
+        s.maze_file = std::string(v);
+        return "";
+      };
+      k.get = [](const Scenario& s) { return s.maze_file; };
+      t.push_back(k);
+    }
+    t.push_back(real("braid", "share of dead ends removed from a preset (default 0)", 0, 1, REF(braid)));
+    t.push_back(cell("base", "base station cell x,y (default the maze's S, (1,1))", REF(base)));
+    t.push_back(cell("target", "victim cell x,y (default the maze's T, (W-2,H-2))", REF(target)));
+    t.push_back(integer<int>("agents", "number of agents (default 100)", 1, 100000, REF(agents)));
+    {
+      Key k;
+      k.info = {"model", "movement model: random, AA, iAA, iAA-B, iAA-R (default iAA)"};
+      k.set = [](Scenario& s, std::string_view v) -> std::string {
+        auto m = parse_model(v);
+        if (!m) return "model must be one of random, AA, iAA, iAA-B, iAA-R, got '" + std::string(v) + "'";
+        s.model.model = *m;
+        return "";
+      };
+      k.get = [](const Scenario& s) { return std::string(model_name(s.model.model)); };
+      t.push_back(k);
+    }
+    {
+      Key k;
+      k.info = {"walls", "wall model for links: impenetrable or penetrable (default impenetrable)"};
+      k.set = [](Scenario& s, std::string_view v) -> std::string {
+        if (v == "impenetrable") s.radio.walls = WallModel::Impenetrable;
+        else if (v == "penetrable") s.radio.walls = WallModel::Penetrable;
+        else return "walls must be impenetrable or penetrable, got '" + std::string(v) + "'";
+        return "";
+      };
+      k.get = [](const Scenario& s) {
+        return std::string(s.radio.walls == WallModel::Impenetrable ? "impenetrable" : "penetrable");
+      };
+      t.push_back(k);
+    }
+    t.push_back(real("range", "radio link range R in metres (default 5)", 0, 1e6, REF(radio.range)));
+    t.push_back(real("cell_size", "metres per cell (default 1)", 1e-6, 1e6, REF(radio.cell_size)));
+    t.push_back(real("freq_mhz", "radio frequency f in MHz (default 2400)", 1e-6, 1e9, REF(radio.freq_mhz)));
+    t.push_back(real("path_loss_n", "distance power loss coefficient N (default 28)", 1e-6, 1e3, REF(radio.n)));
+    t.push_back(real("wall_db", "loss per wall cell w in dB (default 4.4349)", 0, 1e3, REF(radio.wall_db)));
+    t.push_back(real("d0", "reference distance d0 in metres (default 1)", 1e-9, 1e6, REF(radio.d0)));
+    t.push_back(real("beacon_power", "victim beacon power in dBm (default 20)", -1e3, 1e3, REF(radio.beacon_dbm)));
+    t.push_back(real("c", "weight offset c (default 20)", 0, 1e9, REF(model.c)));
+    t.push_back(real("alpha", "weight exponent alpha (default 2)", 0, 100, REF(model.alpha)));
+    t.push_back(real("tau", "pheromone deposit per tick (default 1)", 1e-9, 1e6, REF(model.tau)));
+    t.push_back(real("aa_cap", "AA reads min(n, aa_cap); 0 = unbounded (default 5)", 0, 1e12, REF(model.aa_cap)));
+    t.push_back(real("cap", "saturation bound for every model; 0 = off (default 0)", 0, 1e12, REF(model.cap)));
+    t.push_back(real("evaporation", "rho: every map value *= 1 - rho per tick (default 0)", 0, 1, REF(model.evaporation)));
+    t.push_back(integer<int>("r", "iAA-R averaging radius, Chebyshev (default 1)", 0, 64, REF(model.range_r)));
+    t.push_back(real("beacon_b", "iAA-B prior scale B (default 20)", 0, 1e9, REF(model.beacon_b)));
+    t.push_back(boolean("stay", "stay is a candidate move (default true)", REF(model.allow_stay)));
+    t.push_back(boolean("sharing", "agents share pheromone maps in radio range (default true)", REF(sharing)));
+    t.push_back(real("energy_hover", "energy of a hover / stay tick (default 0.5)", 0, 1e6, REF(energy.hover)));
+    t.push_back(real("energy_forward", "energy of a step ahead (default 1)", 0, 1e6, REF(energy.forward)));
+    t.push_back(real("energy_turn", "energy of a 90-degree turn (default 1.5)", 0, 1e6, REF(energy.turn)));
+    t.push_back(real("energy_backward", "energy of a step backwards (default 2)", 0, 1e6, REF(energy.backward)));
+    t.push_back(real("energy_start", "energy of the first step from rest (default 1)", 0, 1e6, REF(energy.start)));
+    t.push_back(integer<uint64_t>("seed", "run seed (default 1)", 0, INT64_MAX, REF(seed)));
+    t.push_back(integer<int64_t>("max_ticks", "ticks before a run fails (default 100000)", 1, INT64_MAX, REF(max_ticks)));
+    return t;
+  }();
+  return table;
+}
+#undef REF
+
+const Key* find_key(std::string_view name) {
+  for (const Key& k : keys())
+    if (k.info.key == name) return &k;
+  return nullptr;
+}
+
+// The text form set_param takes, from a TOML value; nullopt if of no usable type.
+std::optional<std::string> toml_text(const toml::node& n) {
+  if (auto v = n.as_string()) return v->get();
+  if (auto v = n.as_integer()) return std::to_string(v->get());
+  if (auto v = n.as_floating_point()) return fmt_double(v->get());
+  if (auto v = n.as_boolean()) return std::string(v->get() ? "true" : "false");
+  if (auto a = n.as_array()) {
+    if (a->size() != 2 || !(*a)[0].is_integer() || !(*a)[1].is_integer()) return std::nullopt;
+    return std::to_string((*a)[0].as_integer()->get()) + "," + std::to_string((*a)[1].as_integer()->get());
+  }
+  return std::nullopt;
+}
+
+std::string where(const std::string& source, const toml::source_region& r) {
+  return source + ":" + std::to_string(r.begin.line) + ":" + std::to_string(r.begin.column) + ": ";
+}
+
+}  // namespace
+
+const std::vector<ParamInfo>& scenario_keys() {
+  static const std::vector<ParamInfo> infos = [] {
+    std::vector<ParamInfo> v;
+    for (const Key& k : keys()) v.push_back(k.info);
+    return v;
+  }();
+  return infos;
+}
+
+std::string set_param(Scenario& s, std::string_view key, std::string_view value) {
+  const Key* k = find_key(key);
+  if (!k) return "unknown key '" + std::string(key) + "'";
+  return k->set(s, value);
+}
+
+std::string get_param(const Scenario& s, std::string_view key) {
+  const Key* k = find_key(key);
+  return k ? k->get(s) : std::string();
+}
+
+Scenario parse_scenario(std::string_view text, const std::string& source, Scenario s) {
+  toml::table table;
+  try {
+    table = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(where(source, e.source()) + std::string(e.description()));
+  }
+  for (const auto& [name, node] : table) {
+    const std::string key(name.str());
+    if (!find_key(key)) throw ScenarioError(where(source, name.source()) + "unknown key '" + key + "'");
+    auto text_value = toml_text(node);
+    if (!text_value) throw ScenarioError(where(source, node.source()) + key + ": value of the wrong type");
+    std::string err = set_param(s, key, *text_value);
+    if (!err.empty()) throw ScenarioError(where(source, node.source()) + err);
+  }
+  std::string err = check_scenario(s);
+  if (!err.empty()) throw ScenarioError(source + ": " + err);
+  return s;
+}
+
+Scenario load_scenario(const std::string& path, Scenario base) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot open scenario file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return parse_scenario(buf.str(), path, std::move(base));
+}
+
+std::string check_scenario(const Scenario& s) {
+  if (s.maze_file.empty() && !find_preset(s.preset)) return "unknown preset '" + s.preset + "'";
+  if (s.radio.range <= 0) return "range must be positive";
+  return "";
+}
+
+Grid scenario_grid(const Scenario& s) {
+  Grid g;
+  if (!s.maze_file.empty()) {
+    g = load_maze(s.maze_file);
+  } else {
+    const Preset* p = find_preset(s.preset);
+    if (!p) throw ScenarioError("preset: unknown preset '" + s.preset + "'");
+    g = make_preset(*p, s.layout, s.braid);
+  }
+  if (s.base) g.set_base(*s.base);
+  if (s.target) g.set_target(*s.target);
+  auto describe = [](Cell c) { return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")"; };
+  if (s.base && !g.open(*s.base)) throw ScenarioError("base: cell " + describe(*s.base) + " is not an open cell of the maze");
+  if (s.target && !g.open(*s.target))
+    throw ScenarioError("target: cell " + describe(*s.target) + " is not an open cell of the maze");
+  std::string err = g.validate();
+  if (!err.empty()) throw ScenarioError("maze: " + err);
+  return g;
+}
+
+}  // namespace antsar

@@ -1,0 +1,72 @@
+// A scenario: every parameter of a run (SPEC's defaults), settable by name
+// from a TOML file, the command line or a sweep grid through one table of
+// keys, so the three can never disagree.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "agent/energy.h"
+#include "agent/model.h"
+#include "world/cell.h"
+#include "world/grid.h"
+#include "world/radio.h"
+
+namespace antsar {
+
+struct Scenario {
+  // Maze: a preset layout, or a maze file (which wins when set).
+  std::string preset = "M1";
+  int layout = 0;
+  std::string maze_file;
+  double braid = 0.0;
+  std::optional<Cell> base;    // default: the maze's own (1,1) / S
+  std::optional<Cell> target;  // default: the maze's own (W-2,H-2) / T
+
+  int agents = 100;
+  ModelParams model;
+  EnergyParams energy;
+  RadioParams radio;
+  bool sharing = true;
+
+  uint64_t seed = 1;
+  int64_t max_ticks = 100000;
+};
+
+// "file:line:col: message", one line.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ParamInfo {
+  std::string key;
+  std::string help;
+};
+// Every settable key with a one-line help text (includes the default).
+const std::vector<ParamInfo>& scenario_keys();
+
+// Sets `key` from its text form ("M3", "0.5", "true", "3,4" for a cell).
+// Returns an empty string on success, else the reason (unknown key, bad
+// value, out of range).
+std::string set_param(Scenario& s, std::string_view key, std::string_view value);
+// The text form of a key's current value ("" for an unset optional).
+std::string get_param(const Scenario& s, std::string_view key);
+
+// Loads a TOML scenario: flat keys as in scenario_keys(); unknown keys and
+// bad or out-of-range values are rejected with file:line:col.
+Scenario load_scenario(const std::string& path, Scenario base = {});
+Scenario parse_scenario(std::string_view toml_text, const std::string& source, Scenario base = {});
+
+// Cross-field checks that need no maze (empty if fine).
+std::string check_scenario(const Scenario& s);
+
+// Builds the maze a scenario names: the maze file or the preset layout, with
+// base/target overrides applied and validated. Throws ScenarioError / MazeError.
+Grid scenario_grid(const Scenario& s);
+
+}  // namespace antsar

@@ -1,0 +1,38 @@
+#include "launcher/scenario_options.h"
+
+#include <algorithm>
+
+namespace antsar {
+
+ScenarioOptions::ScenarioOptions(CLI::App& cmd) {
+  cmd.add_option("--scenario", scenario_file_, "TOML scenario file (flags given here override it)")
+      ->check(CLI::ExistingFile);
+  for (const ParamInfo& k : scenario_keys()) {
+    std::string dashed = k.key;
+    std::replace(dashed.begin(), dashed.end(), '_', '-');
+    std::string names = "--" + dashed;
+    if (dashed != k.key) names += ",--" + k.key;
+    std::string* slot = &values_[k.key];
+    cmd.add_option_function<std::string>(names, [slot](const std::string& v) { *slot = v.empty() ? "\x01" : v; },
+                                         k.help)
+        ->type_name(k.key == "base" || k.key == "target" ? "X,Y" : "VALUE");
+  }
+}
+
+Scenario ScenarioOptions::resolve() const {
+  Scenario s;
+  if (!scenario_file_.empty()) s = load_scenario(scenario_file_);
+  for (const auto& [key, text] : values_) {
+    if (text.empty()) continue;
+    const std::string value = text == "\x01" ? std::string() : text;
+    std::string err = set_param(s, key, value);
+    std::string flag = key;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    if (!err.empty()) throw ScenarioError("--" + flag + ": " + err);
+  }
+  std::string err = check_scenario(s);
+  if (!err.empty()) throw ScenarioError(err);
+  return s;
+}
+
+}  // namespace antsar

@@ -1,0 +1,108 @@
+#include "launcher/svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace antsar {
+namespace {
+
+constexpr int kPx = 12;  // pixels per cell
+
+void header(std::ostringstream& o, const Grid& g, int extra_h) {
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << g.width() * kPx << "\" height=\""
+    << g.height() * kPx + extra_h << "\" viewBox=\"0 0 " << g.width() * kPx << ' ' << g.height() * kPx + extra_h
+    << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+}
+
+void walls(std::ostringstream& o, const Grid& g) {
+  o << "<g fill=\"#2b2b2b\">\n";
+  for (int y = 0; y < g.height(); ++y) {
+    // One rect per horizontal run of wall cells keeps files small.
+    for (int x = 0; x < g.width();) {
+      if (g.open({x, y})) {
+        ++x;
+        continue;
+      }
+      int end = x;
+      while (end < g.width() && !g.open({end, y})) ++end;
+      o << "<rect x=\"" << x * kPx << "\" y=\"" << y * kPx << "\" width=\"" << (end - x) * kPx << "\" height=\""
+        << kPx << "\"/>\n";
+      x = end;
+    }
+  }
+  o << "</g>\n";
+}
+
+void marker(std::ostringstream& o, Cell c, const char* fill, const char* label) {
+  o << "<rect x=\"" << c.x * kPx + 1 << "\" y=\"" << c.y * kPx + 1 << "\" width=\"" << kPx - 2 << "\" height=\""
+    << kPx - 2 << "\" fill=\"" << fill << "\" stroke=\"#000\" stroke-width=\"1\"/>\n<text x=\""
+    << c.x * kPx + kPx / 2 << "\" y=\"" << c.y * kPx + kPx - 3
+    << "\" font-family=\"sans-serif\" font-size=\"9\" text-anchor=\"middle\" fill=\"#fff\">" << label
+    << "</text>\n";
+}
+
+std::string heat_colour(double t) {  // t in [0,1]: pale yellow -> red
+  const int r = 255, g = static_cast<int>(240 - 200 * t), b = static_cast<int>(170 - 170 * t);
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", r, std::clamp(g, 0, 255), std::clamp(b, 0, 255));
+  return buf;
+}
+
+}  // namespace
+
+std::string maze_svg(const Grid& g) {
+  std::ostringstream o;
+  header(o, g, 0);
+  walls(o, g);
+  marker(o, g.base(), "#1f6fd1", "S");
+  marker(o, g.target(), "#d11f1f", "T");
+  o << "</svg>\n";
+  return o.str();
+}
+
+std::string run_svg(const Grid& g, const RunResult& r) {
+  std::ostringstream o;
+  header(o, g, 18);
+  uint32_t most = 1;
+  for (uint32_t v : r.visits) most = std::max(most, v);
+  for (int i = 0; i < g.size() && i < static_cast<int>(r.visits.size()); ++i) {
+    if (r.visits[i] == 0) continue;
+    const Cell c = g.cell(i);
+    const double t = std::log1p(r.visits[i]) / std::log1p(most);
+    o << "<rect x=\"" << c.x * kPx << "\" y=\"" << c.y * kPx << "\" width=\"" << kPx << "\" height=\"" << kPx
+      << "\" fill=\"" << heat_colour(t) << "\"/>\n";
+  }
+  walls(o, g);
+  marker(o, g.base(), "#1f6fd1", "S");
+  marker(o, g.target(), "#d11f1f", "T");
+  o << "<g fill=\"#00a050\" fill-opacity=\"0.8\">\n";
+  for (Cell c : r.final_positions)
+    o << "<circle cx=\"" << c.x * kPx + kPx / 2 << "\" cy=\"" << c.y * kPx + kPx / 2 << "\" r=\"" << kPx / 4
+      << "\"/>\n";
+  o << "</g>\n";
+  if (!r.phase2.route_cells.empty()) {
+    o << "<polyline fill=\"none\" stroke=\"#7a1fd1\" stroke-width=\"2.5\" points=\"";
+    for (Cell c : r.phase2.route_cells) o << c.x * kPx + kPx / 2 << ',' << c.y * kPx + kPx / 2 << ' ';
+    o << g.base().x * kPx + kPx / 2 << ',' << g.base().y * kPx + kPx / 2 << "\"/>\n";
+    for (Cell c : r.phase2.route_cells)
+      o << "<circle cx=\"" << c.x * kPx + kPx / 2 << "\" cy=\"" << c.y * kPx + kPx / 2 << "\" r=\"" << kPx / 3
+        << "\" fill=\"#7a1fd1\"/>\n";
+  }
+  o << "<text x=\"4\" y=\"" << g.height() * kPx + 13 << "\" font-family=\"sans-serif\" font-size=\"11\">"
+    << (r.ok ? "ok" : "failed") << ": tick " << r.ticks << ", found " << r.phase1.ticks << ", hops "
+    << r.phase2.hops << " (heat: visits; green: agents; purple: relay route)</text>\n</svg>\n";
+  return o.str();
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out << text;
+  if (!out.flush()) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace antsar

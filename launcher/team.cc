@@ -1,0 +1,60 @@
+#include "launcher/team.h"
+
+#include <cmath>
+#include <limits>
+
+namespace antsar {
+
+std::vector<float> beacon_prior(const Grid& grid, const Eigen::ArrayXXd& beacon, double b) {
+  double hi = -std::numeric_limits<double>::infinity(), lo = std::numeric_limits<double>::infinity();
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x)
+      if (grid.open({x, y})) {
+        hi = std::max(hi, beacon(y, x));
+        lo = std::min(lo, beacon(y, x));
+      }
+  std::vector<float> prior(grid.size(), 0.0f);
+  const double span = hi - lo;
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x)
+      if (grid.open({x, y}) && span > 0)
+        prior[grid.index({x, y})] = static_cast<float>(b * (hi - beacon(y, x)) / span);
+  return prior;
+}
+
+AgentConfig agent_config(const Scenario& s, const Grid& grid, int id,
+                         std::shared_ptr<const std::vector<float>> prior) {
+  AgentConfig c;
+  c.id = id;
+  c.agents = s.agents;
+  c.width = grid.width();
+  c.height = grid.height();
+  c.base = grid.base();
+  c.run_seed = s.seed;
+  c.model = s.model;
+  c.energy = s.energy;
+  if (s.model.model == Model::IAAB) c.prior = std::move(prior);
+  return c;
+}
+
+std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, const Eigen::ArrayXXd& beacon) {
+  std::shared_ptr<const std::vector<float>> prior;
+  if (s.model.model == Model::IAAB)
+    prior = std::make_shared<const std::vector<float>>(beacon_prior(grid, beacon, s.model.beacon_b));
+  std::vector<AgentController> team;
+  team.reserve(s.agents);
+  for (int i = 0; i < s.agents; ++i) team.emplace_back(agent_config(s, grid, i, prior));
+  return team;
+}
+
+double mapped_coverage(const std::vector<AgentController>& team, const Grid& grid) {
+  std::vector<uint8_t> known(grid.size(), 0);
+  for (const auto& a : team)
+    for (int c = 0; c < grid.size(); ++c)
+      if (a.map().known(c)) known[c] = 1;
+  int count = 0;
+  for (int c = 0; c < grid.size(); ++c) count += known[c] && grid.open(grid.cell(c));
+  return static_cast<double>(count) / std::max(1, grid.open_count());
+}
+
+}  // namespace antsar

@@ -1,0 +1,29 @@
+// Building a team of agent controllers for a scenario, and team-wide
+// measures over their maps. Used by both engines.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "agent/controller.h"
+#include "launcher/scenario.h"
+#include "world/grid.h"
+
+namespace antsar {
+
+// The iAA-B prior n0(cell) = B (RSSI_max - RSSI(cell)) / (RSSI_max - RSSI_min)
+// over open cells (0 on walls), indexed by grid index.
+std::vector<float> beacon_prior(const Grid& grid, const Eigen::ArrayXXd& beacon, double b);
+
+// The controller config of agent `id` (the world tells it the grid size and
+// base; iAA-B gets the prior).
+AgentConfig agent_config(const Scenario& s, const Grid& grid, int id,
+                         std::shared_ptr<const std::vector<float>> prior);
+
+std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, const Eigen::ArrayXXd& beacon);
+
+// Share of open cells known (non-zero) in the union of the team's maps.
+double mapped_coverage(const std::vector<AgentController>& team, const Grid& grid);
+
+}  // namespace antsar

@@ -1,0 +1,68 @@
+#include "relay/chain_builder.h"
+
+#include <algorithm>
+
+#include "relay/depth.h"
+
+namespace antsar {
+
+ChainBuilder::ChainBuilder(int agents) : stopped_(agents, false) {}
+
+void ChainBuilder::start(int target_agent, const AgentGraph& g) {
+  target_agent_ = last_ = target_agent;
+  stopped_[target_agent] = true;
+  order_.push_back(target_agent);
+  Route all = cheapest_path(g, target_agent, g.base());
+  if (!all.nodes.empty()) close(g, /*any_agent=*/true);
+}
+
+std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>& moving) {
+  std::vector<int> newly;
+  if (closed_ || last_ < 0) return newly;
+  const std::vector<int> depth = depths(g);
+  while (!g.linked(last_, g.base())) {
+    // The moving agent linked to L with the smallest finite depth; ties go to
+    // the cheaper link to L (the nearer), then the lower id.
+    int best = -1;
+    double best_cost = 0.0;
+    for (const Edge& e : g.edges(last_)) {
+      const int a = e.to;
+      if (a == g.base() || !moving[a] || stopped_[a] || depth[a] == kInfiniteDepth) continue;
+      if (best < 0 || depth[a] < depth[best] ||
+          (depth[a] == depth[best] && (e.cost < best_cost || (e.cost == best_cost && a < best)))) {
+        best = a;
+        best_cost = e.cost;
+      }
+    }
+    if (best < 0) return newly;
+    stopped_[best] = true;
+    order_.push_back(best);
+    newly.push_back(best);
+    last_ = best;
+  }
+  close(g, /*any_agent=*/false);
+  return newly;
+}
+
+void ChainBuilder::close(const AgentGraph& g, bool any_agent) {
+  std::vector<bool> usable;
+  if (!any_agent) {
+    usable.assign(g.nodes(), false);
+    for (int a = 0; a < g.agents(); ++a) usable[a] = stopped_[a];
+  }
+  const Route r = cheapest_path(g, target_agent_, g.base(), usable);
+  if (r.nodes.empty()) return;
+  route_.assign(r.nodes.begin(), r.nodes.end() - 1);  // drop S
+  route_cost_ = r.cost;
+  closed_ = true;
+}
+
+void ChainBuilder::drop(int agent) {
+  if (agent < 0 || agent >= static_cast<int>(stopped_.size())) return;
+  stopped_[agent] = false;
+  std::erase(order_, agent);
+  if (last_ == agent) last_ = order_.empty() ? -1 : order_.back();
+  if (target_agent_ == agent) target_agent_ = -1;
+}
+
+}  // namespace antsar
