@@ -1,0 +1,94 @@
+#include "idl/config.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <stdexcept>
+#include <string_view>
+#include <unistd.h>
+
+namespace antsar::dds {
+
+namespace detail {
+extern const char* const kConfigTemplate;  // config_xml.cc (generated)
+}
+
+namespace {
+
+constexpr std::string_view kInternalMarker = "<!--antsar:internal-->";
+constexpr std::string_view kDomainMarker = "<!--antsar:domain-->";
+
+void replace_marker(std::string& xml, std::string_view marker, const std::string& with) {
+  const auto pos = xml.find(marker);
+  if (pos == std::string::npos)
+    throw std::logic_error("antsar cyclonedds.xml lacks the marker " + std::string(marker));
+  xml.replace(pos, marker.size(), with);
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    switch (c) {
+      case '&': r += "&amp;"; break;
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '"': r += "&quot;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+const char* config_template() noexcept { return detail::kConfigTemplate; }
+
+std::string config_xml(int permille_loss) {
+  ConfigOptions o;
+  o.permille_loss = permille_loss;
+  return config_xml(o);
+}
+
+std::string config_xml(const ConfigOptions& o) {
+  if (o.permille_loss < 0 || o.permille_loss > 1000)
+    throw std::invalid_argument("permille_loss must be within 0..1000");
+  std::string xml = detail::kConfigTemplate;
+  std::string internal = o.extra_internal_xml;
+  if (o.permille_loss > 0)
+    internal += "<Test><XmitLossiness>" + std::to_string(o.permille_loss) + "</XmitLossiness></Test>";
+  std::string domain = o.extra_domain_xml;
+  if (!o.trace_file.empty())
+    domain += "<Tracing><Category>" + xml_escape(o.trace_categories) + "</Category><OutputFile>" +
+              xml_escape(o.trace_file) + "</OutputFile></Tracing>";
+  replace_marker(xml, kInternalMarker, internal);
+  replace_marker(xml, kDomainMarker, domain);
+  return xml;
+}
+
+std::string write_config_file(const std::string& path, int permille_loss) {
+  const std::string xml = config_xml(permille_loss);
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+    f << xml;
+    if (!f.flush()) throw std::runtime_error("cannot write " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  }
+  return "file://" + path;
+}
+
+std::string config_uri(int permille_loss) {
+  const char* dir = std::getenv("TMPDIR");
+  std::string d = (dir && *dir) ? dir : "/tmp";
+  const std::string xml = config_xml(permille_loss);
+  char name[64];
+  std::snprintf(name, sizeof name, "/antsar-cyclonedds-%016zx.xml", std::hash<std::string>{}(xml));
+  return write_config_file(d + name, permille_loss);
+}
+
+}  // namespace antsar::dds

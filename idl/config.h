@@ -1,0 +1,43 @@
+// antsar::dds configuration: the project's Cyclone XML (idl/cyclonedds.xml,
+// embedded at build time). Every process passes it to dds_create_domain()
+// explicitly (Domain / Participant do so by default), so nothing depends
+// on CYCLONEDDS_URI or the machine's default interface.
+#pragma once
+
+#include <string>
+
+namespace antsar::dds {
+
+struct ConfigOptions {
+  // Drop this many per thousand of all outgoing packets (discovery, acks
+  // and data alike; Internal/Test/XmitLossiness). 0: none. Data between
+  // entities of one process never touches the network and is not affected.
+  int permille_loss = 0;
+  // If non-empty: write a Cyclone trace to this file ...
+  std::string trace_file;
+  // ... with these categories (e.g. "config,discovery" or "trace").
+  std::string trace_categories = "config,discovery";
+  // Raw XML inserted inside <Domain> (after everything else), for
+  // experiments; must be well-formed Cyclone config.
+  std::string extra_domain_xml;
+  // Raw XML inserted inside <Internal>.
+  std::string extra_internal_xml;
+};
+
+// The embedded idl/cyclonedds.xml as it is in the source tree.
+const char* config_template() noexcept;
+
+// The configuration to pass to dds_create_domain(): loopback only, domain
+// id "any", with an <Internal><Test><XmitLossiness> element when
+// permille_loss > 0. Throws std::invalid_argument unless 0 <= loss <= 1000.
+std::string config_xml(int permille_loss = 0);
+std::string config_xml(const ConfigOptions& options);
+
+// Writes config_xml(permille_loss) to a file in $TMPDIR (or /tmp) named
+// after its content and returns "file:///..." for CYCLONEDDS_URI in child
+// processes that do not link antsar_dds (e.g. Cyclone's own tools).
+std::string config_uri(int permille_loss = 0);
+// Same, to an explicit path.
+std::string write_config_file(const std::string& path, int permille_loss = 0);
+
+}  // namespace antsar::dds

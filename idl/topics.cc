@@ -1,0 +1,23 @@
+#include "idl/topics.h"
+
+namespace antsar::dds::topic_qos {
+
+Qos tick_state() { return Qos().reliable(DDS_SECS(1)).keep_last(4).volatile_durability(); }
+
+Qos move() { return Qos().reliable(DDS_SECS(1)).keep_last(4).volatile_durability(); }
+
+Qos pheromone() {
+  return Qos().reliable(DDS_SECS(1)).keep_all().volatile_durability().ignore_local_participant();
+}
+
+Qos agent_status(dds_duration_t lease) {
+  return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local().liveliness_automatic(lease);
+}
+
+Qos command() { return Qos().reliable(DDS_SECS(1)).keep_all().volatile_durability(); }
+
+Qos prior() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
+
+Qos run_result() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
+
+}  // namespace antsar::dds::topic_qos
