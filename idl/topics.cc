@@ -11,7 +11,15 @@ Qos pheromone() {
 }
 
 Qos agent_status(dds_duration_t lease) {
-  return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local().liveliness_automatic(lease);
+  // autodispose off: a writer that goes (or loses liveliness) leaves its
+  // instance NOT_ALIVE_NO_WRITERS; with the DDS default it would be
+  // NOT_ALIVE_DISPOSED.
+  return Qos()
+      .reliable(DDS_SECS(1))
+      .keep_last(1)
+      .transient_local()
+      .liveliness_automatic(lease)
+      .autodispose(false);
 }
 
 Qos command() { return Qos().reliable(DDS_SECS(1)).keep_all().volatile_durability(); }

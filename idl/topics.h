@@ -40,7 +40,10 @@ Qos pheromone();
 // agent -> world: reliable, keep_last 1 per id, transient_local (a world
 // that starts later still learns of the agent), liveliness AUTOMATIC with
 // the given lease (the reader's lease must be >= the writer's to match,
-// so use the same or a longer one).
+// so use the same or a longer one), autodispose off (so a dead or deleted
+// writer leaves NOT_ALIVE_NO_WRITERS, not NOT_ALIVE_DISPOSED). Note that a
+// SIGKILLed process stays "matched" until its participant lease (30 s)
+// expires: watch instance states / liveliness(), not matched().
 Qos agent_status(dds_duration_t lease = kAgentStatusLease);
 // relay -> world / agents: reliable, keep_all.
 Qos command();

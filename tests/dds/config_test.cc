@@ -1,0 +1,161 @@
+// The project configuration: loopback only, accepted by Cyclone, explicit
+// (independent of CYCLONEDDS_URI), loss injection.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "tests/dds/dds_test_util.h"
+
+namespace antsar::dds {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::Child;
+using testing::kDomainBase;
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size())
+    s.replace(pos, from.size(), to);
+  return s;
+}
+
+TEST(DdsConfig, TemplatePinsLoopback) {
+  const std::string xml = config_xml();
+  EXPECT_NE(xml.find(R"(<NetworkInterface name="lo" multicast="true"/>)"), std::string::npos);
+  EXPECT_NE(xml.find(R"(<Domain id="any">)"), std::string::npos);
+  EXPECT_EQ(xml.find("autodetermine"), std::string::npos);
+  EXPECT_EQ(xml.find("eth"), std::string::npos);
+  EXPECT_EQ(xml.find("XmitLossiness"), std::string::npos);
+  EXPECT_EQ(xml.find("<!--antsar:"), std::string::npos);  // markers replaced
+  EXPECT_EQ(std::string(config_template()).find("<Tracing>"), std::string::npos);
+}
+
+TEST(DdsConfig, LossElement) {
+  const std::string xml = config_xml(100);
+  EXPECT_NE(xml.find("<Internal>"), std::string::npos);
+  EXPECT_NE(xml.find("<Test><XmitLossiness>100</XmitLossiness></Test>"), std::string::npos);
+  EXPECT_THROW(config_xml(-1), std::invalid_argument);
+  EXPECT_THROW(config_xml(1001), std::invalid_argument);
+  // Cyclone accepts it.
+  EXPECT_NO_THROW({ Domain d(kDomainBase + 30, xml); });
+}
+
+TEST(DdsConfig, InvalidInterfaceIsRejected) {
+  const std::string bad =
+      replace_all(config_xml(), R"(name="lo")", R"(name="antsar_no_such_if0")");
+  ASSERT_NE(bad, config_xml());
+  try {
+    Domain d(kDomainBase + 31, bad);
+    FAIL() << "Cyclone accepted a nonexistent interface";
+  } catch (const Error& e) {
+    EXPECT_LT(e.code(), 0);
+  }
+}
+
+TEST(DdsConfig, UnknownElementIsRejected) {
+  const std::string bad = replace_all(config_xml(), "<Discovery>", "<Discovery><NoSuchOption>1</NoSuchOption>");
+  EXPECT_THROW({ Domain d(kDomainBase + 32, bad); }, Error);
+}
+
+TEST(DdsConfig, SecondDomainWithSameIdIsRejected) {
+  Domain d(kDomainBase + 33);
+  try {
+    Domain again(kDomainBase + 33);
+    FAIL() << "second Domain with the same id";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), DDS_RETCODE_PRECONDITION_NOT_MET);
+  }
+  // but participants can share it
+  Participant a(d), b(d);
+  EXPECT_EQ(a.domain_id(), kDomainBase + 33);
+  EXPECT_EQ(b.domain_id(), kDomainBase + 33);
+}
+
+TEST(DdsConfig, ConfigUriFileHoldsTheXml) {
+  const std::string uri = config_uri(25);
+  ASSERT_EQ(uri.rfind("file://", 0), 0u);
+  EXPECT_EQ(read_file(uri.substr(7)), config_xml(25));
+  EXPECT_EQ(config_uri(25), uri);  // named after its content
+}
+
+// Trace what a participant sees of a peer in another process and check
+// that every locator is on loopback (127.0.0.1 or the lo multicast group),
+// never the machine's other interface, while CYCLONEDDS_URI names a bogus
+// interface (proving the explicit configuration is what counts).
+TEST(DdsConfig, DiscoveryUsesLoopbackOnly) {
+  const dds_domainid_t domain = kDomainBase + 34;
+  ASSERT_EQ(testing::thread_count(), 1) << "fork needs a single-threaded parent";
+  Child child([domain](int fd) {
+    Participant p(domain);
+    Topic<antsar_Command> t(p);
+    Writer<antsar_Command> w(p, t);
+    testing::signal_ready(fd);
+    // exit when the parent's reader has gone (parent kills us anyway)
+    for (;;) pause();
+    return 0;
+  });
+  ASSERT_TRUE(child.wait_ready(10s));
+
+  const char* old = std::getenv("CYCLONEDDS_URI");
+  const std::string saved = old ? old : "";
+  setenv("CYCLONEDDS_URI",
+         "<CycloneDDS><Domain><General><Interfaces><NetworkInterface name=\"antsar_bogus0\"/>"
+         "</Interfaces></General></Domain></CycloneDDS>",
+         1);
+  const std::string trace = std::string(::testing::TempDir()) + "antsar_dds_trace_" +
+                            std::to_string(getpid()) + ".log";
+  {
+    ConfigOptions o;
+    o.trace_file = trace;
+    o.trace_categories = "config,discovery";
+    Participant p(domain, config_xml(o));
+    Topic<antsar_Command> t(p);
+    Reader<antsar_Command> r(p, t);
+    EXPECT_TRUE(r.wait_for_writers(1, 10s));
+  }
+  if (old)
+    setenv("CYCLONEDDS_URI", saved.c_str(), 1);
+  else
+    unsetenv("CYCLONEDDS_URI");
+  child.kill();
+
+  const std::string log = read_file(trace);
+  ASSERT_FALSE(log.empty());
+  EXPECT_NE(log.find("selected interfaces: lo (index"), std::string::npos);
+  EXPECT_NE(log.find("ownip: udp/127.0.0.1"), std::string::npos);
+  EXPECT_EQ(log.find("antsar_bogus0"), std::string::npos);
+
+  // Every locator mentioned, except the line listing the host's interfaces.
+  std::set<std::string> addrs;
+  std::istringstream lines(log);
+  std::string line;
+  const std::regex loc(R"((udp|udp6|tcp|tcp6)/([0-9a-fA-F.:\[\]]+?)(:\d+)?(?=[\s,()\]}@]|$))");
+  size_t n = 0;
+  while (std::getline(lines, line)) {
+    if (line.find(" interfaces: ") != std::string::npos && line.find("selected") == std::string::npos)
+      continue;  // "interfaces: lo udp/127.0.0.1(q1) eth0 udp/..." (what exists, not what is used)
+    for (std::sregex_iterator it(line.begin(), line.end(), loc), end; it != end; ++it) {
+      addrs.insert((*it)[1].str() + "/" + (*it)[2].str());
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 2u);
+  for (const auto& a : addrs)
+    EXPECT_TRUE(a == "udp/127.0.0.1" || a == "udp/239.255.0.1") << "non-loopback locator " << a;
+  std::remove(trace.c_str());
+}
+
+}  // namespace
+}  // namespace antsar::dds
