@@ -112,6 +112,27 @@ void AgentController::catch_up(int peer, uint32_t tick, std::vector<PheromoneEnt
   last_exchange_[peer] = deposit_stamp(tick);
 }
 
+void AgentController::catch_up(std::span<const int> peers, uint32_t tick, std::vector<PheromoneEntry>& snapshot,
+                               std::vector<uint32_t>& starts) {
+  starts.clear();
+  if (peers.empty()) return;
+  uint32_t oldest = UINT32_MAX;
+  for (int p : peers)
+    if (p >= 0 && p < static_cast<int>(last_exchange_.size())) oldest = std::min(oldest, last_exchange_[p]);
+  const size_t base = snapshot.size();
+  stamps_.clear();
+  if (oldest != UINT32_MAX) map_.changes_since(oldest, snapshot, stamps_);
+  for (int p : peers) {
+    if (p < 0 || p >= static_cast<int>(last_exchange_.size())) {
+      starts.push_back(static_cast<uint32_t>(snapshot.size()));
+      continue;
+    }
+    const auto k = std::upper_bound(stamps_.begin(), stamps_.end(), last_exchange_[p]) - stamps_.begin();
+    starts.push_back(static_cast<uint32_t>(base + k));
+    last_exchange_[p] = deposit_stamp(tick);
+  }
+}
+
 int AgentController::receive(std::span<const PheromoneEntry> entries, uint32_t tick) {
   int ignored = 0;
   const uint32_t stamp = merge_stamp(tick);

@@ -69,6 +69,12 @@ class AgentController {
   // Every change since the last catch-up with `peer` (the whole non-zero map
   // the first time), then records this tick as that exchange.
   void catch_up(int peer, uint32_t tick, std::vector<PheromoneEntry>& out);
+  // The catch-ups for several peers at once, sharing one snapshot: appends to
+  // `snapshot` the changes since the oldest of their last exchanges, and for
+  // each peer k sets starts[k] so that its payload is snapshot[starts[k]..end).
+  // Equivalent to calling catch_up() per peer, without the copies.
+  void catch_up(std::span<const int> peers, uint32_t tick, std::vector<PheromoneEntry>& snapshot,
+                std::vector<uint32_t>& starts);
   // Merges entries received during tick `tick`. Entries naming cells outside
   // the map are ignored; returns how many were ignored.
   int receive(std::span<const PheromoneEntry> entries, uint32_t tick);
@@ -93,6 +99,7 @@ class AgentController {
   double return_energy_ = 0.0;
   PheromoneEntry last_deposit_{0, 0.0f};
   std::vector<uint32_t> last_exchange_;  // per peer, the stamp of the last catch-up
+  std::vector<uint32_t> stamps_;         // scratch for catch_up
   std::vector<Cell> home_;               // remaining way home, next step first
   size_t home_next_ = 0;
 };

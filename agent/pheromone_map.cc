@@ -9,9 +9,11 @@ PheromoneMap::PheromoneMap(int cells) : values_(cells, 0.0f), stamp_(cells, 0) {
 // A cell has at most one live log entry: the one whose stamp is its latest.
 void PheromoneMap::log(int cell, uint32_t stamp) {
   if (stamp_[cell] == stamp && stamp != 0) return;  // already logged at this stamp
+  if (stamp_[cell] == 0) ++live_;
   stamp_[cell] = stamp;
   log_.push_back({stamp, static_cast<uint32_t>(cell)});
-  if (log_.size() > 2 * values_.size() + 64) compact();
+  // Keep stale entries under a third of the log so scans stay cheap.
+  if (log_.size() > live_ + live_ / 2 + 64) compact();
 }
 
 // Drops superseded entries; the survivors stay in stamp order.
@@ -44,6 +46,17 @@ void PheromoneMap::changes_since(uint32_t since, std::vector<PheromoneEntry>& ou
                                 [](uint32_t s, const LogEntry& e) { return s < e.stamp; });
   for (auto it = first; it != log_.end(); ++it) {
     if (stamp_[it->cell] == it->stamp) out.push_back({it->cell, values_[it->cell]});
+  }
+}
+
+void PheromoneMap::changes_since(uint32_t since, std::vector<PheromoneEntry>& out,
+                                 std::vector<uint32_t>& stamps) const {
+  auto first = std::upper_bound(log_.begin(), log_.end(), since,
+                                [](uint32_t s, const LogEntry& e) { return s < e.stamp; });
+  for (auto it = first; it != log_.end(); ++it) {
+    if (stamp_[it->cell] != it->stamp) continue;
+    out.push_back({it->cell, values_[it->cell]});
+    stamps.push_back(it->stamp);
   }
 }
 

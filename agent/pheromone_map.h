@@ -40,6 +40,8 @@ class PheromoneMap {
   // stamp > since, in order of change. since = 0 gives the whole non-zero map
   // (stamps start at 1).
   void changes_since(uint32_t since, std::vector<PheromoneEntry>& out) const;
+  // The same, also appending each entry's stamp to `stamps` (non-decreasing).
+  void changes_since(uint32_t since, std::vector<PheromoneEntry>& out, std::vector<uint32_t>& stamps) const;
   int known_count() const;
 
  private:
@@ -53,6 +55,7 @@ class PheromoneMap {
   std::vector<float> values_;
   std::vector<uint32_t> stamp_;  // stamp of the latest change per cell, 0 = never
   std::vector<LogEntry> log_;    // stamp order; stale entries removed by compact()
+  size_t live_ = 0;              // cells with a change (= live log entries)
 };
 
 }  // namespace antsar

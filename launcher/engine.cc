@@ -14,10 +14,11 @@
 namespace antsar {
 namespace {
 
-// Catch-up payloads one agent sends this tick, one slice per newcomer.
+// Catch-up payloads one agent sends this tick: newcomer k gets
+// entries[starts[k]..end).
 struct Outbox {
   std::vector<PheromoneEntry> entries;
-  std::vector<uint32_t> offsets;  // size newcomers + 1
+  std::vector<uint32_t> starts;  // one per newcomer
 };
 
 class Engine {
@@ -88,11 +89,7 @@ void Engine::share(uint32_t tick) {
   for (int i = 0; i < n(); ++i) {
     Outbox& box = outbox_[i];
     box.entries.clear();
-    box.offsets.assign(1, 0);
-    for (int peer : medium_.newcomers(i)) {
-      team_[i].catch_up(peer, tick, box.entries);
-      box.offsets.push_back(static_cast<uint32_t>(box.entries.size()));
-    }
+    team_[i].catch_up(medium_.newcomers(i), tick, box.entries, box.starts);
   }
   int64_t dropped = 0;
 #pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static) reduction(+ : dropped)
@@ -106,7 +103,7 @@ void Engine::share(uint32_t tick) {
       const auto k = std::lower_bound(list.begin(), list.end(), j) - list.begin();
       const Outbox& box = outbox_[i];
       dropped += team_[j].receive(
-          std::span<const PheromoneEntry>(box.entries.data() + box.offsets[k], box.offsets[k + 1] - box.offsets[k]),
+          std::span<const PheromoneEntry>(box.entries.data() + box.starts[k], box.entries.size() - box.starts[k]),
           tick);
     }
   }
@@ -116,9 +113,9 @@ void Engine::share(uint32_t tick) {
       r_.messages.bytes += message_bytes(1);
     }
     const Outbox& box = outbox_[i];
-    for (size_t k = 0; k + 1 < box.offsets.size(); ++k) {
+    for (uint32_t start : box.starts) {
       ++r_.messages.sent;
-      r_.messages.bytes += message_bytes(box.offsets[k + 1] - box.offsets[k]);
+      r_.messages.bytes += message_bytes(static_cast<int64_t>(box.entries.size() - start));
     }
   }
   r_.messages.dropped += dropped;

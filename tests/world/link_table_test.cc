@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 
 #include "world/generator.h"
 #include "world/presets.h"
@@ -89,14 +88,11 @@ TEST(LinkTable, PenetrableHasMoreLinks) {
   EXPECT_GT(np, ni);
 }
 
-TEST(LinkTable, BuildsM5Quickly) {
+// (Build speed is measured by antsar_bench, not here.)
+TEST(LinkTable, M5BaseLinks) {
   const Grid g = make_preset(*find_preset("M5"), 0);
   RadioParams rp;
-  const auto t0 = std::chrono::steady_clock::now();
   const LinkTable t(g, rp);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  RecordProperty("build_ms", std::to_string(ms));
-  EXPECT_LT(ms, 200.0);  // a few ms in Release; generous for shared machines and debug builds
   const int base = g.index(g.base());
   EXPECT_EQ(t.cost(base, base), 0.0);
   EXPECT_EQ(t.cost(base, g.index({2, 1})), g.open({2, 1}) ? 1.0 : -1.0);

@@ -1,0 +1,50 @@
+// Engine throughput: agent-steps per second of the in-process engine.
+// Run: build/tests/antsar_bench [--benchmark_filter=...]
+#include <benchmark/benchmark.h>
+
+#include "launcher/engine.h"
+#include "world/link_table.h"
+
+namespace {
+
+using namespace antsar;
+
+// One run of `ticks` ticks (max_ticks stops it), counted as ticks x agents.
+void run_ticks(benchmark::State& state, const char* preset, Model model, int agents, bool sharing, int64_t ticks) {
+  Scenario s;
+  s.preset = preset;
+  s.model.model = model;
+  s.agents = agents;
+  s.sharing = sharing;
+  s.max_ticks = ticks;
+  int64_t steps = 0;
+  for (auto _ : state) {
+    RunResult r = run_scenario(s);
+    benchmark::DoNotOptimize(r.ticks);
+    steps += r.ticks * agents;
+  }
+  state.counters["agent_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+void BM_iAA_M3_100_sharing(benchmark::State& st) { run_ticks(st, "M3", Model::IAA, 100, true, 3000); }
+void BM_iAA_M3_100_nosharing(benchmark::State& st) { run_ticks(st, "M3", Model::IAA, 100, false, 3000); }
+void BM_iAAR_M3_100_sharing(benchmark::State& st) { run_ticks(st, "M3", Model::IAAR, 100, true, 3000); }
+void BM_iAA_M5_600_sharing(benchmark::State& st) { run_ticks(st, "M5", Model::IAA, 600, true, 1000); }
+
+void BM_LinkTable_M5(benchmark::State& state) {
+  const Grid g = scenario_grid([] { Scenario s; s.preset = "M5"; return s; }());
+  for (auto _ : state) {
+    LinkTable t(g, RadioParams{});
+    benchmark::DoNotOptimize(t.links(g.index(g.base())).size());
+  }
+}
+BENCHMARK(BM_LinkTable_M5)->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_iAA_M3_100_sharing)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_iAA_M3_100_nosharing)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_iAAR_M3_100_sharing)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_iAA_M5_600_sharing)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
