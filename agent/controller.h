@@ -81,6 +81,7 @@ class AgentController {
 
   // Relay commands.
   void stop() { if (state_ == AgentState::Searching) state_ = AgentState::Stopped; }
+  void resume() { if (state_ == AgentState::Stopped) state_ = AgentState::Searching; }
   void hold() { state_ = AgentState::Holding; }
   // Released at cell `here`: plans the way home over its own known cells.
   // False (and the agent stays put) if its map knows no way.

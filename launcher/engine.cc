@@ -1,6 +1,8 @@
 #include "launcher/engine.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "agent/controller.h"
 #include "launcher/medium.h"
@@ -28,8 +30,7 @@ class Engine {
         beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents),
         team_(make_team(s, grid_, beacon_)), medium_(links_, s.agents),
         mission_(links_, grid_.base(), grid_.target(), s.agents, s.max_ticks),
-        alive_(s.agents, true), participating_(s.agents, true), dirs_(s.agents), outbox_(s.agents),
-        states_(s.agents) {
+        alive_(s.agents, true), participating_(s.agents, true), dirs_(s.agents), outbox_(s.agents) {
     medium_.update(world_.positions(), participating_);  // tick 0: everyone at S
   }
 
@@ -40,9 +41,6 @@ class Engine {
   void move(uint32_t tick);
   void share(uint32_t tick);
   void carry_out(const Orders& orders, int64_t tick);
-  void snapshot_states() {
-    for (int i = 0; i < n(); ++i) states_[i] = team_[i].state();
-  }
   double team_energy() const {
     double e = 0;
     for (const auto& a : team_) e += a.energy();
@@ -61,7 +59,6 @@ class Engine {
   std::vector<bool> alive_, participating_;
   std::vector<Dir> dirs_;
   std::vector<Outbox> outbox_;
-  std::vector<AgentState> states_;
   RunResult r_;
   double energy_at_discovery_ = 0, energy_at_close_ = 0;
   std::vector<double> energy_before_return_;
@@ -131,18 +128,21 @@ void Engine::carry_out(const Orders& orders, int64_t tick) {
     r_.phase1.mapped_coverage = mapped_coverage(team_, grid_);
     r_.phase1.target_agent = mission_.target_agent();
   }
-  for (int a : orders.stop) team_[a].stop();
-  if (!orders.closed) return;
-  energy_at_close_ = team_energy();
-  for (int a : orders.hold) team_[a].hold();
-  for (int a : orders.release) {
-    if (team_[a].release(world_.position(a))) {
-      ++r_.ret.released;
-    } else {
-      team_[a].hold();  // its map knows no way home: it stays as a relay
+  if (orders.closed) energy_at_close_ = team_energy();
+  for (int i = 0; i < n(); ++i) {
+    if (!obey(team_[i], orders, world_.position(i))) {
+      mission_.stranded(i);  // its map knows no way home: it stays as a relay
       ++r_.ret.stranded;
     }
   }
+  // The mission's mirror of the states must be the controllers' truth: the
+  // relay process of the emulation runs on that mirror alone.
+  for (int i = 0; i < n(); ++i) {
+    if (mission_.states()[i] != team_[i].state())
+      throw std::logic_error("mission state mirror diverged for agent " + std::to_string(i));
+  }
+  if (!orders.closed) return;
+  r_.ret.released = static_cast<int>(orders.release.size()) - r_.ret.stranded;
   energy_before_return_.resize(n());
   for (int i = 0; i < n(); ++i) energy_before_return_[i] = team_[i].energy();
   const ChainBuilder& chain = mission_.chain();
@@ -163,15 +163,13 @@ RunResult Engine::run() {
     const auto t = static_cast<uint32_t>(tick);
     move(t);
     if (scenario_.sharing) share(t);
-    snapshot_states();
-    carry_out(mission_.after_tick(tick, world_.positions(), states_, alive_), tick);
-    snapshot_states();
-    mission_.settle(tick, states_, alive_);
+    carry_out(mission_.after_tick(tick, world_.positions(), alive_), tick);
     if (options_.progress && options_.progress_every > 0 && tick % options_.progress_every == 0) {
       Progress p;
       p.tick = tick;
       p.phase = phase_name(mission_.phase());
-      p.searching = static_cast<int>(std::count(states_.begin(), states_.end(), AgentState::Searching));
+      const auto& st = mission_.states();
+      p.searching = static_cast<int>(std::count(st.begin(), st.end(), AgentState::Searching));
       p.coverage = world_.coverage();
       options_.progress(p);
     }

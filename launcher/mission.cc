@@ -16,56 +16,112 @@ const char* phase_name(Phase p) {
   return "?";
 }
 
+bool obey(AgentController& agent, const Orders& orders, Cell here) {
+  const int id = agent.id();
+  auto has = [id](const std::vector<int>& v) { return std::find(v.begin(), v.end(), id) != v.end(); };
+  if (has(orders.resume)) agent.resume();
+  if (has(orders.stop)) agent.stop();
+  if (has(orders.hold)) agent.hold();
+  if (has(orders.release) && !agent.release(here)) {
+    agent.hold();
+    return false;
+  }
+  return true;
+}
+
 Mission::Mission(const LinkTable& links, Cell base, Cell target, int agents, int64_t max_ticks)
-    : links_(&links), base_(base), target_(target), max_ticks_(max_ticks), chain_(agents) {}
+    : links_(&links), base_(base), target_(target), agents_(agents), max_ticks_(max_ticks), chain_(agents),
+      states_(agents, AgentState::Searching), dead_(agents, false) {}
 
 int Mission::stopped_count() const {
   return static_cast<int>(std::count(chain_.stopped().begin(), chain_.stopped().end(), true));
 }
 
-void Mission::close(int64_t tick, int agents, Orders& orders) {
+// Dead agents leave the chain; if T's agent dies before the chain closes,
+// the chain starts over: stopped agents resume the search.
+void Mission::note_deaths(const std::vector<bool>& alive, Orders& orders) {
+  for (int a = 0; a < agents_; ++a) {
+    if (alive[a] || dead_[a]) continue;
+    dead_[a] = true;
+    if (phase_ != Phase::Relay) continue;
+    if (a == chain_.target_agent()) {
+      for (int s = 0; s < agents_; ++s) {
+        if (s != a && chain_.stopped()[s] && !dead_[s]) {
+          orders.resume.push_back(s);
+          states_[s] = AgentState::Searching;
+        }
+      }
+      chain_ = ChainBuilder(agents_);
+      phase_ = Phase::Search;
+    } else {
+      chain_.drop(a);
+    }
+  }
+}
+
+void Mission::close(int64_t tick, Orders& orders) {
   closed_tick_ = tick;
   orders.closed = true;
-  std::vector<bool> on_route(agents, false);
+  std::vector<bool> on_route(agents_, false);
   for (int a : chain_.route()) on_route[a] = true;
-  for (int a = 0; a < agents; ++a) (on_route[a] ? orders.hold : orders.release).push_back(a);
+  for (int a = 0; a < agents_; ++a) {
+    if (dead_[a]) continue;
+    if (on_route[a]) {
+      orders.hold.push_back(a);
+      states_[a] = AgentState::Holding;
+    } else {
+      orders.release.push_back(a);
+      states_[a] = AgentState::Returning;  // Home at once if already at S (below)
+    }
+  }
   phase_ = Phase::Return;
 }
 
-Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, std::span<const AgentState> states,
-                           const std::vector<bool>& alive) {
+Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive) {
   Orders orders;
-  const int n = static_cast<int>(positions.size());
   if (phase_ == Phase::Done) return orders;
+  // What moved() did this tick: a returning agent that reached S is home.
+  for (int a = 0; a < agents_; ++a)
+    if (states_[a] == AgentState::Returning && positions[a] == base_) states_[a] = AgentState::Home;
+  note_deaths(alive, orders);
   if (phase_ == Phase::Search) {
     int found = -1;
-    for (int a = 0; a < n && found < 0; ++a)
-      if (alive[a] && states[a] == AgentState::Searching && positions[a] == target_) found = a;
+    for (int a = 0; a < agents_ && found < 0; ++a)
+      if (alive[a] && states_[a] == AgentState::Searching && positions[a] == target_) found = a;
     if (found >= 0) {
-      discovery_tick_ = tick;
-      orders.discovered = true;
+      if (discovery_tick_ < 0) {
+        discovery_tick_ = tick;
+        orders.discovered = true;
+      }
       orders.stop.push_back(found);
+      states_[found] = AgentState::Stopped;
       chain_.start(found, AgentGraph(*links_, positions, base_, alive));
       phase_ = Phase::Relay;
     }
   }
   if (phase_ == Phase::Relay) {
     if (!chain_.closed()) {
-      std::vector<bool> moving(n);
-      for (int a = 0; a < n; ++a) moving[a] = alive[a] && states[a] == AgentState::Searching;
-      for (int a : chain_.step(AgentGraph(*links_, positions, base_, alive), moving)) orders.stop.push_back(a);
+      std::vector<bool> moving(agents_);
+      for (int a = 0; a < agents_; ++a) moving[a] = alive[a] && states_[a] == AgentState::Searching;
+      for (int a : chain_.step(AgentGraph(*links_, positions, base_, alive), moving)) {
+        orders.stop.push_back(a);
+        states_[a] = AgentState::Stopped;
+      }
     }
-    if (chain_.closed()) close(tick, n, orders);
+    if (chain_.closed()) close(tick, orders);
   }
+  // release() of an agent standing on S makes it home at once.
+  for (int a : orders.release)
+    if (positions[a] == base_) states_[a] = AgentState::Home;
+  settle(tick, alive);
   return orders;
 }
 
-void Mission::settle(int64_t tick, std::span<const AgentState> states, const std::vector<bool>& alive) {
-  if (phase_ == Phase::Done) return;
+void Mission::settle(int64_t tick, const std::vector<bool>& alive) {
   if (phase_ == Phase::Return) {
     bool all_home = true;
-    for (size_t a = 0; a < states.size(); ++a)
-      if (alive[a] && states[a] == AgentState::Returning) all_home = false;
+    for (int a = 0; a < agents_; ++a)
+      if (alive[a] && states_[a] == AgentState::Returning) all_home = false;
     if (all_home) {
       phase_ = Phase::Done;
       done_tick_ = tick;

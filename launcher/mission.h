@@ -1,8 +1,9 @@
 // The run's phase logic (SPEC sections 3-4), shared by both engines: it
 // watches true positions after every tick, detects discovery, drives the
 // chain builder, decides who holds and who is released, and notices the end.
-// It gives orders; the caller carries them out (directly in-process, as DDS
-// commands in the emulation). Pure logic: no transport, no agent internals.
+// It gives orders and keeps the agent states those orders imply (a mirror
+// of the controllers' own states, so a separate relay process can run it);
+// the caller carries the orders out. Pure logic: no transport.
 #pragma once
 
 #include <cstdint>
@@ -16,33 +17,36 @@
 
 namespace antsar {
 
-enum class Phase { Search, Relay, Return, Done };
+enum class Phase : uint8_t { Search = 0, Relay = 1, Return = 2, Done = 3 };
 const char* phase_name(Phase p);
 
 struct Orders {
   std::vector<int> stop;     // agents to stop (in order)
   std::vector<int> hold;     // route agents: hold position
   std::vector<int> release;  // everyone else: fly home
+  std::vector<int> resume;   // stopped agents back to searching (T's agent died)
   bool discovered = false;   // discovery happened this tick
   bool closed = false;       // the chain closed this tick
 };
+
+// What an agent does with its orders (both engines call this).
+// Returns false if a release found no way home (the agent then holds).
+bool obey(AgentController& agent, const Orders& orders, Cell here);
 
 class Mission {
  public:
   Mission(const LinkTable& links, Cell base, Cell target, int agents, int64_t max_ticks);
 
-  // After tick `tick`'s moves (and sharing): positions, each agent's state
-  // and whether it is alive. Returns the orders for this tick.
-  Orders after_tick(int64_t tick, std::span<const Cell> positions, std::span<const AgentState> states,
-                    const std::vector<bool>& alive);
-  // After the orders are carried out: ends the run when every released agent
-  // is home, or fails it when max_ticks has passed.
-  void settle(int64_t tick, std::span<const AgentState> states, const std::vector<bool>& alive);
-  // An agent died (emulation only).
-  void drop(int agent) { chain_.drop(agent); }
+  // After tick `tick`'s moves and sharing: true positions and who is alive.
+  // Returns the orders for this tick; states() then holds the states after
+  // them, and phase() is Done when every released agent is home or
+  // max_ticks has passed.
+  Orders after_tick(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive);
+  // A released agent whose map knew no way home holds instead.
+  void stranded(int agent) { states_[agent] = AgentState::Holding; }
 
+  const std::vector<AgentState>& states() const { return states_; }
   Phase phase() const { return phase_; }
-  bool failed() const { return !reason_.empty() && reason_ != "ok"; }
   const std::string& reason() const { return reason_; }
   int64_t discovery_tick() const { return discovery_tick_; }
   int64_t closed_tick() const { return closed_tick_; }
@@ -52,13 +56,18 @@ class Mission {
   int stopped_count() const;
 
  private:
-  void close(int64_t tick, int agents, Orders& orders);
+  void note_deaths(const std::vector<bool>& alive, Orders& orders);
+  void close(int64_t tick, Orders& orders);
+  void settle(int64_t tick, const std::vector<bool>& alive);
 
   const LinkTable* links_;
   Cell base_, target_;
+  int agents_;
   int64_t max_ticks_;
   Phase phase_ = Phase::Search;
   ChainBuilder chain_;
+  std::vector<AgentState> states_;
+  std::vector<bool> dead_;
   std::string reason_;
   int64_t discovery_tick_ = -1, closed_tick_ = -1, done_tick_ = -1;
 };
