@@ -28,4 +28,12 @@ Qos prior() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local();
 
 Qos run_result() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
 
+Qos setup() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
+
+Qos tick() { return Qos().reliable(DDS_SECS(1)).keep_last(8).volatile_durability(); }
+
+Qos orders() { return Qos().reliable(DDS_SECS(1)).keep_last(8).volatile_durability(); }
+
+Qos agent_report() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
+
 }  // namespace antsar::dds::topic_qos

@@ -51,6 +51,11 @@ Qos command();
 Qos prior();
 // world -> launcher: reliable, keep_last 1 per run, transient_local.
 Qos run_result();
+// The emulation protocol (launcher/emulation).
+Qos setup();         // reliable, keep_last 1, transient_local
+Qos tick();          // reliable, keep_last 8
+Qos orders();        // reliable, keep_last 8
+Qos agent_report();  // reliable, keep_last 1 per id, transient_local
 }  // namespace topic_qos
 
 #define ANTSAR_DDS_TOPIC_TRAITS(Type, qosfn)                                     \
@@ -69,6 +74,10 @@ ANTSAR_DDS_TOPIC_TRAITS(AgentStatus, agent_status)
 ANTSAR_DDS_TOPIC_TRAITS(Command, command)
 ANTSAR_DDS_TOPIC_TRAITS(Prior, prior)
 ANTSAR_DDS_TOPIC_TRAITS(RunResult, run_result)
+ANTSAR_DDS_TOPIC_TRAITS(Setup, setup)
+ANTSAR_DDS_TOPIC_TRAITS(WorldTick, tick)
+ANTSAR_DDS_TOPIC_TRAITS(Orders, orders)
+ANTSAR_DDS_TOPIC_TRAITS(AgentReport, agent_report)
 #undef ANTSAR_DDS_TOPIC_TRAITS
 
 // ---- IDL sequences ------------------------------------------------------

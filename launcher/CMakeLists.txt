@@ -8,7 +8,8 @@ add_library(antsar_engine
   mission.cc
   team.cc
   engine.cc
-  svg.cc)
+  svg.cc
+  run_command.cc)
 target_include_directories(antsar_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(antsar_engine PUBLIC antsar_world antsar_agent antsar_relay
   CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-// antsar: the command line. Subcommands: maze, sim (in-process), sweep.
+// antsar: the command line. Subcommands: maze, sim (in-process), run (DDS emulation), sweep.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "launcher/engine.h"
+#include "launcher/run_command.h"
 #include "launcher/scenario_options.h"
 #include "launcher/svg.h"
 #ifdef ANTSAR_HAVE_SWEEP
@@ -106,6 +107,7 @@ int main(int argc, char** argv) {
     sim_exit = r.ok ? 0 : 1;
   });
 
+  add_run_command(app, &sim_exit);
 #ifdef ANTSAR_HAVE_SWEEP
   add_sweep_command(app);
 #endif

@@ -87,6 +87,7 @@ std::string result_json(const RunResult& r, int indent) {
   j["total_energy"] = r.total_energy;
   j["maze"] = {{"complexity", r.complexity}, {"open_cells", r.open_cells}};
   j["scenario"] = scenario_json(r.scenario);
+  if (!r.extra_json.empty()) j["emulation"] = nlohmann::json::parse(r.extra_json);
   return j.dump(indent);
 }
 

@@ -59,6 +59,10 @@ struct RunResult {
   int open_cells = 0;
   Scenario scenario;
 
+  // Extra JSON object text (e.g. the emulation's own figures), written
+  // under "emulation" when not empty.
+  std::string extra_json;
+
   // For pictures (not in the JSON): final positions and visit counts.
   std::vector<Cell> final_positions;
   std::vector<uint32_t> visits;  // per grid cell

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -280,6 +281,28 @@ Scenario load_scenario(const std::string& path, Scenario base) {
   std::stringstream buf;
   buf << in.rdbuf();
   return parse_scenario(buf.str(), path, std::move(base));
+}
+
+std::string scenario_toml(const Scenario& s) {
+  static const std::set<std::string> strings = {"preset", "maze", "model", "walls"};
+  std::string out;
+  for (const ParamInfo& k : scenario_keys()) {
+    const std::string v = get_param(s, k.key);
+    if (k.key == "base" || k.key == "target") {
+      if (v.empty()) continue;
+      out += k.key + " = [" + v + "]\n";
+    } else if (strings.count(k.key)) {
+      if (v.empty()) continue;
+      toml::table t;
+      t.insert(k.key, v);
+      std::ostringstream o;
+      o << t;
+      out += o.str() + "\n";
+    } else {
+      out += k.key + " = " + v + "\n";
+    }
+  }
+  return out;
 }
 
 std::string check_scenario(const Scenario& s) {

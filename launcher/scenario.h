@@ -62,6 +62,10 @@ std::string get_param(const Scenario& s, std::string_view key);
 Scenario load_scenario(const std::string& path, Scenario base = {});
 Scenario parse_scenario(std::string_view toml_text, const std::string& source, Scenario base = {});
 
+// The TOML text of a scenario: every key, so that parse_scenario() of it
+// gives back the same scenario (how antsar run hands it to its processes).
+std::string scenario_toml(const Scenario& s);
+
 // Cross-field checks that need no maze (empty if fine).
 std::string check_scenario(const Scenario& s);
 

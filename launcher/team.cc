@@ -22,14 +22,14 @@ std::vector<float> beacon_prior(const Grid& grid, const Eigen::ArrayXXd& beacon,
   return prior;
 }
 
-AgentConfig agent_config(const Scenario& s, const Grid& grid, int id,
+AgentConfig agent_config(const Scenario& s, int width, int height, Cell base, int id,
                          std::shared_ptr<const std::vector<float>> prior) {
   AgentConfig c;
   c.id = id;
   c.agents = s.agents;
-  c.width = grid.width();
-  c.height = grid.height();
-  c.base = grid.base();
+  c.width = width;
+  c.height = height;
+  c.base = base;
   c.run_seed = s.seed;
   c.model = s.model;
   c.energy = s.energy;
@@ -43,7 +43,7 @@ std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, cons
     prior = std::make_shared<const std::vector<float>>(beacon_prior(grid, beacon, s.model.beacon_b));
   std::vector<AgentController> team;
   team.reserve(s.agents);
-  for (int i = 0; i < s.agents; ++i) team.emplace_back(agent_config(s, grid, i, prior));
+  for (int i = 0; i < s.agents; ++i) team.emplace_back(agent_config(s, grid.width(), grid.height(), grid.base(), i, prior));
   return team;
 }
 

@@ -16,9 +16,9 @@ namespace antsar {
 // over open cells (0 on walls), indexed by grid index.
 std::vector<float> beacon_prior(const Grid& grid, const Eigen::ArrayXXd& beacon, double b);
 
-// The controller config of agent `id` (the world tells it the grid size and
-// base; iAA-B gets the prior).
-AgentConfig agent_config(const Scenario& s, const Grid& grid, int id,
+// The controller config of agent `id`: what the scenario says plus what the
+// world tells it (the grid size and base; iAA-B gets the prior).
+AgentConfig agent_config(const Scenario& s, int width, int height, Cell base, int id,
                          std::shared_ptr<const std::vector<float>> prior);
 
 std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, const Eigen::ArrayXXd& beacon);

@@ -93,7 +93,9 @@ TEST_P(EveryModel, FindsTheVictimAndClosesTheChainOnM1) {
   std::vector<bool> on_route(s.agents, false);
   for (int a : r.phase2.route) on_route[a] = true;
   for (int a = 0; a < s.agents; ++a) {
-    if (!on_route[a] && r.ret.stranded == 0) EXPECT_EQ(r.final_positions[a], g.base()) << "agent " << a;
+    if (!on_route[a] && r.ret.stranded == 0) {
+      EXPECT_EQ(r.final_positions[a], g.base()) << "agent " << a;
+    }
   }
   for (size_t k = 0; k < r.phase2.route.size(); ++k)
     EXPECT_EQ(r.final_positions[r.phase2.route[k]], r.phase2.route_cells[k]);

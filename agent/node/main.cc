@@ -1,0 +1,486 @@
+// antsar-agent: one or more agents (each with its own controller, RNG, map
+// and identity) in one OS process with one DDS participant. The decision
+// logic is agent/controller.h, untouched; this file is transport: it turns
+// world ticks into Sense values, ferries pheromone entries to and from
+// peers the world's radio medium lists, applies the relay's orders, and
+// filters, counts and drops anything malformed.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <deque>
+#include <map>
+#include <set>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include "launcher/emulation/faults.h"
+#include "launcher/emulation/protocol.h"
+#include "launcher/result.h"
+#include "launcher/team.h"
+
+using namespace antsar;
+using namespace antsar::emu;
+
+namespace {
+
+static_assert(sizeof(antsar_PheromoneEntry) == sizeof(PheromoneEntry));
+
+struct Hosted {
+  explicit Hosted(const AgentConfig& c) : ctrl(c) {}
+  AgentController ctrl;
+  Sense sense;
+  Cell pos;
+  bool alive = true;
+  std::vector<int> neighbours, newcomers;  // of the tick being processed
+  double e_disc = 0, e_close = 0;
+  std::vector<uint32_t> known_at_disc;
+  uint64_t sent = 0, bytes = 0, dropped_entries = 0, hovers = 0;
+};
+
+struct Inbound {
+  int sender, receiver, kind;
+  int64_t tick;
+  std::vector<PheromoneEntry> entries;
+};
+
+struct Delayed {
+  Clk::time_point when;
+  int receiver;
+  std::vector<PheromoneEntry> entries;
+};
+
+class AgentNode {
+ public:
+  AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, int processes, const Faults& f,
+            int64_t crash_at)
+      : opt_(opt), s_(s), first_(first), count_(count), processes_(processes), faults_(f), crash_at_(crash_at),
+        p_(make_participant(opt)), setup_t_(p_), tick_t_(p_), orders_t_(p_), pher_t_(p_), move_t_(p_),
+        status_t_(p_), report_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), orders_(p_, orders_t_),
+        pher_in_(p_, pher_t_, pheromone_qos()), pher_out_(p_, pher_t_, pheromone_qos()), moves_(p_, move_t_),
+        status_(p_, status_t_), reports_(p_, report_t_) {}
+
+  int run();
+
+ private:
+  static dds::Qos pheromone_qos() {
+    // Not ignore_local: agents hosted in one process hear each other too.
+    return dds::Qos().reliable(DDS_SECS(1)).keep_all().volatile_durability();
+  }
+  bool hosts(int id) const { return id >= first_ && id < first_ + count_; }
+  Hosted& agent(int id) { return *team_[id - first_]; }
+  void await_setup();
+  void await_peers();
+  void write_status(bool force);
+  bool next_tick(antsar_WorldTick*& out);
+  void on_tick(const antsar_WorldTick& t);
+  void send_pheromones(int64_t tick);
+  void receive_pheromones(int64_t tick);
+  void take_pheromones();
+  bool accept(const Inbound& m, int receiver) const;
+  void merge_delayed(int64_t tick, bool all);
+  bool await_orders(int64_t tick);
+  void apply(const OrdersMsg& o);
+  void send_moves(int64_t tick);
+  void report();
+
+  const ProcessOptions& opt_;
+  const Scenario& s_;
+  int first_, count_, processes_;
+  Faults faults_;
+  int64_t crash_at_;
+  dds::Participant p_;
+  dds::Topic<antsar_Setup> setup_t_;
+  dds::Topic<antsar_WorldTick> tick_t_;
+  dds::Topic<antsar_Orders> orders_t_;
+  dds::Topic<antsar_Pheromone> pher_t_;
+  dds::Topic<antsar_Move> move_t_;
+  dds::Topic<antsar_AgentStatus> status_t_;
+  dds::Topic<antsar_AgentReport> report_t_;
+  dds::Reader<antsar_Setup> setup_;
+  dds::Reader<antsar_WorldTick> ticks_;
+  dds::Reader<antsar_Orders> orders_;
+  dds::Reader<antsar_Pheromone> pher_in_;
+  dds::Writer<antsar_Pheromone> pher_out_;
+  dds::Writer<antsar_Move> moves_;
+  dds::Writer<antsar_AgentStatus> status_;
+  dds::Writer<antsar_AgentReport> reports_;
+
+  int width_ = 0, height_ = 0;
+  std::vector<std::unique_ptr<Hosted>> team_;
+  std::map<int64_t, std::vector<Inbound>> inbox_;
+  std::deque<Delayed> delayed_;
+  std::map<int64_t, OrdersMsg> orders_in_;
+  int64_t tick_ = -1;
+  bool done_ = false;
+  uint64_t samples_in_ = 0, accepted_ = 0, rejected_ = 0, filtered_ = 0;
+  Clk::time_point last_status_{};
+};
+
+void AgentNode::await_setup() {
+  const auto deadline = after_ms(opt_.startup_ms);
+  std::vector<float> prior;
+  Cell base{};
+  while (width_ == 0) {
+    watch_parent(opt_.parent_pid);
+    if (Clk::now() > deadline) throw std::runtime_error("no Setup from the world within --startup-ms");
+    setup_.wait_until(std::min(deadline, after_ms(200)));
+    setup_.take([&](const antsar_Setup& m, const dds::SampleInfo&) {
+      if (m.run != opt_.run || m.agents != s_.agents || m.width < 3 || m.height < 3) return;
+      if (m.prior._length != 0 && m.prior._length != static_cast<uint32_t>(m.width) * m.height) return;
+      width_ = m.width;
+      height_ = m.height;
+      base = {m.base_x, m.base_y};
+      prior = dds::to_vector(m.prior);
+    });
+  }
+  std::shared_ptr<const std::vector<float>> shared;
+  if (!prior.empty()) shared = std::make_shared<const std::vector<float>>(std::move(prior));
+  for (int i = 0; i < count_; ++i)
+    team_.push_back(std::make_unique<Hosted>(agent_config(s_, width_, height_, base, first_ + i, shared)));
+}
+
+// Every agent process must hear every other before the first tick.
+void AgentNode::await_peers() {
+  const auto timeout = std::chrono::milliseconds(opt_.startup_ms);
+  const auto n = static_cast<uint32_t>(processes_);
+  if (!pher_out_.wait_for_readers(n, timeout) || !pher_in_.wait_for_writers(n, timeout) ||
+      !ticks_.wait_for_writers(1, timeout) || !moves_.wait_for_readers(1, timeout) ||
+      !orders_.wait_for_writers(1, timeout))
+    throw std::runtime_error("peers not matched within --startup-ms");
+}
+
+void AgentNode::write_status(bool force) {
+  const auto now = Clk::now();
+  if (!force && now - last_status_ < std::chrono::seconds(1)) return;
+  last_status_ = now;
+  for (auto& h : team_) {
+    antsar_AgentStatus st{};
+    st.id = static_cast<uint16_t>(h->ctrl.id());
+    st.pid = static_cast<uint32_t>(getpid());
+    st.state = static_cast<uint8_t>(h->ctrl.state());
+    st.tick = static_cast<int32_t>(tick_);
+    st.pheromone_sent = static_cast<uint32_t>(h->sent);
+    st.pheromone_recv = static_cast<uint32_t>(accepted_ / std::max(1, count_));
+    status_.write(st);
+  }
+}
+
+// A sample is hostile or malformed if it names unknown agents, a tick that
+// cannot exist yet, cells outside the map, or more entries than cells.
+void AgentNode::take_pheromones() {
+  pher_in_.take([&](const antsar_Pheromone& m, const dds::SampleInfo&) {
+    ++samples_in_;
+    const bool ok = m.sender < s_.agents && (m.receiver < s_.agents || m.receiver == dds::kBroadcast) &&
+                    m.kind <= dds::kPheromoneCatchUp && m.tick >= 1 && m.tick <= tick_ + 1 &&
+                    m.entries._length <= static_cast<uint32_t>(width_ * height_) &&
+                    (m.kind == dds::kPheromoneCatchUp) == (m.receiver != dds::kBroadcast);
+    if (!ok) {
+      ++rejected_;
+      spdlog::debug("agent {}: dropped a malformed pheromone sample (sender {}, tick {})", first_, m.sender, m.tick);
+      return;
+    }
+    if (m.receiver != dds::kBroadcast && !hosts(m.receiver)) return;  // someone else's catch-up
+    if (m.tick < tick_) {
+      ++filtered_;  // too late for its tick (lockstep deadline passed)
+      return;
+    }
+    Inbound in{m.sender, m.receiver, m.kind, m.tick, {}};
+    in.entries.resize(m.entries._length);
+    std::memcpy(in.entries.data(), m.entries._buffer, sizeof(PheromoneEntry) * m.entries._length);
+    inbox_[m.tick].push_back(std::move(in));
+  });
+}
+
+// The radio filter: a deposit is heard from a sharing peer in range this
+// tick, a catch-up only from a peer that just came into range.
+bool AgentNode::accept(const Inbound& m, int receiver) const {
+  const Hosted& h = *team_[receiver - first_];
+  const auto& from = m.kind == dds::kPheromoneDeposit ? h.neighbours : h.newcomers;
+  return std::binary_search(from.begin(), from.end(), m.sender);
+}
+
+void AgentNode::send_pheromones(int64_t tick) {
+  std::vector<PheromoneEntry> snapshot;
+  std::vector<uint32_t> starts;
+  auto send = [&](Hosted& h, int receiver, uint8_t kind, const PheromoneEntry* e, size_t n) {
+    antsar_Pheromone m{};
+    m.sender = static_cast<uint16_t>(h.ctrl.id());
+    m.tick = static_cast<int32_t>(tick);
+    m.receiver = static_cast<uint16_t>(receiver);
+    m.kind = kind;
+    m.entries._buffer = reinterpret_cast<antsar_PheromoneEntry*>(const_cast<PheromoneEntry*>(e));
+    m.entries._length = m.entries._maximum = static_cast<uint32_t>(n);
+    m.entries._release = false;
+    pher_out_.write(m);
+    ++h.sent;
+    h.bytes += message_bytes(static_cast<int64_t>(n));
+    if (faults_.duplicated(m.sender, receiver, tick, kind)) pher_out_.write(m);
+  };
+  for (auto& hp : team_) {
+    Hosted& h = *hp;
+    if (!h.alive || h.ctrl.state() != AgentState::Searching || !s_.sharing) continue;
+    if (!h.neighbours.empty()) {
+      const PheromoneEntry e = h.ctrl.last_deposit();
+      send(h, dds::kBroadcast, dds::kPheromoneDeposit, &e, 1);
+    }
+    snapshot.clear();
+    h.ctrl.catch_up(h.newcomers, static_cast<uint32_t>(tick), snapshot, starts);
+    for (size_t k = 0; k < h.newcomers.size(); ++k)
+      send(h, h.newcomers[k], dds::kPheromoneCatchUp, snapshot.data() + starts[k], snapshot.size() - starts[k]);
+  }
+}
+
+void AgentNode::merge_delayed(int64_t tick, bool all) {
+  const auto now = Clk::now();
+  for (auto it = delayed_.begin(); it != delayed_.end();) {
+    if (all || it->when <= now) {
+      agent(it->receiver).dropped_entries += agent(it->receiver).ctrl.receive(it->entries, static_cast<uint32_t>(tick));
+      it = delayed_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+void AgentNode::receive_pheromones(int64_t tick) {
+  // What each hosted agent expects this tick: (sender, kind) pairs the
+  // fault layer does not drop.
+  std::vector<std::set<std::pair<int, int>>> expected(count_);
+  for (int k = 0; k < count_; ++k) {
+    Hosted& h = *team_[k];
+    if (!h.alive) continue;
+    const int me = h.ctrl.id();
+    for (int j : h.neighbours)
+      if (!faults_.lost(j, me, tick, dds::kPheromoneDeposit)) expected[k].insert({j, dds::kPheromoneDeposit});
+    for (int j : h.newcomers)
+      if (!faults_.lost(j, me, tick, dds::kPheromoneCatchUp)) expected[k].insert({j, dds::kPheromoneCatchUp});
+  }
+  auto missing = [&] {
+    size_t n = 0;
+    for (auto& e : expected) n += e.size();
+    return n;
+  };
+  const auto deadline = after_ms(opt_.timeout_ms);
+  const bool wait = opt_.clock == Clock::Lockstep;
+  while (true) {
+    take_pheromones();
+    auto it = inbox_.find(tick);
+    if (it != inbox_.end()) {
+      for (Inbound& m : it->second) {
+        for (int k = 0; k < count_; ++k) {
+          Hosted& h = *team_[k];
+          const int me = h.ctrl.id();
+          if (!h.alive || (m.receiver != dds::kBroadcast && m.receiver != me) || m.sender == me) continue;
+          if (!accept(m, me)) {
+            ++filtered_;
+            continue;
+          }
+          if (faults_.lost(m.sender, me, tick, m.kind)) continue;
+          if (expected[k].erase({m.sender, m.kind}) == 0) continue;  // a duplicate
+          ++accepted_;
+          const int d = faults_.delay(m.sender, me, tick, m.kind);
+          if (d > 0) {
+            delayed_.push_back({Clk::now() + std::chrono::milliseconds(d), me, m.entries});
+          } else {
+            h.dropped_entries += h.ctrl.receive(m.entries, static_cast<uint32_t>(tick));
+          }
+        }
+      }
+      inbox_.erase(it);
+    }
+    if (!wait || missing() == 0 || Clk::now() > deadline) break;
+    pher_in_.wait_until(std::min(deadline, after_ms(50)));
+  }
+  if (missing() > 0) spdlog::debug("agents {}+: {} pheromone messages missing at tick {}", first_, missing(), tick);
+  inbox_.erase(inbox_.begin(), inbox_.lower_bound(tick + 1));
+}
+
+void AgentNode::apply(const OrdersMsg& o) {
+  for (auto& hp : team_) {
+    Hosted& h = *hp;
+    if (!h.alive) continue;
+    if (o.orders.discovered) {
+      h.e_disc = h.ctrl.energy();
+      h.known_at_disc.clear();
+      for (int c = 0; c < h.ctrl.map().size(); ++c)
+        if (h.ctrl.map().known(c)) h.known_at_disc.push_back(static_cast<uint32_t>(c));
+    }
+    if (o.orders.closed) h.e_close = h.ctrl.energy();
+    obey(h.ctrl, o.orders, h.pos);
+  }
+  if (o.phase == Phase::Done) done_ = true;
+}
+
+bool AgentNode::await_orders(int64_t tick) {
+  const auto deadline = after_ms(std::max(opt_.timeout_ms * 4, 20000));
+  while (true) {
+    orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
+      if (m.run != opt_.run || m.states._length != static_cast<uint32_t>(s_.agents)) {
+        ++rejected_;
+        return;
+      }
+      orders_in_.emplace(m.tick, orders_from_idl(m));
+    });
+    // Apply every order up to this tick, oldest first, each once.
+    while (!orders_in_.empty() && orders_in_.begin()->first <= tick) {
+      apply(orders_in_.begin()->second);
+      const bool got = orders_in_.begin()->first == tick;
+      orders_in_.erase(orders_in_.begin());
+      if (got) return true;
+    }
+    if (opt_.clock == Clock::Free) return false;
+    if (Clk::now() > deadline) return false;
+    orders_.wait_until(std::min(deadline, after_ms(100)));
+    watch_parent(opt_.parent_pid);
+  }
+}
+
+void AgentNode::send_moves(int64_t tick) {
+  for (auto& hp : team_) {
+    Hosted& h = *hp;
+    if (!h.alive) continue;
+    antsar_Move m{};
+    m.id = static_cast<uint16_t>(h.ctrl.id());
+    m.tick = static_cast<int32_t>(tick);
+    m.dir = static_cast<uint8_t>(h.ctrl.decide(h.sense));
+    m.energy = h.ctrl.energy();
+    m.state = static_cast<uint8_t>(h.ctrl.state());
+    moves_.write(m);
+  }
+}
+
+void AgentNode::on_tick(const antsar_WorldTick& t) {
+  tick_ = t.tick;
+  for (const auto& a : dds::view(t.agents)) {
+    if (!hosts(a.id)) continue;
+    Hosted& h = agent(a.id);
+    h.pos = {a.x, a.y};
+    h.sense.pos = h.pos;
+    h.sense.open_mask = a.open_mask;
+    h.sense.rssi = a.rssi;
+    h.sense.on_target = a.on_target;
+    h.neighbours.assign(a.neighbours._buffer, a.neighbours._buffer + a.neighbours._length);
+    h.newcomers.assign(a.newcomers._buffer, a.newcomers._buffer + a.newcomers._length);
+    if (t.tick > 0 && h.alive) {
+      const Dir done = a.done <= 4 ? static_cast<Dir>(a.done) : Dir::Stay;
+      h.ctrl.moved(done, h.pos, static_cast<uint32_t>(t.tick));
+    }
+  }
+}
+
+void AgentNode::report() {
+  for (auto& hp : team_) {
+    Hosted& h = *hp;
+    antsar_AgentReport r{};
+    r.id = static_cast<uint16_t>(h.ctrl.id());
+    r.run = opt_.run;
+    r.state = static_cast<uint8_t>(h.ctrl.state());
+    r.energy = h.ctrl.energy();
+    r.return_energy = h.ctrl.return_energy();
+    r.energy_at_discovery = h.e_disc;
+    r.energy_at_close = h.e_close;
+    r.sent = h.sent;
+    r.bytes = h.bytes;
+    r.dropped_entries = h.dropped_entries;
+    r.samples_in = samples_in_;
+    r.samples_accepted = accepted_;
+    r.samples_rejected = rejected_;
+    r.hovers = h.hovers;
+    dds::borrow(r.known_at_discovery, h.known_at_disc);
+    reports_.write(r);
+  }
+  reports_.wait_for_acks(std::chrono::seconds(5));
+}
+
+int AgentNode::run() {
+  await_setup();
+  await_peers();
+  write_status(true);
+  auto deadline = after_ms(opt_.startup_ms);
+  while (!done_) {
+    watch_parent(opt_.parent_pid);
+    if (!ticks_.wait_until(std::min(deadline, after_ms(200)))) {
+      if (Clk::now() > deadline) throw std::runtime_error("the world went silent");
+      take_pheromones();
+      continue;
+    }
+    deadline = after_ms(std::max(opt_.timeout_ms * 4, 30000));
+    bool world_done = false;
+    ticks_.take([&](const antsar_WorldTick& t, const dds::SampleInfo&) {
+      if (t.run != opt_.run || t.tick <= tick_ || done_) return;
+      if (t.phase == static_cast<uint8_t>(Phase::Done)) {
+        world_done = true;
+        return;
+      }
+      if (t.agents._length != static_cast<uint32_t>(s_.agents)) {
+        ++rejected_;
+        return;
+      }
+      on_tick(t);
+      if (tick_ > 0) {
+        send_pheromones(tick_);
+        receive_pheromones(tick_);
+        merge_delayed(tick_, false);
+        await_orders(tick_);
+      }
+      if (crash_at_ >= 0 && tick_ >= crash_at_) {
+        std::fprintf(stderr, "antsar-agent %d: crashing at tick %lld as told (--crash-at-tick)\n", first_,
+                     static_cast<long long>(tick_));
+        std::fflush(stderr);
+        raise(SIGKILL);
+      }
+      if (!done_) send_moves(tick_ + 1);
+      write_status(false);
+    });
+    if (world_done) done_ = true;
+  }
+  report();
+  return 0;
+}
+
+int parse_ids(const std::string& text, int agents, int& first, int& count) {
+  const auto dash = text.find('-');
+  try {
+    first = std::stoi(text.substr(0, dash));
+    const int last = dash == std::string::npos ? first : std::stoi(text.substr(dash + 1));
+    count = last - first + 1;
+  } catch (const std::exception&) {
+    return 1;
+  }
+  return first < 0 || count < 1 || first + count > agents;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"antsar-agent: hosts agents of an emulation run, each with its own logic, map and RNG; started by antsar run"};
+  ProcessOptions opt;
+  opt.add_to(app);
+  std::string ids = "0";
+  int processes = 1;
+  int64_t crash_at = -1;
+  Faults faults;
+  app.add_option("--ids", ids, "agent ids hosted here: N or FIRST-LAST")->capture_default_str();
+  app.add_option("--processes", processes, "number of agent processes in the run")->check(CLI::Range(1, 100000));
+  app.add_option("--loss", faults.loss, "pheromone message loss probability")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--delay", faults.delay_ms, "pheromone message delay, ms")->check(CLI::Range(0, 600000));
+  app.add_option("--jitter", faults.jitter_ms, "pheromone delay jitter, ms")->check(CLI::Range(0, 600000));
+  app.add_option("--duplicate", faults.duplicate, "pheromone duplicate probability")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--fault-seed", faults.seed, "seed of the fault decisions");
+  app.add_option("--crash-at-tick", crash_at, "SIGKILL this process at that tick (fault injection)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    watch_parent(opt.parent_pid);
+    const Scenario s = opt.scenario();
+    int first = 0, count = 0;
+    if (parse_ids(ids, s.agents, first, count)) {
+      std::fprintf(stderr, "antsar-agent: error: --ids %s: not a range of agent ids below %d\n", ids.c_str(), s.agents);
+      return 2;
+    }
+    AgentNode node(opt, s, first, count, processes, faults, crash_at);
+    return node.run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "antsar-agent: error: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,65 @@
+// The lockstep protocol shared by antsar-world, antsar-agent and
+// antsar-relay (see idl/antsar.idl for the order of a tick), and the common
+// command-line options of the three processes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "idl/dds.h"
+#include "idl/topics.h"
+#include "launcher/mission.h"
+#include "launcher/scenario.h"
+
+namespace antsar::emu {
+
+inline constexpr uint16_t kRelayStatusId = 0xFFFE;  // AgentStatus id the relay uses when ready
+
+enum class Clock { Lockstep, Free };
+
+// Options every emulation process takes.
+struct ProcessOptions {
+  std::string scenario_file;
+  int domain = 0;
+  uint64_t run = 0;
+  int dds_loss = 0;            // permille, Cyclone's XmitLossiness
+  Clock clock = Clock::Lockstep;
+  int tick_ms = 100;           // free-run period
+  int timeout_ms = 5000;       // lockstep: how long to wait for a missing move / message
+  int startup_ms = 120000;     // how long to wait for everyone at start-up
+  int parent_pid = 0;          // exit when this process is gone (0: not watched)
+
+  void add_to(CLI::App& app);
+  Scenario scenario() const;   // loads scenario_file (throws ScenarioError)
+};
+
+// Exits the process (code 3) if the parent died; also sets PDEATHSIG.
+void watch_parent(int parent_pid);
+
+// The participant of one process, on the project's loopback-only config.
+dds::Participant make_participant(const ProcessOptions& o);
+
+// Orders <-> IDL.
+struct OrdersMsg {
+  int64_t tick = 0;
+  Phase phase = Phase::Search;
+  Orders orders;
+  std::vector<AgentState> states;
+  int target_agent = -1;
+  int64_t discovery_tick = -1, closed_tick = -1;
+  int stopped = 0;
+  std::vector<int> route;
+  double route_cost = 0;
+  std::string reason;
+};
+OrdersMsg orders_from_idl(const antsar_Orders& m);
+
+std::vector<uint16_t> to_u16(const std::vector<int>& v);
+
+using Clk = std::chrono::steady_clock;
+inline Clk::time_point after_ms(int ms) { return Clk::now() + std::chrono::milliseconds(ms); }
+
+}  // namespace antsar::emu

@@ -1,0 +1,275 @@
+#include "launcher/run_command.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "launcher/scenario_options.h"
+#include "launcher/svg.h"
+
+namespace antsar {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+volatile sig_atomic_t g_stop = 0;
+void on_signal(int sig) { g_stop = sig; }
+
+struct RunSettings {
+  std::string clock = "lockstep";
+  int tick_ms = 100;
+  int timeout_ms = 5000;
+  int startup_ms = 120000;
+  int per_process = 1;
+  int domain = -1;
+  double loss = 0, duplicate = 0;
+  int delay_ms = 0, jitter_ms = 0;
+  uint64_t fault_seed = 1;
+  int dds_loss = 0;
+  std::vector<std::string> crashes;  // "AGENT@TICK"
+  std::string json, svg, log_dir;
+  bool quiet = false;
+  int wall_timeout_s = 0;
+};
+
+struct Child {
+  std::string name;
+  pid_t pid = -1;
+  int status = 0;
+  bool done = false;
+};
+
+std::string self_dir() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(".") : p.parent_path().string();
+}
+
+// Starts a child that dies with the launcher (PDEATHSIG survives exec; the
+// child also checks its parent itself, closing the race before prctl).
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (!log.empty()) {
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      if (fd >= 0) {
+        dup2(fd, STDOUT_FILENO);
+        dup2(fd, STDERR_FILENO);
+        close(fd);
+      }
+    }
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    std::fprintf(stderr, "antsar run: cannot start %s\n", argv[0]);
+    _exit(127);
+  }
+  return pid;
+}
+
+void end_children(std::vector<Child>& kids, std::chrono::milliseconds grace) {
+  for (auto& c : kids)
+    if (!c.done) kill(c.pid, SIGTERM);
+  const auto deadline = Clock::now() + grace;
+  auto reap = [&] {
+    bool all = true;
+    for (auto& c : kids) {
+      if (c.done) continue;
+      if (waitpid(c.pid, &c.status, WNOHANG) == c.pid) c.done = true;
+      else all = false;
+    }
+    return all;
+  };
+  while (!reap() && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (auto& c : kids)
+    if (!c.done) kill(c.pid, SIGKILL);
+  for (auto& c : kids)
+    if (!c.done && waitpid(c.pid, &c.status, 0) == c.pid) c.done = true;
+}
+
+std::string describe(int status) {
+  if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status));
+  return "?";
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+int run_emulation(const Scenario& scenario, const RunSettings& rs) {
+  (void)scenario_grid(scenario);  // a bad maze or cell fails here, with its reason
+  const int agents = scenario.agents;
+  const int per = std::max(1, rs.per_process);
+  const int processes = (agents + per - 1) / per;
+  const pid_t me = getpid();
+  const int domain = rs.domain >= 0 ? rs.domain : 1 + static_cast<int>(me % 200);
+  const uint64_t run_id =
+      (static_cast<uint64_t>(me) << 32) ^ static_cast<uint64_t>(Clock::now().time_since_epoch().count());
+
+  char tmpl[] = "/tmp/antsar-run-XXXXXX";
+  const char* dir_c = mkdtemp(tmpl);
+  if (!dir_c) throw std::runtime_error("cannot create a run folder in /tmp");
+  const std::string dir = dir_c;
+  const std::string scenario_file = dir + "/scenario.toml";
+  write_text_file(scenario_file, scenario_toml(scenario));
+  const std::string json_file = rs.json.empty() || rs.json == "-" ? dir + "/result.json" : rs.json;
+  const std::string summary_file = dir + "/summary.txt";
+  const std::string logs = rs.log_dir.empty() ? dir : rs.log_dir;
+  if (!rs.log_dir.empty()) fs::create_directories(rs.log_dir);
+
+  const std::string bin = self_dir();
+  std::vector<std::string> common = {"--scenario", scenario_file, "--domain", std::to_string(domain),
+                                     "--run", std::to_string(run_id), "--clock", rs.clock,
+                                     "--tick-ms", std::to_string(rs.tick_ms), "--timeout-ms",
+                                     std::to_string(rs.timeout_ms), "--startup-ms", std::to_string(rs.startup_ms),
+                                     "--dds-loss", std::to_string(rs.dds_loss), "--parent-pid", std::to_string(me)};
+  auto with = [&](std::string exe, std::vector<std::string> extra) {
+    std::vector<std::string> a = {bin + "/" + exe};
+    a.insert(a.end(), common.begin(), common.end());
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);
+
+  std::vector<Child> kids;
+  std::vector<std::string> wargs = {"--json", json_file, "--summary", summary_file, "--processes",
+                                    std::to_string(processes)};
+  if (!rs.svg.empty()) wargs.insert(wargs.end(), {"--svg", rs.svg});
+  if (!rs.quiet) wargs.push_back("--progress");
+  // The world's progress goes to our stderr; everything else to log files.
+  kids.push_back({"world", spawn(with("antsar-world", wargs), rs.quiet ? logs + "/world.log" : "")});
+  kids.push_back({"relay", spawn(with("antsar-relay", {}), logs + "/relay.log")});
+  for (int p = 0; p < processes; ++p) {
+    const int first = p * per, last = std::min(agents, first + per) - 1;
+    std::vector<std::string> a = {"--ids", std::to_string(first) + "-" + std::to_string(last), "--processes",
+                                  std::to_string(processes), "--loss", std::to_string(rs.loss), "--delay",
+                                  std::to_string(rs.delay_ms), "--jitter", std::to_string(rs.jitter_ms),
+                                  "--duplicate", std::to_string(rs.duplicate), "--fault-seed",
+                                  std::to_string(rs.fault_seed)};
+    for (const std::string& c : rs.crashes) {
+      const auto at = c.find('@');
+      const int id = std::stoi(c.substr(0, at));
+      if (id >= first && id <= last) a.insert(a.end(), {"--crash-at-tick", c.substr(at + 1)});
+    }
+    kids.push_back({"agents " + std::to_string(first) + "-" + std::to_string(last),
+                    spawn(with("antsar-agent", a), logs + "/agents-" + std::to_string(p) + ".log")});
+  }
+  if (!rs.quiet)
+    std::fprintf(stderr, "antsar run: %d agents in %d processes, world, relay; domain %d; logs in %s\n", agents,
+                 processes, domain, logs.c_str());
+
+  const auto started = Clock::now();
+  int world_status = -1;
+  bool interrupted = false, timed_out = false;
+  while (world_status < 0) {
+    if (g_stop) {
+      interrupted = true;
+      break;
+    }
+    if (rs.wall_timeout_s > 0 && Clock::now() - started > std::chrono::seconds(rs.wall_timeout_s)) {
+      timed_out = true;
+      break;
+    }
+    for (auto& c : kids) {
+      if (c.done || waitpid(c.pid, &c.status, WNOHANG) != c.pid) continue;
+      c.done = true;
+      if (c.name == "world") world_status = c.status;
+      else if (!(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0) && !rs.quiet)
+        std::fprintf(stderr, "antsar run: %s ended (%s)\n", c.name.c_str(), describe(c.status).c_str());
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  // Give the others a moment to finish their reports, then end them all.
+  end_children(kids, std::chrono::milliseconds(world_status >= 0 ? 3000 : 500));
+  int code;
+  if (interrupted || timed_out) {
+    std::fprintf(stderr, "antsar run: %s; every process ended\n",
+                 interrupted ? "interrupted" : "wall-clock timeout (--wall-timeout)");
+    code = interrupted ? 130 : 1;
+  } else if (!WIFEXITED(world_status) || WEXITSTATUS(world_status) > 1) {
+    std::fprintf(stderr, "antsar run: error: the world-server failed (%s); see %s\n",
+                 describe(world_status).c_str(), rs.quiet ? (logs + "/world.log").c_str() : "its output above");
+    code = 2;
+  } else {
+    code = WEXITSTATUS(world_status);
+    if (!rs.quiet && rs.json != "-") std::cout << slurp(summary_file);
+    if (rs.json == "-") std::cout << slurp(json_file);
+    if (!rs.quiet && !rs.svg.empty() && rs.json != "-") std::cout << "picture:  " << rs.svg << "\n";
+  }
+  if (rs.log_dir.empty() && code == 0) fs::remove_all(dir);
+  else if (!rs.quiet || code != 0) std::fprintf(stderr, "antsar run: run folder kept: %s\n", dir.c_str());
+  return code;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int* exit_code) {
+  auto* cmd = app.add_subcommand(
+      "run", "Run one scenario as a multi-process emulation over Cyclone DDS (world, relay, one process per agent)");
+  auto opts = std::make_shared<ScenarioOptions>(*cmd);
+  auto rs = std::make_shared<RunSettings>();
+  // A smaller default team than sim: one process per agent on 2 cores.
+  cmd->add_option("--clock", rs->clock, "lockstep (deterministic) or free (wall-clock ticks)")
+      ->check(CLI::IsMember({"lockstep", "free"}))->capture_default_str();
+  cmd->add_option("--tick-ms", rs->tick_ms, "free-run tick period, ms")->check(CLI::Range(1, 60000))->capture_default_str();
+  cmd->add_option("--timeout-ms", rs->timeout_ms, "lockstep: wait this long for a missing move or message, then hover")
+      ->check(CLI::Range(1, 3600000))->capture_default_str();
+  cmd->add_option("--startup-ms", rs->startup_ms, "wait this long for every process to be discovered")
+      ->check(CLI::Range(1, 3600000))->capture_default_str();
+  cmd->add_option("--agents-per-process", rs->per_process, "agents sharing one process and participant")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--domain", rs->domain, "DDS domain id (default: one derived from the launcher's pid)")
+      ->check(CLI::Range(0, 230));
+  cmd->add_option("--loss", rs->loss, "pheromone message loss probability (transport layer)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--delay", rs->delay_ms, "pheromone message delay, ms")->check(CLI::Range(0, 600000));
+  cmd->add_option("--jitter", rs->jitter_ms, "pheromone delay jitter, +- ms")->check(CLI::Range(0, 600000));
+  cmd->add_option("--duplicate", rs->duplicate, "pheromone duplicate probability")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--fault-seed", rs->fault_seed, "seed of the fault decisions")->capture_default_str();
+  cmd->add_option("--dds-loss", rs->dds_loss, "Cyclone Internal/Test/XmitLossiness: per mille of all packets")
+      ->check(CLI::Range(0, 1000));
+  cmd->add_option("--crash", rs->crashes, "SIGKILL the process of AGENT at TICK (AGENT@TICK; repeatable)")
+      ->check([](const std::string& v) -> std::string {
+        const auto at = v.find('@');
+        if (at == std::string::npos || at == 0 || at + 1 == v.size() ||
+            v.find_first_not_of("0123456789@") != std::string::npos)
+          return "expected AGENT@TICK, got '" + v + "'";
+        return "";
+      });
+  cmd->add_option("--json", rs->json, "write the result JSON to FILE, or - for stdout");
+  cmd->add_option("--svg", rs->svg, "draw the final state to FILE");
+  cmd->add_option("--log-dir", rs->log_dir, "keep every process's log in this folder");
+  cmd->add_option("--wall-timeout", rs->wall_timeout_s, "give up after this many seconds (0: never)");
+  cmd->add_flag("--quiet,-q", rs->quiet, "no progress, no summary");
+  cmd->callback([opts, rs, exit_code] {
+    Scenario s = opts->resolve();
+    *exit_code = run_emulation(s, *rs);
+  });
+}
+
+}  // namespace antsar

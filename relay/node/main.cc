@@ -1,0 +1,114 @@
+// antsar-relay: the relay process of the emulation. It reads the world's
+// ticks (true positions, who is alive), runs the mission (discovery, the
+// depth-guided chain, Dijkstra, release) and publishes each tick's orders.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <spdlog/spdlog.h>
+
+#include "launcher/emulation/protocol.h"
+#include "world/link_table.h"
+#include "world/radio.h"
+
+using namespace antsar;
+using namespace antsar::emu;
+
+namespace {
+
+void publish(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o) {
+  antsar_Orders msg{};
+  msg.run = run;
+  msg.tick = static_cast<int32_t>(tick);
+  msg.phase = static_cast<uint8_t>(m.phase());
+  msg.discovered = o.discovered;
+  msg.closed = o.closed;
+  const auto stop = to_u16(o.stop), hold = to_u16(o.hold), release = to_u16(o.release), resume = to_u16(o.resume);
+  dds::borrow(msg.stop, stop);
+  dds::borrow(msg.hold, hold);
+  dds::borrow(msg.release, release);
+  dds::borrow(msg.resume, resume);
+  std::vector<uint8_t> states;
+  for (AgentState s : m.states()) states.push_back(static_cast<uint8_t>(s));
+  dds::borrow(msg.states, states);
+  msg.target_agent = m.target_agent();
+  msg.discovery_tick = static_cast<int32_t>(m.discovery_tick());
+  msg.closed_tick = static_cast<int32_t>(m.closed_tick());
+  msg.stopped = m.stopped_count();
+  const auto route = to_u16(m.chain().closed() ? m.chain().route() : std::vector<int>{});
+  dds::borrow(msg.route, route);
+  msg.route_cost = m.chain().closed() ? m.chain().route_cost() : 0.0;
+  const std::string reason = m.reason();
+  dds::borrow(msg.reason, reason);
+  w.write(msg);
+}
+
+int run(const ProcessOptions& opt) {
+  const Scenario s = opt.scenario();
+  const Grid grid = scenario_grid(s);
+  const LinkTable links(grid, s.radio);
+  Mission mission(links, grid.base(), grid.target(), s.agents, s.max_ticks);
+
+  dds::Participant p = make_participant(opt);
+  dds::Topic<antsar_WorldTick> tick_topic(p);
+  dds::Topic<antsar_Orders> orders_topic(p);
+  dds::Topic<antsar_AgentStatus> status_topic(p);
+  dds::Reader<antsar_WorldTick> ticks(p, tick_topic);
+  dds::Writer<antsar_Orders> orders(p, orders_topic);
+  dds::Writer<antsar_AgentStatus> status(p, status_topic);
+
+  antsar_AgentStatus ready{};
+  ready.id = kRelayStatusId;
+  ready.pid = static_cast<uint32_t>(getpid());
+  status.write(ready);
+
+  std::vector<Cell> pos(s.agents);
+  std::vector<bool> alive(s.agents, true);
+  int64_t last = 0;
+  auto deadline = after_ms(opt.startup_ms);
+  while (true) {
+    watch_parent(opt.parent_pid);
+    if (!ticks.wait_until(std::min(deadline, after_ms(500)))) {
+      if (Clk::now() > deadline) {
+        spdlog::error("antsar-relay: no tick from the world for {} ms; giving up", opt.startup_ms);
+        return 1;
+      }
+      continue;
+    }
+    bool done = false;
+    ticks.take([&](const antsar_WorldTick& t, const dds::SampleInfo&) {
+      if (done || t.run != opt.run || t.tick <= last) return;
+      if (t.phase == static_cast<uint8_t>(Phase::Done)) {
+        done = true;
+        return;
+      }
+      if (t.agents._length != static_cast<uint32_t>(s.agents)) return;
+      for (const auto& a : dds::view(t.agents)) {
+        if (a.id >= s.agents) return;
+        pos[a.id] = {a.x, a.y};
+        alive[a.id] = a.alive;
+      }
+      last = t.tick;
+      const Orders o = mission.after_tick(t.tick, pos, alive);
+      publish(orders, opt.run, t.tick, mission, o);
+    });
+    if (done) break;
+    deadline = after_ms(std::max(opt.timeout_ms * 4, 30000));
+  }
+  orders.wait_for_acks(std::chrono::seconds(2));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"antsar-relay: runs Phase II (depth-guided chain, Dijkstra) of an emulation run; started by antsar run"};
+  ProcessOptions opt;
+  opt.add_to(app);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    watch_parent(opt.parent_pid);
+    return run(opt);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "antsar-relay: error: %s\n", e.what());
+    return 2;
+  }
+}

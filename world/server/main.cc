@@ -1,0 +1,473 @@
+// antsar-world: the world-server of the emulation. It owns the maze, the
+// beacon field, every agent's true position and the clock; applies moves
+// (a move into a wall becomes a stay), tells each agent what it senses and
+// which peers its radio reaches (the medium), notices dead agents by DDS
+// liveliness, and assembles the run's result.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+#include <thread>
+#include <unistd.h>
+
+#include "launcher/emulation/protocol.h"
+#include "launcher/medium.h"
+#include "launcher/result.h"
+#include "launcher/svg.h"
+#include "launcher/team.h"
+#include "launcher/world_state.h"
+#include "world/complexity.h"
+#include "world/link_table.h"
+#include "world/radio.h"
+
+using namespace antsar;
+using namespace antsar::emu;
+
+namespace {
+
+struct Outputs {
+  std::string json, svg, summary;
+  bool progress = false;
+  int processes = 1;
+};
+
+struct Report {
+  bool have = false;
+  antsar_AgentReport r{};
+  std::vector<uint32_t> known;
+};
+
+class WorldServer {
+ public:
+  WorldServer(const ProcessOptions& opt, const Scenario& s, const Outputs& out)
+      : opt_(opt), s_(s), out_(out), grid_(scenario_grid(s)), links_(grid_, s.radio),
+        beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents), medium_(links_, s.agents),
+        p_(make_participant(opt)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
+        report_t_(p_), result_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), moves_(p_, move_t_),
+        status_(p_, status_t_), orders_(p_, orders_t_), reports_(p_, report_t_), results_(p_, result_t_),
+        alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
+        move_(s.agents, Dir::Stay), have_move_(s.agents, false), last_energy_(s.agents, 0.0),
+        reports_in_(s.agents) {}
+
+  int run();
+
+ private:
+  int n() const { return s_.agents; }
+  void publish_setup();
+  void await_ready();
+  void poll_status();
+  void collect_moves(int64_t tick);
+  void publish_tick(int64_t tick, Phase phase, const std::vector<Dir>& done);
+  bool await_orders(int64_t tick, OrdersMsg& out);
+  void collect_reports();
+  RunResult assemble(int64_t ticks);
+  void progress(int64_t tick, Phase phase, bool force);
+
+  const ProcessOptions& opt_;
+  const Scenario& s_;
+  Outputs out_;
+  Grid grid_;
+  LinkTable links_;
+  Eigen::ArrayXXd beacon_;
+  WorldState world_;
+  Medium medium_;
+  dds::Participant p_;
+  dds::Topic<antsar_Setup> setup_t_;
+  dds::Topic<antsar_WorldTick> tick_t_;
+  dds::Topic<antsar_Move> move_t_;
+  dds::Topic<antsar_AgentStatus> status_t_;
+  dds::Topic<antsar_Orders> orders_t_;
+  dds::Topic<antsar_AgentReport> report_t_;
+  dds::Topic<antsar_RunResult> result_t_;
+  dds::Writer<antsar_Setup> setup_;
+  dds::Writer<antsar_WorldTick> ticks_;
+  dds::Reader<antsar_Move> moves_;
+  dds::Reader<antsar_AgentStatus> status_;
+  dds::Reader<antsar_Orders> orders_;
+  dds::Reader<antsar_AgentReport> reports_;
+  dds::Writer<antsar_RunResult> results_;
+
+  std::vector<bool> alive_, ready_;
+  bool relay_ready_ = false;
+  std::vector<AgentState> states_;
+  std::vector<Dir> move_;
+  std::vector<bool> have_move_;
+  std::vector<double> last_energy_;
+  std::vector<Report> reports_in_;
+  std::vector<int> deaths_;  // (id) in order of notice
+  std::vector<int64_t> death_ticks_;
+  int64_t tick_ = 0;
+  OrdersMsg last_orders_;
+  // Facts at discovery and at closing.
+  int64_t steps_at_disc_ = 0;
+  double coverage_at_disc_ = 0;
+  std::vector<Cell> route_cells_;
+  uint64_t hovers_ = 0, bad_moves_ = 0, bad_orders_ = 0;
+  double discovery_seconds_ = 0;
+  Clk::time_point start_ = Clk::now(), last_progress_{}, run_start_{};
+  int64_t ticks_at_start_ = 0;
+  std::string failure_;
+};
+
+void WorldServer::publish_setup() {
+  antsar_Setup m{};
+  m.run = opt_.run;
+  m.width = static_cast<uint16_t>(grid_.width());
+  m.height = static_cast<uint16_t>(grid_.height());
+  m.base_x = static_cast<int16_t>(grid_.base().x);
+  m.base_y = static_cast<int16_t>(grid_.base().y);
+  m.agents = static_cast<uint16_t>(n());
+  std::vector<float> prior;
+  if (s_.model.model == Model::IAAB) prior = beacon_prior(grid_, beacon_, s_.model.beacon_b);
+  dds::borrow(m.prior, prior);
+  setup_.write(m);
+}
+
+void WorldServer::poll_status() {
+  status_.take_all([&](const antsar_AgentStatus& st, const dds::SampleInfo& info) {
+    if (st.id == kRelayStatusId) {
+      relay_ready_ = info.instance_state == dds::InstanceState::kAlive;
+      return;
+    }
+    if (st.id >= n()) return;
+    if (info.instance_state == dds::InstanceState::kAlive) {
+      if (info.valid) ready_[st.id] = true;
+    } else if (alive_[st.id] && ready_[st.id]) {
+      alive_[st.id] = false;
+      deaths_.push_back(st.id);
+      death_ticks_.push_back(tick_);
+      spdlog::warn("antsar-world: agent {} is gone (liveliness lost) at tick {}", st.id, tick_);
+    }
+  });
+}
+
+void WorldServer::await_ready() {
+  const auto deadline = after_ms(opt_.startup_ms);
+  while (true) {
+    poll_status();
+    const int ready = static_cast<int>(std::count(ready_.begin(), ready_.end(), true));
+    if (ready == n() && relay_ready_) break;
+    if (Clk::now() > deadline)
+      throw std::runtime_error("only " + std::to_string(ready) + " of " + std::to_string(n()) + " agents" +
+                               (relay_ready_ ? "" : " and no relay") + " ready within --startup-ms");
+    if (out_.progress) progress(0, Phase::Search, false);
+    status_.wait_until(std::min(deadline, after_ms(200)));
+    watch_parent(opt_.parent_pid);
+  }
+  const double secs = std::chrono::duration<double>(Clk::now() - start_).count();
+  spdlog::info("antsar-world: {} agents in {} processes and the relay matched in {:.2f} s", n(), out_.processes, secs);
+  discovery_seconds_ = secs;
+}
+
+void WorldServer::collect_moves(int64_t tick) {
+  std::fill(have_move_.begin(), have_move_.end(), false);
+  const bool lockstep = opt_.clock == Clock::Lockstep;
+  const auto deadline = after_ms(lockstep ? opt_.timeout_ms : opt_.tick_ms);
+  while (true) {
+    moves_.take([&](const antsar_Move& m, const dds::SampleInfo&) {
+      if (m.id >= n() || m.dir > 4) {
+        ++bad_moves_;
+        return;
+      }
+      last_energy_[m.id] = m.energy;
+      if (m.tick != tick) return;  // late (after its deadline) or stale
+      move_[m.id] = static_cast<Dir>(m.dir);
+      have_move_[m.id] = true;
+    });
+    poll_status();
+    bool all = true;
+    for (int i = 0; i < n() && all; ++i)
+      if (alive_[i] && !have_move_[i]) all = false;
+    if ((lockstep && all) || Clk::now() >= deadline) break;
+    moves_.wait_until(std::min(deadline, after_ms(100)));
+    watch_parent(opt_.parent_pid);
+  }
+}
+
+void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>& done) {
+  antsar_WorldTick t{};
+  t.run = opt_.run;
+  t.tick = static_cast<int32_t>(tick);
+  t.phase = static_cast<uint8_t>(phase);
+  std::vector<antsar_AgentTick> views(n());
+  std::vector<std::vector<uint16_t>> nb(n()), fresh(n());
+  if (phase != Phase::Done) {
+    for (int i = 0; i < n(); ++i) {
+      const Sense sense = world_.sense(i);
+      antsar_AgentTick& v = views[i];
+      v.id = static_cast<uint16_t>(i);
+      v.x = static_cast<int16_t>(sense.pos.x);
+      v.y = static_cast<int16_t>(sense.pos.y);
+      v.done = static_cast<uint8_t>(done[i]);
+      v.open_mask = sense.open_mask;
+      v.rssi = sense.rssi;
+      v.on_target = sense.on_target;
+      v.alive = alive_[i];
+      v.sharing = alive_[i] && states_[i] == AgentState::Searching;
+      for (int j : medium_.neighbours(i)) nb[i].push_back(static_cast<uint16_t>(j));
+      for (int j : medium_.newcomers(i)) fresh[i].push_back(static_cast<uint16_t>(j));
+      dds::borrow(v.neighbours, nb[i]);
+      dds::borrow(v.newcomers, fresh[i]);
+    }
+    dds::borrow(t.agents, views);
+  }
+  ticks_.write(t);
+}
+
+bool WorldServer::await_orders(int64_t tick, OrdersMsg& out) {
+  const bool lockstep = opt_.clock == Clock::Lockstep;
+  const auto deadline = after_ms(lockstep ? std::max(opt_.timeout_ms * 4, 20000) : 0);
+  bool got = false;
+  while (true) {
+    orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
+      if (m.run != opt_.run || m.states._length != static_cast<uint32_t>(n()) || m.tick > tick) {
+        ++bad_orders_;
+        return;
+      }
+      OrdersMsg o = orders_from_idl(m);
+      if (o.orders.discovered) {
+        steps_at_disc_ = world_.team_steps();
+        coverage_at_disc_ = world_.coverage();
+      }
+      if (o.orders.closed) {
+        route_cells_.clear();
+        for (int a : o.route) route_cells_.push_back(world_.position(a));
+      }
+      states_ = o.states;
+      last_orders_ = o;
+      if (o.tick == tick) got = true;
+      out = std::move(o);
+    });
+    if (got || !lockstep || Clk::now() > deadline) return got;
+    orders_.wait_until(std::min(deadline, after_ms(100)));
+    poll_status();
+    watch_parent(opt_.parent_pid);
+  }
+}
+
+void WorldServer::collect_reports() {
+  const auto deadline = after_ms(std::max(opt_.timeout_ms * 2, 10000));
+  while (Clk::now() < deadline) {
+    reports_.take([&](const antsar_AgentReport& r, const dds::SampleInfo&) {
+      if (r.id >= n() || r.run != opt_.run) return;
+      Report& rep = reports_in_[r.id];
+      rep.have = true;
+      rep.r = r;
+      rep.r.known_at_discovery = {};
+      rep.known = dds::to_vector(r.known_at_discovery);
+    });
+    poll_status();
+    bool all = true;
+    for (int i = 0; i < n(); ++i)
+      if (alive_[i] && !reports_in_[i].have) all = false;
+    if (all) return;
+    reports_.wait_until(std::min(deadline, after_ms(100)));
+  }
+}
+
+void WorldServer::progress(int64_t tick, Phase phase, bool force) {
+  const auto now = Clk::now();
+  if (!force && now - last_progress_ < std::chrono::seconds(1)) return;
+  const double dt = std::chrono::duration<double>(now - last_progress_).count();
+  const double tps = last_progress_.time_since_epoch().count() == 0 ? 0 : (tick - ticks_at_start_) / dt;
+  last_progress_ = now;
+  ticks_at_start_ = tick;
+  const int live = static_cast<int>(std::count(alive_.begin(), alive_.end(), true));
+  const int ready = static_cast<int>(std::count(ready_.begin(), ready_.end(), true));
+  if (tick == 0) {
+    std::fprintf(stderr, "antsar: waiting for agents: %d/%d ready%s\n", ready, n(), relay_ready_ ? ", relay ready" : "");
+  } else {
+    const char* chain = last_orders_.orders.closed || phase == Phase::Return || phase == Phase::Done ? "closed"
+                        : phase == Phase::Relay ? "forming" : "-";
+    std::fprintf(stderr, "antsar: tick %lld  phase %s  found %s  chain %s (%d stopped)  live %d/%d  %.1f ticks/s\n",
+                 static_cast<long long>(tick), phase_name(phase), last_orders_.discovery_tick >= 0 ? "yes" : "no",
+                 chain, last_orders_.stopped, live, n(), tps);
+  }
+  std::fflush(stderr);
+}
+
+RunResult WorldServer::assemble(int64_t ticks) {
+  RunResult r;
+  const OrdersMsg& o = last_orders_;
+  auto energy_of = [&](int i) { return reports_in_[i].have ? reports_in_[i].r.energy : last_energy_[i]; };
+  r.ticks = ticks;
+  r.reason = failure_.empty() ? o.reason : failure_;
+  r.ok = r.reason == "ok";
+  if (o.discovery_tick >= 0) {
+    r.found = true;
+    r.phase1.ticks = o.discovery_tick;
+    r.phase1.team_steps = steps_at_disc_;
+    double e = 0;
+    for (int i = 0; i < n(); ++i) e += reports_in_[i].r.energy_at_discovery;
+    r.phase1.team_energy = e;
+    r.phase1.coverage = coverage_at_disc_;
+    std::vector<uint8_t> known(grid_.size(), 0);
+    for (const Report& rep : reports_in_)
+      for (uint32_t c : rep.known)
+        if (c < known.size()) known[c] = 1;
+    int count = 0;
+    for (int c = 0; c < grid_.size(); ++c) count += known[c] && grid_.open(grid_.cell(c));
+    r.phase1.mapped_coverage = static_cast<double>(count) / std::max(1, grid_.open_count());
+    r.phase1.target_agent = o.target_agent;
+  }
+  if (o.closed_tick >= 0) {
+    r.phase2.closed = true;
+    r.phase2.ticks = o.closed_tick - o.discovery_tick;
+    r.phase2.route = o.route;
+    r.phase2.route_cells = route_cells_;
+    r.phase2.hops = static_cast<int>(o.route.size());
+    r.phase2.cost = o.route_cost;
+    r.phase2.stopped = o.stopped;
+    double close = 0, disc = 0;
+    for (int i = 0; i < n(); ++i) close += reports_in_[i].r.energy_at_close;
+    for (int i = 0; i < n(); ++i) disc += reports_in_[i].r.energy_at_discovery;
+    r.phase2.energy = close - disc;
+    r.ret.ticks = ticks - o.closed_tick;
+    int released = 0, stranded = 0;
+    for (int i = 0; i < n(); ++i) {
+      const auto st = static_cast<AgentState>(reports_in_[i].r.state);
+      const bool on_route = std::find(o.route.begin(), o.route.end(), i) != o.route.end();
+      if (!on_route && reports_in_[i].have) (st == AgentState::Holding ? stranded : released)++;
+      if (st == AgentState::Holding) r.ret.hover_energy += energy_of(i) - reports_in_[i].r.energy_at_close;
+      r.ret.energy += reports_in_[i].r.return_energy;
+    }
+    r.ret.released = released;
+    r.ret.stranded = stranded;
+  }
+  uint64_t agent_hovers = 0;
+  for (int i = 0; i < n(); ++i) {
+    const Report& rep = reports_in_[i];
+    r.messages.sent += static_cast<int64_t>(rep.r.sent);
+    r.messages.bytes += static_cast<int64_t>(rep.r.bytes);
+    r.messages.dropped += static_cast<int64_t>(rep.r.dropped_entries);
+    agent_hovers += rep.r.hovers;
+  }
+  for (int i = 0; i < n(); ++i) r.total_energy += energy_of(i);
+  r.messages.sent_per_agent = static_cast<double>(r.messages.sent) / n();
+  r.messages.bytes_per_agent = static_cast<double>(r.messages.bytes) / n();
+  r.complexity = complexity(grid_);
+  r.open_cells = grid_.open_count();
+  r.scenario = s_;
+  r.scenario.base = grid_.base();
+  r.scenario.target = grid_.target();
+  r.final_positions.assign(world_.positions().begin(), world_.positions().end());
+  r.visits.assign(world_.visits().begin(), world_.visits().end());
+
+  nlohmann::json e;
+  const double wall = std::chrono::duration<double>(Clk::now() - run_start_).count();
+  e["clock"] = opt_.clock == Clock::Lockstep ? "lockstep" : "free";
+  e["processes"] = out_.processes;
+  e["discovery_seconds"] = discovery_seconds_;
+  e["run_seconds"] = wall;
+  e["ticks_per_second"] = wall > 0 ? ticks / wall : 0.0;
+  e["hovers"] = hovers_;
+  e["bad_moves"] = bad_moves_;
+  e["bad_orders"] = bad_orders_;
+  nlohmann::json dead = nlohmann::json::array();
+  for (size_t k = 0; k < deaths_.size(); ++k) dead.push_back({{"agent", deaths_[k]}, {"tick", death_ticks_[k]}});
+  e["dead_agents"] = dead;
+  int missing = 0;
+  for (int i = 0; i < n(); ++i) missing += !reports_in_[i].have;
+  e["missing_reports"] = missing;
+  // Sample counters are per process: sum the first agent of each process.
+  uint64_t samples_in = 0, samples_ok = 0, samples_bad = 0;
+  for (int i = 0; i < n(); ++i) {
+    const Report& rep = reports_in_[i];
+    if (!rep.have) continue;
+    const bool first_of_process = i == 0 || !reports_in_[i - 1].have ||
+                                  reports_in_[i - 1].r.samples_in != rep.r.samples_in ||
+                                  reports_in_[i - 1].r.samples_rejected != rep.r.samples_rejected;
+    if (!first_of_process) continue;
+    samples_in += rep.r.samples_in;
+    samples_ok += rep.r.samples_accepted;
+    samples_bad += rep.r.samples_rejected;
+  }
+  e["pheromone_samples_in"] = samples_in;
+  e["pheromone_samples_accepted"] = samples_ok;
+  e["pheromone_samples_rejected"] = samples_bad;
+  e["agent_hovers"] = agent_hovers;
+  r.extra_json = e.dump();
+  return r;
+}
+
+int WorldServer::run() {
+  publish_setup();
+  await_ready();
+  run_start_ = Clk::now();
+  std::vector<bool> sharing(n(), true);
+  medium_.update(world_.positions(), sharing);  // tick 0: everyone at S
+  std::vector<Dir> done(n(), Dir::Stay);
+  publish_tick(0, Phase::Search, done);
+  Phase phase = Phase::Search;
+  int64_t tick = 0;
+  while (phase != Phase::Done) {
+    tick_ = ++tick;
+    collect_moves(tick);
+    for (int i = 0; i < n(); ++i) {
+      done[i] = Dir::Stay;
+      if (!alive_[i]) continue;
+      if (!have_move_[i]) {
+        ++hovers_;  // missed the deadline: hovers this tick
+        continue;
+      }
+      done[i] = world_.apply(i, move_[i]);
+    }
+    for (int i = 0; i < n(); ++i) sharing[i] = s_.sharing && alive_[i] && states_[i] == AgentState::Searching;
+    medium_.update(world_.positions(), sharing);
+    publish_tick(tick, phase, done);
+    OrdersMsg o;
+    if (!await_orders(tick, o)) {
+      if (opt_.clock == Clock::Lockstep) {
+        failure_ = "the relay sent no orders for tick " + std::to_string(tick);
+        break;
+      }
+    }
+    phase = last_orders_.phase;
+    if (out_.progress) progress(tick, phase, false);
+    if (opt_.clock == Clock::Free && tick >= s_.max_ticks && phase != Phase::Done) {
+      failure_ = "max_ticks reached";
+      break;
+    }
+    if (std::count(alive_.begin(), alive_.end(), true) == 0) {
+      failure_ = "every agent is gone";
+      break;
+    }
+  }
+  if (out_.progress) progress(tick, phase, true);
+  publish_tick(tick + 1, Phase::Done, done);
+  collect_reports();
+  const RunResult r = assemble(tick);
+  if (!out_.json.empty()) write_text_file(out_.json, result_json(r) + "\n");
+  if (!out_.svg.empty()) write_text_file(out_.svg, run_svg(grid_, r));
+  if (!out_.summary.empty()) write_text_file(out_.summary, result_summary(r));
+  antsar_RunResult rr{};
+  rr.run = opt_.run;
+  const std::string text = result_json(r, -1);
+  dds::borrow(rr.json, text);
+  results_.write(rr);
+  return r.ok ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"antsar-world: the world-server of an emulation run (maze, beacon, positions, clock); started by antsar run"};
+  ProcessOptions opt;
+  opt.add_to(app);
+  Outputs out;
+  app.add_option("--json", out.json, "write the result JSON here");
+  app.add_option("--svg", out.svg, "draw the final state here");
+  app.add_option("--summary", out.summary, "write the human summary here");
+  app.add_option("--processes", out.processes, "number of agent processes (for the record)");
+  app.add_flag("--progress", out.progress, "print a progress line about once a second");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    watch_parent(opt.parent_pid);
+    const Scenario s = opt.scenario();
+    WorldServer w(opt, s, out);
+    return w.run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "antsar-world: error: %s\n", e.what());
+    return 2;
+  }
+}
