@@ -1,0 +1,221 @@
+// The built-in experiments: the paper's study, as the same TOML a user would
+// write (`antsar sweep --show NAME` prints one to start a variant from).
+#include "launcher/sweep/experiment.h"
+
+namespace antsar::sweep {
+
+namespace {
+
+constexpr const char* kTable1 = R"TOML(name = "table1"
+title = "Table 1: maze complexity of the presets"
+description = """Complexity (90-degree turns along the BFS shortest path from S to T) \
+of the presets M1-M5 over their layouts, beside the paper's mean. Mazes only, no simulation."""
+kind = "maze"
+layouts = 10
+metrics = ["complexity", "open_cells"]
+
+[grid]
+preset = ["M1", "M2", "M3", "M4", "M5"]
+
+[reference]
+key = "preset"
+metric = "complexity"
+label = "paper"
+values = { M1 = 22, M2 = 47, M3 = 81, M4 = 129, M5 = 210 }
+
+[[figure]]
+name = "table1_complexity"
+title = "Maze complexity per preset"
+kind = "bars"
+x = "preset"
+y = ["complexity"]
+y_label = "complexity (turns on the shortest path)"
+)TOML";
+
+constexpr const char* kModels = R"TOML(name = "models"
+title = "Fig. 7: the five movement models"
+description = """Team steps until the victim is found for the five models on M1, M3 and M5 \
+with 100 agents."""
+layouts = 1
+repetitions = 30
+metrics = ["phase1.team_steps", "phase1.ticks", "phase1.team_energy", "phase1.coverage"]
+success = "found"
+
+[fixed]
+agents = 100
+
+[grid]
+preset = ["M1", "M3", "M5"]
+model = ["random", "AA", "iAA", "iAA-B", "iAA-R"]
+
+[[figure]]
+name = "fig7_models"
+title = "Team steps by model (100 agents)"
+kind = "bars"
+x = "preset"
+series = ["model"]
+y = ["phase1.team_steps"]
+log_y = true
+y_label = "team steps"
+)TOML";
+
+constexpr const char* kSize = R"TOML(name = "size"
+title = "Fig. 9: maze size"
+description = "iAA with 100 agents on M1-M5: maze complexity and team steps."
+layouts = 10
+repetitions = 3
+metrics = ["complexity", "phase1.team_steps", "phase1.ticks", "phase1.team_energy"]
+success = "found"
+
+[fixed]
+agents = 100
+model = "iAA"
+
+[grid]
+preset = ["M1", "M2", "M3", "M4", "M5"]
+
+[[figure]]
+name = "fig9_size"
+title = "Maze size: iAA, 100 agents"
+kind = "bars"
+x = "preset"
+y = ["complexity", "phase1.team_steps"]
+)TOML";
+
+constexpr const char* kAgents = R"TOML(name = "agents"
+title = "Fig. 10: number of agents"
+description = "iAA with 100 to 600 agents on M1-M5: team steps and team energy."
+layouts = 1
+repetitions = 10
+metrics = ["phase1.team_steps", "phase1.team_energy", "phase1.ticks"]
+success = "found"
+
+[fixed]
+model = "iAA"
+
+[grid]
+preset = ["M1", "M2", "M3", "M4", "M5"]
+agents = [100, 200, 300, 400, 500, 600]
+
+[[figure]]
+name = "fig10_agents"
+title = "Agent count: iAA"
+kind = "lines"
+x = "agents"
+series = ["preset"]
+y = ["phase1.team_steps", "phase1.team_energy"]
+x_label = "agents"
+)TOML";
+
+constexpr const char* kBenchmark = R"TOML(name = "benchmark"
+title = "Fig. 11: benchmark mazes"
+description = "iAA and iAA-B (beacon prior) on the benchmark mazes B8 and B15 with 2, 5 and 10 agents."
+layouts = 1
+repetitions = 30
+metrics = ["phase1.team_steps", "phase1.ticks"]
+success = "found"
+
+[grid]
+preset = ["B8", "B15"]
+model = ["iAA", "iAA-B"]
+agents = [2, 5, 10]
+
+[[figure]]
+name = "fig11_benchmark"
+title = "Benchmark mazes"
+kind = "bars"
+x = "agents"
+series = ["model"]
+panel = "preset"
+y = ["phase1.team_steps"]
+x_label = "agents"
+y_label = "team steps"
+)TOML";
+
+constexpr const char* kCoverage = R"TOML(name = "coverage"
+title = "Fig. 12: coverage against the victim's position"
+description = """iAA with 100 agents on M3, the victim near the base (5,5), midway (25,25) \
+and at the far corner (49,49): share of open cells visited and mapped at discovery."""
+layouts = 1
+repetitions = 30
+metrics = ["phase1.coverage", "phase1.mapped_coverage", "phase1.team_steps"]
+success = "found"
+
+[fixed]
+preset = "M3"
+agents = 100
+model = "iAA"
+
+[grid]
+target = [[5, 5], [25, 25], [49, 49]]
+
+[[figure]]
+name = "fig12_coverage"
+title = "Coverage at discovery (M3, iAA, 100 agents)"
+kind = "bars"
+x = "target"
+y = ["phase1.coverage", "phase1.mapped_coverage"]
+combine = true
+x_label = "victim position"
+y_label = "share of open cells"
+labels = { "5,5" = "near base (5,5)", "25,25" = "midway (25,25)", "49,49" = "far corner (49,49)", "phase1.coverage" = "coverage", "phase1.mapped_coverage" = "mapped coverage" }
+)TOML";
+
+constexpr const char* kRelay = R"TOML(name = "relay"
+title = "Fig. 17: the relay chain"
+description = """Phase II (from discovery to a closed relay chain): ticks, hops and cost \
+against the agent count on M1 and M3, with impenetrable and penetrable walls (iAA)."""
+layouts = 1
+repetitions = 10
+metrics = ["phase2.ticks", "phase2.hops", "phase2.cost", "phase1.team_steps"]
+success = "phase2.closed"
+
+[fixed]
+model = "iAA"
+
+[grid]
+preset = ["M1", "M3"]
+walls = ["impenetrable", "penetrable"]
+agents = [100, 200, 300, 400, 500, 600]
+
+[[figure]]
+name = "fig17_relay"
+title = "Relay chain"
+kind = "lines"
+x = "agents"
+series = ["preset", "walls"]
+y = ["phase2.ticks", "phase2.hops", "phase2.cost"]
+x_label = "agents"
+)TOML";
+
+constexpr const char* kPaper = R"TOML(name = "paper"
+title = "The paper's study at full scale"
+description = "Every figure of the paper, 10 layouts per preset and 50 repetitions per setting."
+include = ["table1", "models", "size", "agents", "benchmark", "coverage", "relay"]
+layouts = 10
+repetitions = 50
+)TOML";
+
+}  // namespace
+
+const std::vector<Builtin>& builtins() {
+  static const std::vector<Builtin> list = {
+      {"table1", "complexity of M1-M5 over layouts 0-9 beside the paper's 22/47/81/129/210", kTable1},
+      {"models", "five models on M1, M3, M5, 100 agents, 30 reps: team steps (Fig. 7)", kModels},
+      {"size", "iAA, 100 agents on M1-M5: complexity and team steps (Fig. 9)", kSize},
+      {"agents", "iAA, 100..600 agents on M1-M5: team steps and energy (Fig. 10)", kAgents},
+      {"benchmark", "iAA and iAA-B on B8, B15 with 2, 5, 10 agents: team steps (Fig. 11)", kBenchmark},
+      {"coverage", "iAA, 100 agents, victim near/midway/far: coverage (Fig. 12)", kCoverage},
+      {"relay", "Phase II ticks, hops, cost vs agents, M1/M3, both wall models (Fig. 17)", kRelay},
+      {"paper", "all of the above at the paper's scale (10 layouts, 50 reps)", kPaper},
+  };
+  return list;
+}
+
+const Builtin* find_builtin(std::string_view name) {
+  for (const auto& b : builtins())
+    if (name == b.name) return &b;
+  return nullptr;
+}
+
+}  // namespace antsar::sweep
