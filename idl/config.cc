@@ -61,6 +61,15 @@ std::string config_xml(const ConfigOptions& o) {
   if (!o.trace_file.empty())
     domain += "<Tracing><Category>" + xml_escape(o.trace_categories) + "</Category><OutputFile>" +
               xml_escape(o.trace_file) + "</OutputFile></Tracing>";
+  const std::string hb =
+      !o.heartbeat_interval.empty() ? o.heartbeat_interval : (o.permille_loss > 0 ? "50 ms" : "");
+  if (!hb.empty()) {
+    const std::string open = "<HeartbeatInterval>", close = "</HeartbeatInterval>";
+    const auto b = xml.find(open);
+    const auto e = b == std::string::npos ? b : xml.find(close, b);
+    if (e == std::string::npos) throw std::logic_error("antsar cyclonedds.xml lacks HeartbeatInterval");
+    xml.replace(b + open.size(), e - b - open.size(), xml_escape(hb));
+  }
   replace_marker(xml, kInternalMarker, internal);
   replace_marker(xml, kDomainMarker, domain);
   return xml;

@@ -17,6 +17,12 @@ struct ConfigOptions {
   std::string trace_file;
   // ... with these categories (e.g. "config,discovery" or "trace").
   std::string trace_categories = "config,discovery";
+  // Overrides Internal/HeartbeatInterval (e.g. "100 ms"). Empty: the
+  // template's 500 ms without loss (fastest discovery of many processes),
+  // 50 ms with permille_loss > 0 (a reliable sample lost with nothing
+  // after it is repaired about one interval later: with 10 % loss a
+  // request/reply round trip had p90 1 s at 500 ms, 0.1 s at 50 ms).
+  std::string heartbeat_interval;
   // Raw XML inserted inside <Domain> (after everything else), for
   // experiments; must be well-formed Cyclone config.
   std::string extra_domain_xml;
@@ -28,8 +34,9 @@ struct ConfigOptions {
 const char* config_template() noexcept;
 
 // The configuration to pass to dds_create_domain(): loopback only, domain
-// id "any", with an <Internal><Test><XmitLossiness> element when
-// permille_loss > 0. Throws std::invalid_argument unless 0 <= loss <= 1000.
+// id "any", with an <Internal><Test><XmitLossiness> element (and a 50 ms
+// heartbeat, see ConfigOptions) when permille_loss > 0. Throws
+// std::invalid_argument unless 0 <= permille_loss <= 1000.
 std::string config_xml(int permille_loss = 0);
 std::string config_xml(const ConfigOptions& options);
 

@@ -24,16 +24,46 @@
     <Discovery>
       <!-- Multicast discovery: no participant index, no port probing. -->
       <ParticipantIndex>none</ParticipantIndex>
-      <!-- Fewer periodic SPDP announcements; dead processes are found by
-           the writers' liveliness lease (AgentStatus, 1 s), not by this. -->
-      <LeaseDuration>30 s</LeaseDuration>
+      <!-- Fixed ports are 7400 + 100 * domain id (+0 SPDP, +1 data
+           multicast; unicast sockets are ephemeral). With the standard
+           gain of 250, domain ids above 101 land in Linux's ephemeral port
+           range (32768-60999), where any process's unicast socket may
+           already hold the port: seen here as "failed to bind to
+           ANY:33900: address in use" for domain 106. With 100, every
+           domain id (0..230) stays below 30500. -->
+      <Ports>
+        <DomainGain>100</DomainGain>
+      </Ports>
+      <!-- Participant lease (the DDS default). A killed process's
+           participant, and so its matches, go away after this; its
+           writers' liveliness (AgentStatus: 1 s) tells much sooner.
+           30 s measured no faster. -->
+      <LeaseDuration>10 s</LeaseDuration>
+      <!-- Periodic SPDP (default 80 % of the lease): a lost SPDP packet
+           (loss injection, a full socket buffer) delays a pair's discovery
+           until the next one. Cheap: known peers do not answer it. -->
+      <SPDPInterval>5 s</SPDPInterval>
     </Discovery>
     <Internal>
-      <!-- One receive thread per process instead of several. -->
+      <!-- Measured with antsar_dds_probe, 100 processes on 2 cores (see the
+           numbers in idl/tools/probe.cc): -->
+      <!-- One receive thread per process: true was 30-60 % slower. -->
       <MultipleReceiveThreads>false</MultipleReceiveThreads>
-      <!-- Bursts of discovery traffic from ~100 processes: ask for a large
-           buffer (net.core.rmem_max caps it), accept whatever is given. -->
+      <!-- Bursts of discovery traffic: ask for a large socket buffer
+           (net.core.rmem_max, 4 MiB here, caps it), accept what is given.
+           The 1 MiB default dropped datagrams. -->
       <SocketReceiveBufferSize min="default" max="4MiB"/>
+      <!-- The biggest lever: with the default 256 the receive thread
+           blocks on a full delivery queue during discovery, the socket
+           overflows (10^5-10^6 drops per run) and retransmits snowball.
+           Discovery of 100 processes: 15 s -> 8 s. -->
+      <DeliveryQueueMaxSamples>4096</DeliveryQueueMaxSamples>
+      <!-- Fewer heartbeats (and the ACKNACKs they ask for) from the
+           discovery writers of 100 participants: 8 s -> 6 s. The cost: a
+           lost reliable sample that no later sample follows is repaired
+           about one interval later: config_xml(permille_loss > 0) makes
+           it 50 ms (ConfigOptions::heartbeat_interval overrides). -->
+      <HeartbeatInterval>500 ms</HeartbeatInterval>
       <!--antsar:internal-->
     </Internal>
     <!--antsar:domain-->

@@ -2,6 +2,10 @@
 // (independent of CYCLONEDDS_URI), loss injection.
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -46,10 +50,69 @@ TEST(DdsConfig, LossElement) {
   const std::string xml = config_xml(100);
   EXPECT_NE(xml.find("<Internal>"), std::string::npos);
   EXPECT_NE(xml.find("<Test><XmitLossiness>100</XmitLossiness></Test>"), std::string::npos);
+  EXPECT_NE(xml.find("<HeartbeatInterval>50 ms</HeartbeatInterval>"), std::string::npos);
+  EXPECT_NE(config_xml().find("<HeartbeatInterval>500 ms</HeartbeatInterval>"), std::string::npos);
+  ConfigOptions o;
+  o.permille_loss = 100;
+  o.heartbeat_interval = "20 ms";
+  EXPECT_NE(config_xml(o).find("<HeartbeatInterval>20 ms</HeartbeatInterval>"), std::string::npos);
   EXPECT_THROW(config_xml(-1), std::invalid_argument);
   EXPECT_THROW(config_xml(1001), std::invalid_argument);
   // Cyclone accepts it.
   EXPECT_NO_THROW({ Domain d(kDomainBase + 30, xml); });
+}
+
+// Reliable data between two processes survives 20 % injected loss.
+TEST(DdsConfig, ReliableAcrossProcessesWithLoss) {
+  const dds_domainid_t domain = kDomainBase + 35;
+  const std::string xml = config_xml(200);
+  ASSERT_EQ(testing::thread_count(), 1) << "fork needs a single-threaded parent";
+  Child child([&](int fd) {
+    Participant p(domain, xml);
+    Topic<antsar_Command> t(p);
+    Writer<antsar_Command> w(p, t);
+    if (!w.wait_for_readers(1, 20s)) return 2;
+    for (int i = 0; i < 50; ++i) w.write(antsar_Command{i, 1, static_cast<uint8_t>(i)});
+    testing::signal_ready(fd);
+    if (!w.wait_for_acks(20s)) return 3;
+    for (;;) pause();
+  });
+  Participant p(domain, xml);
+  Topic<antsar_Command> t(p);
+  Reader<antsar_Command> r(p, t);
+  int next = 0;
+  testing::take_until<antsar_Command>(r, 20000ms, [&](const antsar_Command& c, const SampleInfo&) {
+    EXPECT_EQ(c.tick, next);
+    next = c.tick + 1;
+    return next == 50;
+  });
+  EXPECT_EQ(next, 50);
+  EXPECT_TRUE(child.wait_ready(1s));
+}
+
+// With Cyclone's standard port mapping (7400 + 250 * domain) this domain's
+// SPDP port would be 7400 + 250 * 137 = 41650, inside the ephemeral range,
+// where another process's socket may hold it. The project config maps
+// domains below 32768: holding 41650 must not matter.
+TEST(DdsConfig, DomainPortsAvoidEphemeralRange) {
+  const dds_domainid_t domain = kDomainBase + 37;
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_ANY);
+  a.sin_port = htons(static_cast<uint16_t>(7400 + 250 * domain));
+  const bool held = bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  EXPECT_NO_THROW({
+    Participant p(domain);
+    Topic<antsar_Move> t(p);
+    Writer<antsar_Move> w(p, t);
+    Reader<antsar_Move> r(p, t);
+    EXPECT_TRUE(w.wait_for_readers(1, 5s));
+  });
+  close(fd);
+  if (!held) GTEST_SKIP() << "port already in use by someone else; still passed";
+  EXPECT_NE(config_xml().find("<DomainGain>100</DomainGain>"), std::string::npos);
 }
 
 TEST(DdsConfig, InvalidInterfaceIsRejected) {
