@@ -207,6 +207,8 @@ class Reader : public Entity {
 
   // Blocks until the reader holds a not-yet-read sample (data or an
   // instance-state change) or the deadline passes; true if there is one.
+  // The first call creates the reader's own waitset: don't make it from
+  // two threads at once (Cyclone calls themselves are thread-safe).
   bool wait_until(std::chrono::steady_clock::time_point deadline) {
     if (!ws_) {
       rc_.emplace(h_, kNotReadAnyState);

@@ -62,10 +62,13 @@ class Qos {
   // Entity name (shows in traces).
   Qos& name(const std::string& n);
 
+  // The underlying QoS (nullptr only for a moved-from Qos: Cyclone's
+  // defaults).
   const dds_qos_t* get() const noexcept { return q_; }
   dds_qos_t* get() noexcept { return q_; }
 
  private:
+  dds_qos_t* q();  // q_, recreated if moved from
   dds_qos_t* q_;
 };
 
