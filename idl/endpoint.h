@@ -9,6 +9,8 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -113,6 +115,35 @@ class Topic : public Entity {
                  const Qos* qos = nullptr)
       : Entity(detail::create_topic(participant.handle(), TopicTraits<T>::descriptor(),
                                     name ? name : "", qos)) {}
+  Topic(Topic&&) noexcept = default;
+  Topic& operator=(Topic&& o) noexcept {
+    if (this != &o) {
+      reset();
+      Entity::operator=(std::move(o));
+      filter_ = std::move(o.filter_);
+    }
+    return *this;
+  }
+  ~Topic() { reset(); }  // the topic goes before the filter it calls
+
+  // Reader-side content filter: samples for which keep(sample) is false
+  // never enter the caches of readers created on THIS topic entity
+  // afterwards (remote data has crossed the network already). Set it
+  // before creating the reader, and don't change it while data flows
+  // (Cyclone topic filters are not thread-safe); keep() itself runs on
+  // Cyclone's receive threads. An empty function removes the filter.
+  void set_filter(std::function<bool(const T&)> keep) {
+    auto f = keep ? std::make_unique<std::function<bool(const T&)>>(std::move(keep)) : nullptr;
+    check(dds_set_topic_filter_and_arg(h_, f ? &Topic::trampoline : nullptr, f.get()),
+          "dds_set_topic_filter_and_arg");
+    filter_ = std::move(f);
+  }
+
+ private:
+  static bool trampoline(const void* sample, void* arg) {
+    return (*static_cast<std::function<bool(const T&)>*>(arg))(*static_cast<const T*>(sample));
+  }
+  std::unique_ptr<std::function<bool(const T&)>> filter_;
 };
 
 template <class T>

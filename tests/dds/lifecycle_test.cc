@@ -166,3 +166,37 @@ TEST(DdsLifecycle, ReadThenTake) {
 
 }  // namespace
 }  // namespace antsar::dds
+
+namespace antsar::dds {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(DdsLifecycle, TopicFilterPerReader) {
+  Participant p(testing::kDomainBase + 47);
+  Topic<antsar_Pheromone> tw(p), tr_near(p), tr_all(p);
+  // Only what is addressed to agent 5 (or broadcast) enters this reader.
+  tr_near.set_filter([](const antsar_Pheromone& s) { return s.receiver == 5 || s.receiver == kBroadcast; });
+  const Qos q = Qos().reliable().keep_all();  // the preset ignores the own participant
+  Writer<antsar_Pheromone> w(p, tw, q);
+  Reader<antsar_Pheromone> near(p, tr_near, q), all(p, tr_all, q);
+  ASSERT_TRUE(w.wait_for_readers(2, 5s));
+  for (uint16_t rcv : {uint16_t{5}, uint16_t{6}, kBroadcast, uint16_t{7}}) {
+    antsar_Pheromone s{};
+    s.sender = 1;
+    s.receiver = rcv;
+    w.write(s);
+  }
+  std::vector<uint16_t> got_all, got_near;
+  testing::take_until<antsar_Pheromone>(all, 5000ms, [&](const antsar_Pheromone& s, const SampleInfo&) {
+    got_all.push_back(s.receiver);
+    return got_all.size() == 4;
+  });
+  near.take([&](const antsar_Pheromone& s, const SampleInfo&) { got_near.push_back(s.receiver); });
+  EXPECT_EQ(got_all, (std::vector<uint16_t>{5, 6, kBroadcast, 7}));
+  EXPECT_EQ(got_near, (std::vector<uint16_t>{5, kBroadcast}));
+  tr_near.set_filter(nullptr);
+}
+
+}  // namespace
+}  // namespace antsar::dds
