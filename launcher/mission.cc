@@ -44,17 +44,14 @@ void Mission::note_deaths(const std::vector<bool>& alive, Orders& orders) {
     if (alive[a] || dead_[a]) continue;
     dead_[a] = true;
     if (phase_ != Phase::Relay) continue;
-    if (a == chain_.target_agent()) {
-      for (int s = 0; s < agents_; ++s) {
-        if (s != a && chain_.stopped()[s] && !dead_[s]) {
-          orders.resume.push_back(s);
-          states_[s] = AgentState::Searching;
-        }
-      }
+    for (int s : chain_.drop(a)) {
+      if (dead_[s]) continue;
+      orders.resume.push_back(s);
+      states_[s] = AgentState::Searching;
+    }
+    if (chain_.target_agent() < 0) {  // T's agent died: search again
       chain_ = ChainBuilder(agents_);
       phase_ = Phase::Search;
-    } else {
-      chain_.drop(a);
     }
   }
 }

@@ -24,7 +24,7 @@ struct Orders {
   std::vector<int> stop;     // agents to stop (in order)
   std::vector<int> hold;     // route agents: hold position
   std::vector<int> release;  // everyone else: fly home
-  std::vector<int> resume;   // stopped agents back to searching (T's agent died)
+  std::vector<int> resume;   // stopped agents back to searching (a chain agent died)
   bool discovered = false;   // discovery happened this tick
   bool closed = false;       // the chain closed this tick
 };

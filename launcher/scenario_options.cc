@@ -15,7 +15,8 @@ ScenarioOptions::ScenarioOptions(CLI::App& cmd) {
     std::string* slot = &values_[k.key];
     cmd.add_option_function<std::string>(names, [slot](const std::string& v) { *slot = v.empty() ? "\x01" : v; },
                                          k.help)
-        ->type_name(k.key == "base" || k.key == "target" ? "X,Y" : "VALUE");
+        ->type_name(k.key == "base" || k.key == "target" ? "X,Y" : "VALUE")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   }
 }
 

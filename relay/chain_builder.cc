@@ -18,7 +18,7 @@ void ChainBuilder::start(int target_agent, const AgentGraph& g) {
 
 std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>& moving) {
   std::vector<int> newly;
-  if (closed_ || last_ < 0) return newly;
+  if (closed_ || last_ < 0 || target_agent_ < 0) return newly;
   const std::vector<int> depth = depths(g);
   while (!g.linked(last_, g.base())) {
     // The moving agent linked to L with the smallest finite depth; ties go to
@@ -57,12 +57,17 @@ void ChainBuilder::close(const AgentGraph& g, bool any_agent) {
   closed_ = true;
 }
 
-void ChainBuilder::drop(int agent) {
-  if (agent < 0 || agent >= static_cast<int>(stopped_.size())) return;
-  stopped_[agent] = false;
-  std::erase(order_, agent);
-  if (last_ == agent) last_ = order_.empty() ? -1 : order_.back();
-  if (target_agent_ == agent) target_agent_ = -1;
+std::vector<int> ChainBuilder::drop(int agent) {
+  std::vector<int> freed;
+  if (agent < 0 || agent >= static_cast<int>(stopped_.size()) || closed_) return freed;
+  const auto it = std::find(order_.begin(), order_.end(), agent);
+  if (it == order_.end()) return freed;
+  for (auto k = it + 1; k != order_.end(); ++k) freed.push_back(*k);
+  for (auto k = it; k != order_.end(); ++k) stopped_[*k] = false;
+  order_.erase(it, order_.end());
+  last_ = order_.empty() ? -1 : order_.back();
+  if (agent == target_agent_) target_agent_ = -1;
+  return freed;
 }
 
 }  // namespace antsar

@@ -33,9 +33,13 @@ class ChainBuilder {
   // Valid once closed(): agent ids from the victim to the base (S excluded).
   const std::vector<int>& route() const { return route_; }
   double route_cost() const { return route_cost_; }
-  // An agent died: it is no longer stopped, and if it was L, L falls back to
-  // the most recently stopped live agent.
-  void drop(int agent);
+  // An agent died. If it was stopped, the chain is cut there: it and every
+  // agent stopped after it are no longer stopped, L falls back to the agent
+  // stopped just before it, and the procedure carries on from there. If it
+  // was T's agent, nothing is stopped any more (target_agent() is -1 and
+  // step() does nothing): the caller restarts the search. Returns the live
+  // agents that are no longer stopped, in stopping order.
+  std::vector<int> drop(int agent);
 
  private:
   void close(const AgentGraph& g, bool any_agent);

@@ -57,7 +57,7 @@ class AgentNode {
         p_(make_participant(opt)), setup_t_(p_), tick_t_(p_), orders_t_(p_), pher_t_(p_), move_t_(p_),
         status_t_(p_), report_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), orders_(p_, orders_t_),
         pher_in_(p_, pher_t_, pheromone_qos()), pher_out_(p_, pher_t_, pheromone_qos()), moves_(p_, move_t_),
-        status_(p_, status_t_), reports_(p_, report_t_) {}
+        status_(p_, status_t_), reports_(p_, report_t_), peers_(p_, status_t_), gone_(s.agents, false) {}
 
   int run();
 
@@ -104,6 +104,8 @@ class AgentNode {
   dds::Writer<antsar_Move> moves_;
   dds::Writer<antsar_AgentStatus> status_;
   dds::Writer<antsar_AgentReport> reports_;
+  dds::Reader<antsar_AgentStatus> peers_;  // to stop waiting for a dead peer
+  std::vector<bool> gone_;
 
   int width_ = 0, height_ = 0;
   std::vector<std::unique_ptr<Hosted>> team_;
@@ -260,6 +262,14 @@ void AgentNode::receive_pheromones(int64_t tick) {
     for (auto& e : expected) n += e.size();
     return n;
   };
+  // A peer whose liveliness is gone will send nothing more.
+  auto forget_gone = [&] {
+    peers_.take_all([&](const antsar_AgentStatus& st, const dds::SampleInfo& info) {
+      if (st.id < s_.agents) gone_[st.id] = info.instance_state != dds::InstanceState::kAlive;
+    });
+    for (auto& e : expected)
+      std::erase_if(e, [&](const std::pair<int, int>& k) { return gone_[k.first]; });
+  };
   const auto deadline = after_ms(opt_.timeout_ms);
   const bool wait = opt_.clock == Clock::Lockstep;
   while (true) {
@@ -289,6 +299,8 @@ void AgentNode::receive_pheromones(int64_t tick) {
       inbox_.erase(it);
     }
     if (!wait || missing() == 0 || Clk::now() > deadline) break;
+    forget_gone();
+    if (missing() == 0) break;
     pher_in_.wait_until(std::min(deadline, after_ms(50)));
   }
   if (missing() > 0) spdlog::debug("agents {}+: {} pheromone messages missing at tick {}", first_, missing(), tick);

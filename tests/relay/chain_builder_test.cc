@@ -219,26 +219,24 @@ TEST(ChainBuilder, DropOfTheLastStoppedFallsBackToThePreviousOne) {
   cb2.drop(6);
   cb2.drop(5);
   EXPECT_EQ(cb2.last(), 4);
-  cb2.drop(3);  // a middle one: L stays
-  EXPECT_EQ(cb2.last(), 4);
-  cb2.drop(4);
+  // A middle one cuts the chain there: 4 is no longer stopped, L is 0.
+  EXPECT_EQ(cb2.drop(3), (std::vector<int>{4}));
   EXPECT_EQ(cb2.last(), 0);  // back to T's agent
+  EXPECT_EQ(cb2.stopped(), stopped_set({0}));
+  EXPECT_TRUE(cb2.drop(4).empty());  // no longer stopped: nothing to do
+  EXPECT_EQ(cb2.last(), 0);
 }
 
-// PROBABLE BUG (liveness; reported to the lead, disabled so the suite stays
-// green): drop() of a stopped agent in the middle of the chain leaves a gap
-// that is never repaired. The procedure goes on from L, L reaches S, the
-// Dijkstra over the stopped agents finds no route across the gap, and from
-// then on every step() sees L linked to S, stops nobody and fails to close
-// again, although a moving agent sits exactly where the dead one was.
-// Failing assertion: EXPECT_TRUE(cb.closed()) below.
-TEST(ChainBuilder, DISABLED_DropInTheMiddleStillLetsTheChainClose) {
+// A stopped agent in the middle of the chain dies: the chain is cut there
+// (the agents stopped after it move again) and grows back across the gap.
+TEST(ChainBuilder, DropInTheMiddleStillLetsTheChainClose) {
   Scene s(hall(), radio(WallModel::Impenetrable));
   ChainBuilder cb(kN);
   cb.start(0, AgentGraph(s.links, layout_a(), kS));
   ASSERT_EQ(cb.step(AgentGraph(s.links, layout_b(), kS), all_but({0, 7})), (std::vector<int>{3, 4, 5, 6}));
-  cb.drop(4);  // agent 4 at (25,2), between 3 (29,2) and 5 (21,2), dies
-  EXPECT_EQ(cb.last(), 6);
+  // Agent 4 at (25,2), between 3 (29,2) and 5 (21,2), dies.
+  EXPECT_EQ(cb.drop(4), (std::vector<int>{5, 6}));
+  EXPECT_EQ(cb.last(), 3);
   // Agent 1 (moving) now stands at (25,2), 4 m from both 3 and 5; 10 and 11
   // arrive next to 6 as in layout C.
   auto pos = layout_c();
@@ -248,25 +246,21 @@ TEST(ChainBuilder, DISABLED_DropInTheMiddleStillLetsTheChainClose) {
   const AgentGraph g(s.links, pos, kS, alive);
   ASSERT_TRUE(g.linked(1, 3));
   ASSERT_TRUE(g.linked(1, 5));
-  for (int tick = 0; tick < 10 && !cb.closed(); ++tick) cb.step(g, all_but({0, 3, 4, 5, 6, 7}));
+  for (int tick = 0; tick < 10 && !cb.closed(); ++tick) cb.step(g, all_but({0, 3, 4, 7}));
   EXPECT_TRUE(cb.closed()) << "the chain never closes across the gap left by agent 4";
   if (cb.closed()) expect_route_over_stopped(cb, g);
 }
 
-// BUG (latent; reported to the lead, disabled because it crashes the
-// binary): drop() of T's agent sets target_agent() to -1 but leaves L and the
-// other stopped agents; the next step() that brings L to S calls close(),
-// which runs cheapest_path(g, -1, S) and indexes its arrays with -1
-// (segmentation fault here). The mission avoids it today by replacing the
-// ChainBuilder when T's agent dies, but the class accepts the call. Expected
-// here: no crash, and no chain without T's agent.
-TEST(ChainBuilder, DISABLED_DropOfTheTargetAgentDoesNotCrashLaterSteps) {
+// T's agent dies: nothing stays stopped and later steps do nothing (the
+// mission restarts the search); no chain without T's agent.
+TEST(ChainBuilder, DropOfTheTargetAgentDoesNotCrashLaterSteps) {
   Scene s(hall(), radio(WallModel::Impenetrable));
   ChainBuilder cb(kN);
   cb.start(0, AgentGraph(s.links, layout_a(), kS));
   ASSERT_EQ(cb.step(AgentGraph(s.links, layout_b(), kS), all_but({0, 7})), (std::vector<int>{3, 4, 5, 6}));
-  cb.drop(0);
-  EXPECT_EQ(cb.last(), 6);
+  EXPECT_EQ(cb.drop(0), (std::vector<int>{3, 4, 5, 6}));
+  EXPECT_EQ(cb.last(), -1);
+  EXPECT_EQ(cb.target_agent(), -1);
   std::vector<bool> alive(kN, true);
   alive[0] = false;
   const AgentGraph g(s.links, layout_b(), kS, alive);

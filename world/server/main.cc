@@ -47,7 +47,7 @@ class WorldServer {
         status_(p_, status_t_), orders_(p_, orders_t_), reports_(p_, report_t_), results_(p_, result_t_),
         alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
         move_(s.agents, Dir::Stay), have_move_(s.agents, false), last_energy_(s.agents, 0.0),
-        reports_in_(s.agents) {}
+        reports_in_(s.agents), last_heard_(s.agents, Clk::now()), suspect_(s.agents, false) {}
 
   int run();
 
@@ -96,6 +96,10 @@ class WorldServer {
   std::vector<Report> reports_in_;
   std::vector<int> deaths_;  // (id) in order of notice
   std::vector<int64_t> death_ticks_;
+  std::vector<double> death_ms_;          // notice delay after the agent's last move
+  std::vector<Clk::time_point> last_heard_;
+  std::vector<bool> suspect_;
+  static constexpr double kSilenceMs = 1000;
   int64_t tick_ = 0;
   OrdersMsg last_orders_;
   // Facts at discovery and at closing.
@@ -131,14 +135,30 @@ void WorldServer::poll_status() {
     }
     if (st.id >= n()) return;
     if (info.instance_state == dds::InstanceState::kAlive) {
-      if (info.valid) ready_[st.id] = true;
+      if (info.valid) {
+        ready_[st.id] = true;
+        suspect_[st.id] = false;
+        last_heard_[st.id] = Clk::now();
+      }
     } else if (alive_[st.id] && ready_[st.id]) {
-      alive_[st.id] = false;
-      deaths_.push_back(st.id);
-      death_ticks_.push_back(tick_);
-      spdlog::warn("antsar-world: agent {} is gone (liveliness lost) at tick {}", st.id, tick_);
+      suspect_[st.id] = true;  // liveliness lost: dead unless it still talks
     }
   });
+  // Lost packets can cost a live agent its liveliness for a moment, so an
+  // agent is only dead when its liveliness is gone and it has been silent
+  // for kSilenceMs as well.
+  const auto now = Clk::now();
+  for (int i = 0; i < n(); ++i) {
+    if (!suspect_[i] || !alive_[i] || reports_in_[i].have) continue;  // reported: it ended normally
+    const double silent = std::chrono::duration<double, std::milli>(now - last_heard_[i]).count();
+    if (silent < kSilenceMs) continue;
+    alive_[i] = false;
+    suspect_[i] = false;
+    deaths_.push_back(i);
+    death_ticks_.push_back(tick_);
+    death_ms_.push_back(silent);
+    spdlog::warn("antsar-world: agent {} is gone (liveliness lost, silent {:.0f} ms) at tick {}", i, silent, tick_);
+  }
 }
 
 void WorldServer::await_ready() {
@@ -170,6 +190,8 @@ void WorldServer::collect_moves(int64_t tick) {
         return;
       }
       last_energy_[m.id] = m.energy;
+      last_heard_[m.id] = Clk::now();
+      suspect_[m.id] = false;
       if (m.tick != tick) return;  // late (after its deadline) or stale
       move_[m.id] = static_cast<Dir>(m.dir);
       have_move_[m.id] = true;
@@ -364,7 +386,7 @@ RunResult WorldServer::assemble(int64_t ticks) {
   e["bad_moves"] = bad_moves_;
   e["bad_orders"] = bad_orders_;
   nlohmann::json dead = nlohmann::json::array();
-  for (size_t k = 0; k < deaths_.size(); ++k) dead.push_back({{"agent", deaths_[k]}, {"tick", death_ticks_[k]}});
+  for (size_t k = 0; k < deaths_.size(); ++k) dead.push_back({{"agent", deaths_[k]}, {"tick", death_ticks_[k]}, {"noticed_after_ms", death_ms_[k]}});
   e["dead_agents"] = dead;
   int missing = 0;
   for (int i = 0; i < n(); ++i) missing += !reports_in_[i].have;

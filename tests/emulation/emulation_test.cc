@@ -1,0 +1,249 @@
+// The multi-process emulation (antsar run) against the in-process engine,
+// and under faults: lockstep without faults must give the same JSON.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "launcher/engine.h"
+#include "process_util.h"
+
+namespace antsar {
+namespace {
+
+using nlohmann::json;
+using test::bin;
+
+const char* kUMaze =
+    "#######################\n"
+    "#S....................#\n"
+    "#####################.#\n"
+    "#T....................#\n"
+    "#######################\n";
+
+std::string temp(const std::string& name) { return testing::TempDir() + name; }
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = temp(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Runs `antsar run` with the scenario flags on its own domain; returns the
+// exit code and fills the JSON; asserts no process of the run is left.
+int run_emulation(const std::vector<std::string>& flags, int domain, json& out, std::string* log_text = nullptr) {
+  const std::string json_path = temp("run-" + std::to_string(domain) + ".json");
+  std::vector<std::string> args = {bin("antsar"), "run", "--domain", std::to_string(domain), "--json", json_path,
+                                   "--quiet", "--wall-timeout", "240", "--timeout-ms", "20000"};
+  args.insert(args.end(), flags.begin(), flags.end());
+  test::Proc p = test::start(args, temp("run-" + std::to_string(domain) + ".log"));
+  const int code = test::wait_for(p, std::chrono::seconds(300));
+  EXPECT_TRUE(test::none_left(domain)) << "processes of domain " << domain << " left behind";
+  const std::string text = test::slurp(json_path);
+  if (log_text) *log_text = test::slurp(temp("run-" + std::to_string(domain) + ".log"));
+  out = text.empty() ? json() : json::parse(text);
+  return code;
+}
+
+json run_sim(const std::vector<std::string>& flags) {
+  const std::string json_path = temp("sim.json");
+  std::vector<std::string> args = {bin("antsar"), "sim", "--json", json_path, "--quiet"};
+  args.insert(args.end(), flags.begin(), flags.end());
+  test::Proc p = test::start(args, temp("sim.log"));
+  test::wait_for(p, std::chrono::seconds(120));
+  return json::parse(test::slurp(json_path));
+}
+
+void expect_same(json sim, json run) {
+  ASSERT_TRUE(run.contains("emulation"));
+  run.erase("emulation");  // timings and counters of the emulation only
+  EXPECT_EQ(sim.dump(1), run.dump(1));
+}
+
+struct Case {
+  std::string name;
+  std::vector<std::string> flags;
+};
+
+class Equivalence : public testing::TestWithParam<std::tuple<Case, int>> {};
+
+TEST_P(Equivalence, LockstepRunEqualsSimFieldForField) {
+  const auto& [c, domain] = GetParam();
+  std::vector<std::string> flags = c.flags;
+  if (c.name.rfind("umaze", 0) == 0) flags.insert(flags.end(), {"--maze", write_file(c.name + ".txt", kUMaze)});
+  json run;
+  const int code = run_emulation(flags, domain, run);
+  const json sim = run_sim(flags);
+  ASSERT_FALSE(run.is_null()) << "no result JSON";
+  EXPECT_EQ(code, sim["ok"].get<bool>() ? 0 : 1);
+  expect_same(sim, run);
+}
+
+const std::vector<std::string> kM1_10 = {"--preset", "M1", "--agents", "10", "--max-ticks", "1500"};
+
+std::vector<std::string> with(std::vector<std::string> base, std::vector<std::string> more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenarios, Equivalence,
+    testing::Values(
+        std::make_tuple(Case{"m1_random", with(kM1_10, {"--model", "random"})}, 180),
+        std::make_tuple(Case{"m1_AA", with(kM1_10, {"--model", "AA"})}, 181),
+        std::make_tuple(Case{"m1_iAA", with(kM1_10, {"--model", "iAA"})}, 182),
+        std::make_tuple(Case{"m1_iAAB", with(kM1_10, {"--model", "iAA-B"})}, 183),
+        std::make_tuple(Case{"m1_iAAR", with(kM1_10, {"--model", "iAA-R"})}, 184),
+        std::make_tuple(Case{"m1_penetrable", with(kM1_10, {"--walls", "penetrable", "--seed", "3"})}, 185),
+        std::make_tuple(Case{"umaze_penetrable", {"--agents", "8", "--walls", "penetrable"}}, 186),
+        std::make_tuple(Case{"umaze_depth_procedure", {"--agents", "20", "--seed", "1"}}, 187)),
+    [](const auto& info) { return std::get<0>(info.param).name; });
+
+TEST(Emulation, DepthProcedureScenarioReallyUsesIt) {
+  json run;
+  const int code =
+      run_emulation({"--maze", write_file("umaze_d.txt", kUMaze), "--agents", "20", "--seed", "1"}, 188, run);
+  ASSERT_EQ(code, 0);
+  EXPECT_TRUE(run["ok"].get<bool>());
+  EXPECT_GT(run["phase2"]["ticks"].get<int>(), 0);
+  EXPECT_GE(run["phase2"]["hops"].get<int>(), 9);
+  EXPECT_EQ(run["emulation"]["processes"], 20);
+  EXPECT_EQ(run["emulation"]["hovers"], 0);
+}
+
+TEST(Emulation, AgentsPerProcessGiveTheSameResult) {
+  const std::vector<std::string> flags = {"--preset", "M1", "--agents", "12", "--max-ticks", "1500", "--model", "iAA-R"};
+  json run;
+  run_emulation(with(flags, {"--agents-per-process", "4"}), 189, run);
+  ASSERT_FALSE(run.is_null());
+  EXPECT_EQ(run["emulation"]["processes"], 3);
+  expect_same(run_sim(flags), run);
+}
+
+TEST(Emulation, KilledAgentMidSearchIsDroppedAndTheRunGoesOn) {
+  json run;
+  const int code = run_emulation({"--maze", write_file("umaze_k.txt", kUMaze), "--agents", "8", "--walls",
+                                  "penetrable", "--crash", "3@20", "--max-ticks", "20000"},
+                                 190, run);
+  ASSERT_FALSE(run.is_null());
+  EXPECT_EQ(code, 0);
+  EXPECT_TRUE(run["found"].get<bool>());
+  ASSERT_EQ(run["emulation"]["dead_agents"].size(), 1u);
+  const json& dead = run["emulation"]["dead_agents"][0];
+  EXPECT_EQ(dead["agent"], 3);
+  EXPECT_GE(dead["tick"].get<int>(), 20);
+  EXPECT_LT(dead["noticed_after_ms"].get<double>(), 2000.0);
+  EXPECT_GT(run["phase1"]["ticks"].get<int>(), 20);
+  for (const auto& a : run["phase2"]["route"]) EXPECT_NE(a, 3);
+}
+
+TEST(Emulation, KilledAgentWhileTheChainFormsDoesNotStopIt) {
+  const std::string maze = write_file("umaze_c.txt", kUMaze);
+  const std::vector<std::string> flags = {"--maze", maze, "--agents", "20", "--seed", "1"};
+  const json sim = run_sim(flags);
+  ASSERT_TRUE(sim["ok"].get<bool>());
+  const int disc = sim["phase1"]["ticks"].get<int>();
+  ASSERT_GT(sim["phase2"]["ticks"].get<int>(), 5);
+  // An agent the in-process run stops as a relay, killed just after discovery.
+  const int target = sim["phase1"]["target_agent"].get<int>();
+  int victim = -1;
+  for (const auto& a : sim["phase2"]["route"])
+    if (a != target) victim = a.get<int>();
+  ASSERT_GE(victim, 0);
+  json run;
+  const int code = run_emulation(
+      with(flags, {"--crash", std::to_string(victim) + "@" + std::to_string(disc + 2), "--max-ticks", "30000"}), 191,
+      run);
+  ASSERT_FALSE(run.is_null());
+  EXPECT_EQ(code, 0) << run.dump();
+  EXPECT_TRUE(run["phase2"]["closed"].get<bool>());
+  ASSERT_EQ(run["emulation"]["dead_agents"].size(), 1u);
+  EXPECT_LT(run["emulation"]["dead_agents"][0]["noticed_after_ms"].get<double>(), 2000.0);
+  for (const auto& a : run["phase2"]["route"]) EXPECT_NE(a.get<int>(), victim);
+}
+
+TEST(Emulation, TwentyPercentLossStillFindsAndCloses) {
+  json run;
+  const int code = run_emulation({"--maze", write_file("umaze_l.txt", kUMaze), "--agents", "20", "--loss", "0.2",
+                                  "--max-ticks", "30000"},
+                                 192, run);
+  ASSERT_FALSE(run.is_null());
+  EXPECT_EQ(code, 0);
+  EXPECT_TRUE(run["found"].get<bool>());
+  EXPECT_TRUE(run["phase2"]["closed"].get<bool>());
+  EXPECT_TRUE(run["ok"].get<bool>());
+  // Loss means fewer accepted samples than the same run without loss sends.
+  EXPECT_LT(run["emulation"]["pheromone_samples_accepted"].get<double>(),
+            run["messages"]["sent"].get<double>() * 20);
+}
+
+TEST(Emulation, DelayJitterAndDuplicatesStillFinish) {
+  json run;
+  const int code = run_emulation({"--maze", write_file("umaze_j.txt", kUMaze), "--agents", "8", "--walls",
+                                  "penetrable", "--delay", "5", "--jitter", "3", "--duplicate", "0.3"},
+                                 193, run);
+  ASSERT_FALSE(run.is_null());
+  EXPECT_EQ(code, 0);
+  EXPECT_TRUE(run["ok"].get<bool>());
+}
+
+TEST(Emulation, DdsLevelLossIsSurvivedByReliableTopics) {
+  json run;
+  const int code = run_emulation({"--maze", write_file("umaze_x.txt", kUMaze), "--agents", "6", "--walls",
+                                  "penetrable", "--dds-loss", "50"},
+                                 194, run);
+  ASSERT_FALSE(run.is_null());
+  EXPECT_EQ(code, 0);
+  // Reliable topics retransmit: the result is still the fault-free one.
+  expect_same(run_sim({"--maze", temp("umaze_x.txt"), "--agents", "6", "--walls", "penetrable"}), run);
+}
+
+TEST(Emulation, FreeRunClockFinishes) {
+  json run;
+  const int code = run_emulation({"--maze", write_file("umaze_f.txt", kUMaze), "--agents", "6", "--walls",
+                                  "penetrable", "--clock", "free", "--tick-ms", "20"},
+                                 195, run);
+  ASSERT_FALSE(run.is_null());
+  EXPECT_EQ(code, 0);
+  EXPECT_TRUE(run["found"].get<bool>());
+  EXPECT_EQ(run["emulation"]["clock"], "free");
+}
+
+TEST(Emulation, KillingTheLauncherTakesEveryChildWithIt) {
+  const int domain = 196;
+  test::Proc p = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6",
+                              "--preset", "M3", "--quiet"},
+                             temp("orphan.log"));
+  // Wait until the world and all agents run.
+  const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
+  for (int i = 0; i < 500 && test::processes_with(needles).size() < 8; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(test::processes_with(needles).size(), 8u);
+  kill(p.pid, SIGKILL);
+  test::wait_for(p, std::chrono::seconds(10));
+  EXPECT_TRUE(test::none_left(domain));
+}
+
+TEST(Emulation, SigtermEndsTheRunAndEveryChild) {
+  const int domain = 197;
+  test::Proc p = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6",
+                              "--preset", "M3", "--quiet"},
+                             temp("sigterm.log"));
+  const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
+  for (int i = 0; i < 500 && test::processes_with(needles).size() < 8; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(p.pid, SIGTERM);
+  EXPECT_EQ(test::wait_for(p, std::chrono::seconds(20)), 130);
+  EXPECT_TRUE(test::none_left(domain));
+}
+
+TEST(Emulation, BadInputIsAOneLineErrorAndNoProcess) {
+  json run;
+  std::string log;
+  const int code = run_emulation({"--maze", "/nonexistent.txt"}, 198, run, &log);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(log.find("antsar: error:"), std::string::npos) << log;
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+}
+
+}  // namespace
+}  // namespace antsar

@@ -1,0 +1,102 @@
+// Starting, waiting for and finding processes in emulation tests. Every
+// process a test starts is ended by that test, by its pid.
+#pragma once
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace antsar::test {
+
+inline std::string bin(const std::string& name) { return std::string(ANTSAR_BINARY_DIR) + "/bin/" + name; }
+
+struct Proc {
+  pid_t pid = -1;
+  std::string log;
+};
+
+inline Proc start(const std::vector<std::string>& args, const std::string& log) {
+  Proc p;
+  p.log = log;
+  p.pid = fork();
+  if (p.pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+      close(fd);
+    }
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return p;
+}
+
+// Waits for p; after `timeout` kills it (SIGKILL, by pid) and returns -1.
+inline int wait_for(Proc& p, std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  int status = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(p.pid, &status, WNOHANG) == p.pid) {
+      p.pid = -1;
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(p.pid, SIGKILL);
+  waitpid(p.pid, &status, 0);
+  p.pid = -1;
+  return -1;
+}
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+// Pids of processes whose command line holds every one of `needles`.
+inline std::vector<pid_t> processes_with(const std::vector<std::string>& needles) {
+  std::vector<pid_t> found;
+  DIR* d = opendir("/proc");
+  if (!d) return found;
+  while (dirent* e = readdir(d)) {
+    const pid_t pid = static_cast<pid_t>(std::atoi(e->d_name));
+    if (pid <= 0) continue;
+    std::string cmd = slurp("/proc/" + std::string(e->d_name) + "/cmdline");
+    for (char& c : cmd)
+      if (c == '\0') c = ' ';
+    bool all = !cmd.empty();
+    for (const auto& n : needles) all = all && cmd.find(n) != std::string::npos;
+    // Zombies have an empty cmdline; they are not running.
+    if (all) found.push_back(pid);
+  }
+  closedir(d);
+  return found;
+}
+
+// Polls until no process of domain `domain` is left (true) or 10 s passed.
+inline bool none_left(int domain) {
+  const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
+  for (int i = 0; i < 500; ++i) {
+    if (processes_with(needles).empty()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (pid_t p : processes_with(needles)) kill(p, SIGKILL);  // never leave them behind
+  return false;
+}
+
+}  // namespace antsar::test
