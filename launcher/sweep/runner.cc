@@ -50,7 +50,9 @@ class ProgressBar {
     double since = std::chrono::duration<double>(now - last_).count();
     if (!final && mode_ == 1 && since < 0.2) return;
     if (!final && mode_ == 2 && since < 5.0) return;
+    if (final && mode_ == 2 && printed_ == done) return;  // already said
     last_ = now;
+    printed_ = done;
     double elapsed = std::chrono::duration<double>(now - start_).count();
     double rate = elapsed > 0 ? executed / elapsed : 0.0;
     size_t left = total_ - std::min(total_, done);
@@ -79,6 +81,7 @@ class ProgressBar {
   int mode_;
   size_t total_;
   size_t done_;
+  size_t printed_ = static_cast<size_t>(-1);
   Clock::time_point start_, last_;
 };
 

@@ -95,6 +95,13 @@ std::string render_svg(const ChartData& c) {
     for (double v : s.lo) take(v);
     for (double v : s.hi) take(v);
   }
+  // Non-negative means (counts, shares, energies): the axis starts at 0 and
+  // an error bar reaching below it is clipped there.
+  bool nonneg_means = true;
+  for (auto& s : c.series)
+    for (double v : s.y)
+      if (std::isfinite(v) && v < 0) nonneg_means = false;
+  if (!c.log_y && nonneg_means && std::isfinite(lo) && lo < 0) lo = 0;
   bool empty = !std::isfinite(lo);
   if (empty) { lo = c.log_y ? 1 : 0; hi = c.log_y ? 10 : 1; }
 
@@ -209,8 +216,13 @@ std::string render_svg(const ChartData& c) {
       const char* color = kPalette[s % kPaletteSize];
       for (size_t i = 0; i < nx; ++i) {
         double v = at(c.series[s].y, i);
-        if (!std::isfinite(v) || (c.log_y && v <= 0)) continue;
         double x0 = ml + i * gw + gw * 0.1 + s * bw;
+        if (!std::isfinite(v) || (c.log_y && v <= 0)) {
+          // No successful run here: say so rather than leave a silent gap.
+          o << "<text x=\"" << num(x0 + bw * 0.46) << "\" y=\"" << num(base - 4)
+            << "\" text-anchor=\"middle\" font-size=\"9\" fill=\"" << color << "\">n/a</text>\n";
+          continue;
+        }
         double yy = ymap(v);
         double top = std::min(yy, base), h = std::fabs(base - yy);
         o << "<rect x=\"" << num(x0) << "\" y=\"" << num(top) << "\" width=\"" << num(bw * 0.92)
@@ -233,7 +245,10 @@ std::string render_svg(const ChartData& c) {
           pen = false;
           continue;
         }
-        path += (pen ? "L" : "M") + num(xcenter(i) + dodge) + " " + num(ymap(v));
+        path += pen ? 'L' : 'M';
+        path += num(xcenter(i) + dodge);
+        path += ' ';
+        path += num(ymap(v));
         pen = true;
       }
       if (!path.empty())
