@@ -44,6 +44,20 @@ Backend engine_backend() {
   };
   b.canonical = [keys = b.param_keys](const Params& params) {
     Scenario s = apply(params);
+    // A base or target equal to the maze's own S / T is the default: the
+    // same scenario, so the same seed (and a run shared between parts).
+    if (s.base || s.target) {
+      try {
+        Scenario own = s;
+        own.base.reset();
+        own.target.reset();
+        const Grid g = scenario_grid(own);
+        if (s.base && *s.base == g.base()) s.base.reset();
+        if (s.target && *s.target == g.target()) s.target.reset();
+      } catch (const std::exception&) {
+        // an unbuildable maze fails in its runs, with the reason
+      }
+    }
     const Scenario d;
     Params out;
     for (auto& k : keys) {

@@ -30,10 +30,37 @@ std::string value_of(const Params& p, const std::string& key) {
 
 std::string shown(const std::string& v) { return v.empty() ? "(default)" : v; }
 
+// Axis and legend text for the common metrics (the tables keep the names).
+std::string metric_text(const std::string& m) {
+  static const std::pair<const char*, const char*> kText[] = {
+      {"phase1.team_steps", "team steps (Phase I)"},
+      {"phase1.team_energy", "team energy (Phase I)"},
+      {"phase1.ticks", "ticks to discovery"},
+      {"phase1.coverage", "coverage"},
+      {"phase1.mapped_coverage", "mapped coverage"},
+      {"phase2.ticks", "Phase II ticks (discovery to closed chain)"},
+      {"phase2.hops", "hops in the relay route"},
+      {"phase2.cost", "relay route cost (m)"},
+      {"phase2.energy", "Phase II team energy"},
+      {"return.ticks", "return ticks"},
+      {"total_energy", "total team energy"},
+      {"complexity", "maze complexity (turns)"},
+  };
+  for (auto& [k, t] : kText)
+    if (m == k) return t;
+  return m;
+}
+
 std::string label_for(const Figure& f, const std::string& value) {
   for (auto& [k, l] : f.labels)
     if (k == value) return l;
   return shown(value);
+}
+
+std::string metric_label(const Figure& f, const std::string& m) {
+  for (auto& [k, l] : f.labels)
+    if (k == m) return l;
+  return metric_text(m);
 }
 
 std::string setting_label(const Setting& s) {
@@ -50,9 +77,10 @@ std::string file_safe(const std::string& s) {
   for (char c : s) {
     bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
               c == '-' || c == '_';
-    out += ok ? c : '_';
+    char ch = ok ? c : '_';
+    if (ch == '_' && !out.empty() && out.back() == '_') continue;  // no "__"
+    out += ch;
   }
-  while (out.find("__") != std::string::npos) out.replace(out.find("__"), 2, "_");
   return out;
 }
 
@@ -225,9 +253,9 @@ std::vector<ChartFile> write_outputs(const std::string& dir_name, const Experime
           c.log_y = f.log_y;
           c.x_label = f.x_label.empty() ? f.x : f.x_label;
           c.y_label = !f.y_label.empty() && (f.combine || f.y.size() == 1) ? f.y_label
-                      : f.combine ? "value" : ys[0];
+                      : f.combine ? "value" : metric_label(f, ys[0]);
           std::string title = f.title.empty() ? (part.title.empty() ? part.name : part.title) : f.title;
-          if (!f.combine && f.y.size() > 1) title += ": " + label_for(f, ys[0]);
+          if (!f.combine && f.y.size() > 1) title += ": " + metric_label(f, ys[0]);
           if (!f.panel.empty()) title += " (" + f.panel + "=" + label_for(f, pv) + ")";
           c.title = title;
           c.note = "mean of successful runs; error bars: 95% CI";
@@ -262,7 +290,7 @@ std::vector<ChartFile> write_outputs(const std::string& dir_name, const Experime
             c.series.push_back(std::move(s));
           };
           if (f.combine) {
-            for (auto& m : ys) add_series(label_for(f, m), {}, m);
+            for (auto& m : ys) add_series(metric_label(f, m), {}, m);
           } else {
             for (auto& combo : combos) {
               std::string name;
@@ -270,7 +298,7 @@ std::vector<ChartFile> write_outputs(const std::string& dir_name, const Experime
                 if (k) name += ", ";
                 name += label_for(f, combo[k]);
               }
-              add_series(name.empty() ? label_for(f, ys[0]) : name, combo, ys[0]);
+              add_series(name.empty() ? metric_label(f, ys[0]) : name, combo, ys[0]);
             }
           }
           std::string file = f.name;

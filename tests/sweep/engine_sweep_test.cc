@@ -95,6 +95,18 @@ TEST_F(EngineSweep, BuiltinsAreValidForTheEngine) {
   }
 }
 
+TEST_F(EngineSweep, CanonicalSettingsIgnoreDefaultsAndOrder) {
+  Backend b = engine_backend();
+  const Params a = b.canonical({{"preset", "M3"}, {"agents", "100"}, {"model", "iAA"}});
+  EXPECT_EQ(a, (Params{{"preset", "M3"}}));
+  // The maze's own target written out is the default.
+  EXPECT_EQ(b.canonical({{"target", "49,49"}, {"preset", "M3"}}), a);
+  EXPECT_EQ(b.canonical({{"target", "25,25"}, {"preset", "M3"}}),
+            (Params{{"preset", "M3"}, {"target", "25,25"}}));
+  EXPECT_EQ(b.canonical({{"agents", "200"}, {"walls", "penetrable"}}),
+            b.canonical({{"walls", "penetrable"}, {"agents", "200"}}));
+}
+
 TEST_F(EngineSweep, SmallSweepWritesEveryOutput) {
   SweepArgs a;
   a.experiment = write("tiny.toml", kTiny).string();
