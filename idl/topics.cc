@@ -34,6 +34,8 @@ Qos tick() { return Qos().reliable(DDS_SECS(1)).keep_last(8).volatile_durability
 
 Qos orders() { return Qos().reliable(DDS_SECS(1)).keep_last(8).volatile_durability(); }
 
+Qos delivery() { return Qos().reliable(DDS_SECS(1)).keep_last(8).volatile_durability(); }
+
 Qos agent_report() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
 
 }  // namespace antsar::dds::topic_qos

@@ -56,6 +56,7 @@ Qos setup();         // reliable, keep_last 1, transient_local
 Qos tick();          // reliable, keep_last 8
 Qos orders();        // reliable, keep_last 8
 Qos agent_report();  // reliable, keep_last 1 per id, transient_local
+Qos delivery();      // reliable, keep_last 8 (give it a partition per process)
 }  // namespace topic_qos
 
 #define ANTSAR_DDS_TOPIC_TRAITS(Type, qosfn)                                     \
@@ -78,6 +79,7 @@ ANTSAR_DDS_TOPIC_TRAITS(Setup, setup)
 ANTSAR_DDS_TOPIC_TRAITS(WorldTick, tick)
 ANTSAR_DDS_TOPIC_TRAITS(Orders, orders)
 ANTSAR_DDS_TOPIC_TRAITS(AgentReport, agent_report)
+ANTSAR_DDS_TOPIC_TRAITS(Delivery, delivery)
 #undef ANTSAR_DDS_TOPIC_TRAITS
 
 // ---- IDL sequences ------------------------------------------------------

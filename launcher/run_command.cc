@@ -62,6 +62,9 @@ std::string self_dir() {
 // Starts a child that dies with the launcher (PDEATHSIG survives exec; the
 // child also checks its parent itself, closing the race before prctl).
 pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
@@ -74,9 +77,6 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
         close(fd);
       }
     }
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
     execv(argv[0], argv.data());
     std::fprintf(stderr, "antsar run: cannot start %s\n", argv[0]);
     _exit(127);
@@ -158,8 +158,8 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   sigaction(SIGHUP, &sa, nullptr);
 
   std::vector<Child> kids;
-  std::vector<std::string> wargs = {"--json", json_file, "--summary", summary_file, "--processes",
-                                    std::to_string(processes)};
+  std::vector<std::string> wargs = {"--json", json_file, "--summary", summary_file, "--agents-per-process",
+                                    std::to_string(per)};
   if (!rs.svg.empty()) wargs.insert(wargs.end(), {"--svg", rs.svg});
   if (!rs.quiet) wargs.push_back("--progress");
   // The world's progress goes to our stderr; everything else to log files.

@@ -5,6 +5,7 @@
 // peers the world's radio medium lists, applies the relay's orders, and
 // filters, counts and drops anything malformed.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <deque>
@@ -56,16 +57,17 @@ class AgentNode {
       : opt_(opt), s_(s), first_(first), count_(count), processes_(processes), faults_(f), crash_at_(crash_at),
         p_(make_participant(opt)), setup_t_(p_), tick_t_(p_), orders_t_(p_), pher_t_(p_), move_t_(p_),
         status_t_(p_), report_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), orders_(p_, orders_t_),
-        pher_in_(p_, pher_t_, pheromone_qos()), pher_out_(p_, pher_t_, pheromone_qos()), moves_(p_, move_t_),
-        status_(p_, status_t_), reports_(p_, report_t_), peers_(p_, status_t_), gone_(s.agents, false) {}
+        delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)), pher_out_(p_, pher_t_, to_medium_qos()),
+        moves_(p_, move_t_), status_(p_, status_t_), reports_(p_, report_t_) {}
 
   int run();
 
  private:
-  static dds::Qos pheromone_qos() {
-    // Not ignore_local: agents hosted in one process hear each other too.
-    return dds::Qos().reliable(DDS_SECS(1)).keep_all().volatile_durability();
-  }
+  // Pheromone messages go to the medium (in the world-server) only, and
+  // come back as one Delivery per tick in this process's own partition:
+  // partitions filter at the source, so no process is sent another's traffic.
+  static dds::Qos to_medium_qos() { return dds::topic_qos::pheromone().partition(kMediumPartition); }
+  static dds::Qos delivery_qos(int first) { return dds::topic_qos::delivery().partition(delivery_partition(first)); }
   bool hosts(int id) const { return id >= first_ && id < first_ + count_; }
   Hosted& agent(int id) { return *team_[id - first_]; }
   void await_setup();
@@ -76,6 +78,8 @@ class AgentNode {
   void send_pheromones(int64_t tick);
   void receive_pheromones(int64_t tick);
   void take_pheromones();
+  bool valid(const antsar_Pheromone& m, int64_t tick) const;
+  void take_one(const antsar_Pheromone& m);
   bool accept(const Inbound& m, int receiver) const;
   void merge_delayed(int64_t tick, bool all);
   bool await_orders(int64_t tick);
@@ -99,13 +103,13 @@ class AgentNode {
   dds::Reader<antsar_Setup> setup_;
   dds::Reader<antsar_WorldTick> ticks_;
   dds::Reader<antsar_Orders> orders_;
-  dds::Reader<antsar_Pheromone> pher_in_;
+  dds::Topic<antsar_Delivery> delivery_t_;
+  dds::Reader<antsar_Delivery> deliveries_;
   dds::Writer<antsar_Pheromone> pher_out_;
   dds::Writer<antsar_Move> moves_;
   dds::Writer<antsar_AgentStatus> status_;
   dds::Writer<antsar_AgentReport> reports_;
-  dds::Reader<antsar_AgentStatus> peers_;  // to stop waiting for a dead peer
-  std::vector<bool> gone_;
+  std::set<int64_t> delivered_;  // ticks whose Delivery has arrived
 
   int width_ = 0, height_ = 0;
   std::vector<std::unique_ptr<Hosted>> team_;
@@ -145,7 +149,8 @@ void AgentNode::await_setup() {
 void AgentNode::await_peers() {
   const auto timeout = std::chrono::milliseconds(opt_.startup_ms);
   const auto n = static_cast<uint32_t>(processes_);
-  if (!pher_out_.wait_for_readers(n, timeout) || !pher_in_.wait_for_writers(n, timeout) ||
+  (void)n;
+  if (!pher_out_.wait_for_readers(1, timeout) || !deliveries_.wait_for_writers(1, timeout) ||
       !ticks_.wait_for_writers(1, timeout) || !moves_.wait_for_readers(1, timeout) ||
       !orders_.wait_for_writers(1, timeout))
     throw std::runtime_error("peers not matched within --startup-ms");
@@ -170,17 +175,38 @@ void AgentNode::write_status(bool force) {
 // A sample is hostile or malformed if it names unknown agents, a tick that
 // cannot exist yet, cells outside the map, or more entries than cells.
 void AgentNode::take_pheromones() {
-  pher_in_.take([&](const antsar_Pheromone& m, const dds::SampleInfo&) {
-    ++samples_in_;
-    const bool ok = m.sender < s_.agents && (m.receiver < s_.agents || m.receiver == dds::kBroadcast) &&
-                    m.kind <= dds::kPheromoneCatchUp && m.tick >= 1 && m.tick <= tick_ + 1 &&
-                    m.entries._length <= static_cast<uint32_t>(width_ * height_) &&
-                    (m.kind == dds::kPheromoneCatchUp) == (m.receiver != dds::kBroadcast);
+  deliveries_.take([&](const antsar_Delivery& d, const dds::SampleInfo&) {
+    // A delivery is taken whole or not at all: one malformed message (an
+    // unknown id, a tick that cannot exist yet, a cell outside the map, a
+    // sequence longer than the map) drops it, counted and logged.
+    bool ok = d.run == opt_.run && d.first == first_ && d.tick >= 1 && d.tick <= tick_ + 1 &&
+              d.messages._length <= static_cast<uint32_t>(4 * s_.agents * count_ + 16);
+    for (const antsar_Pheromone& m : dds::view(d.messages)) ok = ok && valid(m, d.tick);
     if (!ok) {
       ++rejected_;
-      spdlog::debug("agent {}: dropped a malformed pheromone sample (sender {}, tick {})", first_, m.sender, m.tick);
+      spdlog::warn("agents {}+: dropped a malformed delivery (tick {}, {} messages)", first_, d.tick,
+                   d.messages._length);
       return;
     }
+    delivered_.insert(d.tick);
+    for (const antsar_Pheromone& m : dds::view(d.messages)) take_one(m);
+  });
+}
+
+bool AgentNode::valid(const antsar_Pheromone& m, int64_t tick) const {
+  const auto cells = static_cast<uint32_t>(width_ * height_);
+  if (m.tick != tick || m.sender >= s_.agents || m.kind > dds::kPheromoneCatchUp || m.entries._length > cells)
+    return false;
+  if ((m.kind == dds::kPheromoneCatchUp) != (m.receiver != dds::kBroadcast)) return false;
+  if (m.receiver != dds::kBroadcast && m.receiver >= s_.agents) return false;
+  for (const auto& e : dds::view(m.entries))
+    if (e.cell >= cells || !(e.value >= 0.0f) || std::isinf(e.value)) return false;
+  return true;
+}
+
+void AgentNode::take_one(const antsar_Pheromone& m) {
+  {
+    ++samples_in_;
     if (m.receiver != dds::kBroadcast && !hosts(m.receiver)) return;  // someone else's catch-up
     if (m.tick < tick_) {
       ++filtered_;  // too late for its tick (lockstep deadline passed)
@@ -190,7 +216,7 @@ void AgentNode::take_pheromones() {
     in.entries.resize(m.entries._length);
     std::memcpy(in.entries.data(), m.entries._buffer, sizeof(PheromoneEntry) * m.entries._length);
     inbox_[m.tick].push_back(std::move(in));
-  });
+  }
 }
 
 // The radio filter: a deposit is heard from a sharing peer in range this
@@ -262,14 +288,7 @@ void AgentNode::receive_pheromones(int64_t tick) {
     for (auto& e : expected) n += e.size();
     return n;
   };
-  // A peer whose liveliness is gone will send nothing more.
-  auto forget_gone = [&] {
-    peers_.take_all([&](const antsar_AgentStatus& st, const dds::SampleInfo& info) {
-      if (st.id < s_.agents) gone_[st.id] = info.instance_state != dds::InstanceState::kAlive;
-    });
-    for (auto& e : expected)
-      std::erase_if(e, [&](const std::pair<int, int>& k) { return gone_[k.first]; });
-  };
+
   const auto deadline = after_ms(opt_.timeout_ms);
   const bool wait = opt_.clock == Clock::Lockstep;
   while (true) {
@@ -286,8 +305,9 @@ void AgentNode::receive_pheromones(int64_t tick) {
             continue;
           }
           if (faults_.lost(m.sender, me, tick, m.kind)) continue;
-          if (expected[k].erase({m.sender, m.kind}) == 0) continue;  // a duplicate
-          ++accepted_;
+          // Every accepted copy is merged (the merge is idempotent); only
+          // the first one counts.
+          if (expected[k].erase({m.sender, m.kind}) > 0) ++accepted_;
           const int d = faults_.delay(m.sender, me, tick, m.kind);
           if (d > 0) {
             delayed_.push_back({Clk::now() + std::chrono::milliseconds(d), me, m.entries});
@@ -298,13 +318,14 @@ void AgentNode::receive_pheromones(int64_t tick) {
       }
       inbox_.erase(it);
     }
-    if (!wait || missing() == 0 || Clk::now() > deadline) break;
-    forget_gone();
-    if (missing() == 0) break;
-    pher_in_.wait_until(std::min(deadline, after_ms(50)));
+    // The medium sends one Delivery per tick: once it is here, nothing
+    // more of this tick is coming.
+    if (!wait || missing() == 0 || delivered_.count(tick) || Clk::now() > deadline) break;
+    deliveries_.wait_until(std::min(deadline, after_ms(50)));
   }
   if (missing() > 0) spdlog::debug("agents {}+: {} pheromone messages missing at tick {}", first_, missing(), tick);
   inbox_.erase(inbox_.begin(), inbox_.lower_bound(tick + 1));
+  delivered_.erase(delivered_.begin(), delivered_.lower_bound(tick + 1));
 }
 
 void AgentNode::apply(const OrdersMsg& o) {

@@ -17,6 +17,10 @@
 namespace antsar::emu {
 
 inline constexpr uint16_t kRelayStatusId = 0xFFFE;  // AgentStatus id the relay uses when ready
+// Partitions of the medium: agents write Pheromone into kMediumPartition;
+// the medium writes each agent process's Delivery into its own partition.
+inline constexpr const char* kMediumPartition = "medium";
+inline std::string delivery_partition(int first_id) { return "a" + std::to_string(first_id); }
 
 enum class Clock { Lockstep, Free };
 

@@ -27,6 +27,10 @@ struct Proc {
 inline Proc start(const std::vector<std::string>& args, const std::string& log) {
   Proc p;
   p.log = log;
+  // Everything the child needs is ready before fork: it only dups and execs.
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   p.pid = fork();
   if (p.pid == 0) {
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -35,9 +39,6 @@ inline Proc start(const std::vector<std::string>& args, const std::string& log) 
       dup2(fd, STDERR_FILENO);
       close(fd);
     }
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
     execv(argv[0], argv.data());
     _exit(127);
   }

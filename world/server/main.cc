@@ -4,9 +4,11 @@
 // which peers its radio reaches (the medium), notices dead agents by DDS
 // liveliness, and assembles the run's result.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <map>
 #include <thread>
 #include <unistd.h>
 
@@ -28,7 +30,14 @@ namespace {
 struct Outputs {
   std::string json, svg, summary;
   bool progress = false;
-  int processes = 1;
+  int per_process = 1;
+};
+
+// A pheromone message held by the medium between receipt and forwarding.
+struct Held {
+  uint16_t sender, receiver;
+  uint8_t kind;
+  std::vector<antsar_PheromoneEntry> entries;
 };
 
 struct Report {
@@ -43,11 +52,15 @@ class WorldServer {
       : opt_(opt), s_(s), out_(out), grid_(scenario_grid(s)), links_(grid_, s.radio),
         beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents), medium_(links_, s.agents),
         p_(make_participant(opt)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
-        report_t_(p_), result_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), moves_(p_, move_t_),
+        report_t_(p_), result_t_(p_), pher_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), moves_(p_, move_t_),
         status_(p_, status_t_), orders_(p_, orders_t_), reports_(p_, report_t_), results_(p_, result_t_),
         alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
         move_(s.agents, Dir::Stay), have_move_(s.agents, false), last_energy_(s.agents, 0.0),
-        reports_in_(s.agents), last_heard_(s.agents, Clk::now()), suspect_(s.agents, false) {}
+        reports_in_(s.agents), last_heard_(s.agents, Clk::now()), suspect_(s.agents, false),
+        pher_in_(p_, pher_t_, dds::topic_qos::pheromone().partition(kMediumPartition)) {
+    for (int first = 0; first < n(); first += out_.per_process)
+      deliver_.emplace_back(p_, delivery_t_, dds::topic_qos::delivery().partition(delivery_partition(first)));
+  }
 
   int run();
 
@@ -60,6 +73,7 @@ class WorldServer {
   void publish_tick(int64_t tick, Phase phase, const std::vector<Dir>& done);
   bool await_orders(int64_t tick, OrdersMsg& out);
   void collect_reports();
+  void forward_pheromones(int64_t tick);
   RunResult assemble(int64_t ticks);
   void progress(int64_t tick, Phase phase, bool force);
 
@@ -79,6 +93,8 @@ class WorldServer {
   dds::Topic<antsar_Orders> orders_t_;
   dds::Topic<antsar_AgentReport> report_t_;
   dds::Topic<antsar_RunResult> result_t_;
+  dds::Topic<antsar_Pheromone> pher_t_;
+  dds::Topic<antsar_Delivery> delivery_t_;
   dds::Writer<antsar_Setup> setup_;
   dds::Writer<antsar_WorldTick> ticks_;
   dds::Reader<antsar_Move> moves_;
@@ -100,6 +116,11 @@ class WorldServer {
   std::vector<Clk::time_point> last_heard_;
   std::vector<bool> suspect_;
   static constexpr double kSilenceMs = 1000;
+  // The medium: pheromone messages in, one Delivery per agent process out.
+  dds::Reader<antsar_Pheromone> pher_in_;
+  std::vector<dds::Writer<antsar_Delivery>> deliver_;
+  uint64_t medium_in_ = 0, medium_out_ = 0, medium_bad_ = 0, deliveries_ = 0;
+  double neighbour_sum_ = 0, sharing_sum_ = 0;
   int64_t tick_ = 0;
   OrdersMsg last_orders_;
   // Facts at discovery and at closing.
@@ -175,7 +196,7 @@ void WorldServer::await_ready() {
     watch_parent(opt_.parent_pid);
   }
   const double secs = std::chrono::duration<double>(Clk::now() - start_).count();
-  spdlog::info("antsar-world: {} agents in {} processes and the relay matched in {:.2f} s", n(), out_.processes, secs);
+  spdlog::info("antsar-world: {} agents in {} processes and the relay matched in {:.2f} s", n(), deliver_.size(), secs);
   discovery_seconds_ = secs;
 }
 
@@ -264,6 +285,84 @@ bool WorldServer::await_orders(int64_t tick, OrdersMsg& out) {
     orders_.wait_until(std::min(deadline, after_ms(100)));
     poll_status();
     watch_parent(opt_.parent_pid);
+  }
+}
+
+// The radio medium over DDS: gathers this tick's pheromone messages (every
+// sharing agent's deposit when it has peers in range, a catch-up for every
+// newcomer) and sends each agent process one Delivery holding exactly what
+// its agents' radios hear. Lost or late messages are simply not forwarded.
+void WorldServer::forward_pheromones(int64_t tick) {
+  std::vector<Held> held;
+  size_t expected = 0;
+  for (int i = 0; i < n(); ++i) {
+    if (!alive_[i] || !(s_.sharing && states_[i] == AgentState::Searching)) continue;
+    expected += (medium_.neighbours(i).empty() ? 0 : 1) + medium_.newcomers(i).size();
+  }
+  std::vector<std::vector<int>> deposits(n());  // sender -> its deposits in held (copies too)
+  std::map<std::pair<int, int>, int> catch_up;  // (sender, receiver) -> index in held
+  size_t got = 0;
+  const bool lockstep = opt_.clock == Clock::Lockstep;
+  const auto deadline = after_ms(lockstep ? opt_.timeout_ms : std::max(1, opt_.tick_ms / 2));
+  const uint32_t cells = static_cast<uint32_t>(grid_.size());
+  while (got < expected) {
+    pher_in_.take([&](const antsar_Pheromone& m, const dds::SampleInfo&) {
+      ++medium_in_;
+      bool ok = m.tick == tick && m.sender < n() && m.entries._length <= cells &&
+                ((m.kind == dds::kPheromoneDeposit && m.receiver == dds::kBroadcast && m.entries._length == 1) ||
+                 (m.kind == dds::kPheromoneCatchUp && m.receiver < n()));
+      for (const auto& e : dds::view(m.entries))
+        ok = ok && e.cell < cells && e.value >= 0.0f && !std::isinf(e.value);
+      if (!ok) {
+        if (++medium_bad_ <= 10)
+          spdlog::warn("antsar-world: medium dropped a malformed pheromone sample (sender {}, tick {}, {} entries)",
+                       m.sender, m.tick, m.entries._length);
+        return;
+      }
+      Held h{m.sender, m.receiver, m.kind, dds::to_vector(m.entries)};
+      const bool first = m.kind == dds::kPheromoneDeposit ? deposits[m.sender].empty()
+                                                          : !catch_up.count({m.sender, m.receiver});
+      if (m.kind == dds::kPheromoneDeposit) deposits[m.sender].push_back(static_cast<int>(held.size()));
+      else if (first) catch_up[{m.sender, m.receiver}] = static_cast<int>(held.size());
+      if (first) ++got;
+      held.push_back(std::move(h));  // duplicates are forwarded too
+    });
+    if (got >= expected || Clk::now() > deadline) break;
+    pher_in_.wait_until(std::min(deadline, after_ms(50)));
+    poll_status();
+    watch_parent(opt_.parent_pid);
+  }
+  // One Delivery per agent process.
+  const int per = out_.per_process;
+  std::vector<char> wanted(held.size());
+  for (size_t p = 0; p < deliver_.size(); ++p) {
+    const int first = static_cast<int>(p) * per, last = std::min(n(), first + per);
+    std::fill(wanted.begin(), wanted.end(), 0);
+    for (int r = first; r < last; ++r) {
+      for (int s : medium_.neighbours(r))
+        for (int k : deposits[s]) wanted[k] = 1;
+    }
+    std::vector<antsar_Pheromone> msgs;
+    for (size_t k = 0; k < held.size(); ++k) {
+      const Held& h = held[k];
+      if (h.kind == dds::kPheromoneCatchUp && h.receiver >= first && h.receiver < last) wanted[k] = 1;
+      if (!wanted[k]) continue;
+      antsar_Pheromone m{};
+      m.sender = h.sender;
+      m.tick = static_cast<int32_t>(tick);
+      m.receiver = h.receiver;
+      m.kind = h.kind;
+      dds::borrow(m.entries, h.entries);
+      msgs.push_back(m);
+    }
+    antsar_Delivery d{};
+    d.run = opt_.run;
+    d.tick = static_cast<int32_t>(tick);
+    d.first = static_cast<uint16_t>(first);
+    dds::borrow(d.messages, msgs);
+    deliver_[p].write(d);
+    medium_out_ += msgs.size();
+    ++deliveries_;
   }
 }
 
@@ -378,7 +477,13 @@ RunResult WorldServer::assemble(int64_t ticks) {
   nlohmann::json e;
   const double wall = std::chrono::duration<double>(Clk::now() - run_start_).count();
   e["clock"] = opt_.clock == Clock::Lockstep ? "lockstep" : "free";
-  e["processes"] = out_.processes;
+  e["processes"] = static_cast<int>(deliver_.size());
+  e["agents_per_process"] = out_.per_process;
+  e["medium_samples_in"] = medium_in_;
+  e["medium_samples_out"] = medium_out_;
+  e["medium_samples_rejected"] = medium_bad_;
+  e["deliveries"] = deliveries_;
+  e["mean_radio_neighbours"] = sharing_sum_ > 0 ? neighbour_sum_ / sharing_sum_ : 0.0;
   e["discovery_seconds"] = discovery_seconds_;
   e["run_seconds"] = wall;
   e["ticks_per_second"] = wall > 0 ? ticks / wall : 0.0;
@@ -437,6 +542,12 @@ int WorldServer::run() {
     for (int i = 0; i < n(); ++i) sharing[i] = s_.sharing && alive_[i] && states_[i] == AgentState::Searching;
     medium_.update(world_.positions(), sharing);
     publish_tick(tick, phase, done);
+    for (int i = 0; i < n(); ++i)
+      if (sharing[i]) {
+        neighbour_sum_ += static_cast<double>(medium_.neighbours(i).size());
+        sharing_sum_ += 1;
+      }
+    forward_pheromones(tick);
     OrdersMsg o;
     if (!await_orders(tick, o)) {
       if (opt_.clock == Clock::Lockstep) {
@@ -480,7 +591,8 @@ int main(int argc, char** argv) {
   app.add_option("--json", out.json, "write the result JSON here");
   app.add_option("--svg", out.svg, "draw the final state here");
   app.add_option("--summary", out.summary, "write the human summary here");
-  app.add_option("--processes", out.processes, "number of agent processes (for the record)");
+  app.add_option("--agents-per-process", out.per_process, "agents per agent process (ids in blocks of this size)")
+      ->check(CLI::Range(1, 100000));
   app.add_flag("--progress", out.progress, "print a progress line about once a second");
   CLI11_PARSE(app, argc, argv);
   try {

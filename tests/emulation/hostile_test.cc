@@ -1,0 +1,130 @@
+// Malformed and hostile samples injected into a running emulation are
+// validated, counted and dropped: they never crash a process and never
+// change the result (it stays equal to antsar sim's).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "idl/dds.h"
+#include "idl/topics.h"
+#include "launcher/emulation/protocol.h"
+#include "process_util.h"
+
+namespace antsar {
+namespace {
+
+using nlohmann::json;
+
+// Publishes, for every world tick it sees, one sample of each kind of
+// malformed pheromone traffic, to the medium and straight into the
+// partitions of agent processes 0 and 1.
+void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
+  dds::Participant p(domain, dds::config_xml());
+  dds::Topic<antsar_WorldTick> tick_t(p);
+  dds::Topic<antsar_Pheromone> pher_t(p);
+  dds::Topic<antsar_Delivery> del_t(p);
+  dds::Reader<antsar_WorldTick> ticks(p, tick_t);
+  dds::Writer<antsar_Pheromone> to_medium(p, pher_t, dds::topic_qos::pheromone().partition(emu::kMediumPartition));
+  dds::Writer<antsar_Delivery> to_a0(p, del_t, dds::topic_qos::delivery().partition(emu::delivery_partition(0)));
+  dds::Writer<antsar_Delivery> to_a1(p, del_t, dds::topic_qos::delivery().partition(emu::delivery_partition(1)));
+  std::vector<antsar_PheromoneEntry> bad_cell = {{1u << 30, 5.0f}};
+  std::vector<antsar_PheromoneEntry> nan_value = {{3, std::numeric_limits<float>::quiet_NaN()}};
+  std::vector<antsar_PheromoneEntry> huge(100000, antsar_PheromoneEntry{1, 1.0f});
+  std::vector<antsar_PheromoneEntry> fine = {{30, 1.0f}};
+  while (!stop) {
+    if (!ticks.wait_for(std::chrono::milliseconds(50))) continue;
+    std::vector<int32_t> seen;
+    uint64_t run = 0;
+    ticks.take([&](const antsar_WorldTick& t, const dds::SampleInfo&) {
+      seen.push_back(t.tick);
+      run = t.run;
+    });
+    for (int32_t tick : seen) {
+      ++ticks_seen;
+      auto msg = [&](uint16_t sender, int32_t at, uint16_t receiver, uint8_t kind,
+                     const std::vector<antsar_PheromoneEntry>& e) {
+        antsar_Pheromone m{};
+        m.sender = sender;
+        m.tick = at;
+        m.receiver = receiver;
+        m.kind = kind;
+        dds::borrow(m.entries, e);
+        return m;
+      };
+      // To the medium: unknown sender, a tick from the future, an oversized
+      // sequence, a cell outside the map, a NaN value, a bad kind.
+      for (const antsar_Pheromone& m :
+           {msg(9999, tick, dds::kBroadcast, 0, fine), msg(0, tick + 1000, dds::kBroadcast, 0, fine),
+            msg(1, tick, 2, 1, huge), msg(2, tick, dds::kBroadcast, 0, bad_cell),
+            msg(3, tick, 0, 1, nan_value), msg(4, tick, 0, 7, fine)})
+        to_medium.write(m);
+      // Straight to agent processes: deliveries with the same faults inside,
+      // a wrong first id, and a tick from the future.
+      for (const antsar_Pheromone& m : {msg(9999, tick, dds::kBroadcast, 0, fine), msg(1, tick, 0, 1, bad_cell)}) {
+        std::vector<antsar_Pheromone> one = {m};
+        antsar_Delivery d{};
+        d.run = run;
+        d.tick = tick;
+        d.first = 0;
+        dds::borrow(d.messages, one);
+        to_a0.write(d);
+      }
+      antsar_Delivery wrong_first{};
+      wrong_first.run = run;
+      wrong_first.tick = tick;
+      wrong_first.first = 7;
+      to_a1.write(wrong_first);
+      antsar_Delivery future{};
+      future.run = run;
+      future.tick = tick + 500;
+      future.first = 1;
+      to_a1.write(future);
+    }
+  }
+}
+
+TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
+  const int domain = 199;
+  const std::string maze = testing::TempDir() + "hostile_maze.txt";
+  std::ofstream(maze) << "#######################\n"
+                         "#S....................#\n"
+                         "#####################.#\n"
+                         "#T....................#\n"
+                         "#######################\n";
+  const std::string json_path = testing::TempDir() + "hostile.json";
+  const std::vector<std::string> flags = {"--maze", maze, "--agents", "6", "--walls", "penetrable"};
+  std::vector<std::string> args = {test::bin("antsar"), "run", "--domain", std::to_string(domain), "--json",
+                                   json_path, "--quiet", "--timeout-ms", "20000", "--wall-timeout", "120"};
+  args.insert(args.end(), flags.begin(), flags.end());
+
+  std::atomic<bool> stop{false};
+  std::atomic<int> ticks_seen{0};
+  std::thread injector;
+  {
+    test::Proc run = test::start(args, testing::TempDir() + "hostile.log");
+    injector = std::thread(inject, domain, std::ref(stop), std::ref(ticks_seen));
+    const int code = test::wait_for(run, std::chrono::seconds(150));
+    stop = true;
+    injector.join();
+    EXPECT_EQ(code, 0) << test::slurp(testing::TempDir() + "hostile.log");
+  }
+  EXPECT_TRUE(test::none_left(domain));
+  EXPECT_GT(ticks_seen.load(), 10);
+  json run = json::parse(test::slurp(json_path));
+  const json e = run["emulation"];
+  EXPECT_GT(e["medium_samples_rejected"].get<int>(), 0);
+  EXPECT_GT(e["pheromone_samples_rejected"].get<int>(), 0);
+  run.erase("emulation");
+
+  const std::string sim_path = testing::TempDir() + "hostile_sim.json";
+  std::vector<std::string> sargs = {test::bin("antsar"), "sim", "--json", sim_path, "--quiet"};
+  sargs.insert(sargs.end(), flags.begin(), flags.end());
+  test::Proc sim = test::start(sargs, testing::TempDir() + "hostile_sim.log");
+  test::wait_for(sim, std::chrono::seconds(60));
+  EXPECT_EQ(json::parse(test::slurp(sim_path)).dump(1), run.dump(1));
+}
+
+}  // namespace
+}  // namespace antsar
