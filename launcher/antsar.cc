@@ -108,6 +108,7 @@ int main(int argc, char** argv) {
   });
 
   add_run_command(app, &sim_exit);
+  add_bench_command(app, &sim_exit);
 #ifdef ANTSAR_HAVE_SWEEP
   add_sweep_command(app);
 #endif

@@ -17,6 +17,10 @@
 #include <thread>
 #include <vector>
 
+#include <sys/resource.h>
+
+#include <nlohmann/json.hpp>
+
 #include "launcher/scenario_options.h"
 #include "launcher/svg.h"
 
@@ -51,6 +55,11 @@ struct Child {
   pid_t pid = -1;
   int status = 0;
   bool done = false;
+  rusage usage{};
+  bool reap(int flags) {
+    if (!done && wait4(pid, &status, flags, &usage) == pid) done = true;
+    return done;
+  }
 };
 
 std::string self_dir() {
@@ -90,18 +99,49 @@ void end_children(std::vector<Child>& kids, std::chrono::milliseconds grace) {
   const auto deadline = Clock::now() + grace;
   auto reap = [&] {
     bool all = true;
-    for (auto& c : kids) {
-      if (c.done) continue;
-      if (waitpid(c.pid, &c.status, WNOHANG) == c.pid) c.done = true;
-      else all = false;
-    }
+    for (auto& c : kids) all = c.reap(WNOHANG) && all;
     return all;
   };
   while (!reap() && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   for (auto& c : kids)
     if (!c.done) kill(c.pid, SIGKILL);
-  for (auto& c : kids)
-    if (!c.done && waitpid(c.pid, &c.status, 0) == c.pid) c.done = true;
+  for (auto& c : kids) c.reap(0);
+}
+
+// Adds what only the launcher sees (the children's CPU time and peak RSS) to
+// the result JSON under emulation.launcher.
+void add_process_figures(const std::string& json_file, const std::vector<Child>& kids, double wall) {
+  std::ifstream in(json_file);
+  if (!in) return;
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception&) {
+    return;
+  }
+  double cpu = 0, rss_max = 0, rss_sum = 0, world_rss = 0;
+  int agents = 0;
+  for (const Child& c : kids) {
+    const double t = c.usage.ru_utime.tv_sec + c.usage.ru_utime.tv_usec * 1e-6 + c.usage.ru_stime.tv_sec +
+                     c.usage.ru_stime.tv_usec * 1e-6;
+    cpu += t;
+    const double mb = c.usage.ru_maxrss / 1024.0;
+    if (c.name == "world") world_rss = mb;
+    if (c.name.rfind("agents", 0) == 0) {
+      rss_max = std::max(rss_max, mb);
+      rss_sum += mb;
+      ++agents;
+    }
+  }
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  j["emulation"]["launcher"] = {{"wall_seconds", wall},
+                                {"cpu_seconds", cpu},
+                                {"cpu_share", wall > 0 ? cpu / (wall * cores) : 0.0},
+                                {"cores", cores},
+                                {"agent_process_rss_mb_max", rss_max},
+                                {"agent_process_rss_mb_mean", agents ? rss_sum / agents : 0.0},
+                                {"world_rss_mb", world_rss}};
+  std::ofstream(json_file) << j.dump(2) << "\n";
 }
 
 std::string describe(int status) {
@@ -197,8 +237,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
       break;
     }
     for (auto& c : kids) {
-      if (c.done || waitpid(c.pid, &c.status, WNOHANG) != c.pid) continue;
-      c.done = true;
+      if (c.done || !c.reap(WNOHANG)) continue;
       if (c.name == "world") world_status = c.status;
       else if (!(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0) && !rs.quiet)
         std::fprintf(stderr, "antsar run: %s ended (%s)\n", c.name.c_str(), describe(c.status).c_str());
@@ -218,21 +257,103 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     code = 2;
   } else {
     code = WEXITSTATUS(world_status);
+    add_process_figures(json_file, kids, std::chrono::duration<double>(Clock::now() - started).count());
     if (!rs.quiet && rs.json != "-") std::cout << slurp(summary_file);
     if (rs.json == "-") std::cout << slurp(json_file);
     if (!rs.quiet && !rs.svg.empty() && rs.json != "-") std::cout << "picture:  " << rs.svg << "\n";
   }
-  if (rs.log_dir.empty() && code == 0) fs::remove_all(dir);
-  else if (!rs.quiet || code != 0) std::fprintf(stderr, "antsar run: run folder kept: %s\n", dir.c_str());
+  // A run that failed for a scenario reason (exit 1) is an ordinary result;
+  // the folder and its logs are kept only when something broke.
+  if (rs.log_dir.empty() && code <= 1) fs::remove_all(dir);
+  else if (rs.log_dir.empty()) std::fprintf(stderr, "antsar run: run folder kept: %s\n", dir.c_str());
   return code;
+}
+
+struct BenchSettings {
+  std::vector<int> agents = {10, 25, 50, 100};
+  int ticks = 300;
+  int per_process = 1;
+  std::string preset = "M1";
+  int timeout_ms = 30000;
+};
+
+// Runs the emulation once per team size for a fixed number of ticks and
+// prints one table row each.
+int bench_emulation(const BenchSettings& b) {
+  std::printf("# antsar bench-emulation: preset %s, penetrable walls, iAA, %d lockstep ticks, %d agent(s) per process\n",
+              b.preset.c_str(), b.ticks, b.per_process);
+  std::printf("%7s %6s %12s %8s %6s %12s %12s %12s %10s\n", "agents", "procs", "discovery_s", "ticks/s", "cpu%",
+              "rss_mb/proc", "msgs/agent/t", "neighbours", "samples/p/t");
+  std::fflush(stdout);
+  int failures = 0;
+  for (int n : b.agents) {
+    Scenario s;
+    s.preset = b.preset;
+    s.agents = n;
+    s.radio.walls = WallModel::Penetrable;
+    s.max_ticks = b.ticks;
+    RunSettings rs;
+    rs.quiet = true;
+    rs.per_process = b.per_process;
+    rs.timeout_ms = b.timeout_ms;
+    char tmpl[] = "/tmp/antsar-bench-XXXXXX";
+    const char* d = mkdtemp(tmpl);
+    if (!d) throw std::runtime_error("cannot create a folder in /tmp");
+    rs.json = std::string(d) + "/result.json";
+    const int code = run_emulation(s, rs);
+    std::ifstream in(rs.json);
+    nlohmann::json j;
+    if (code > 1 || !in || !(in >> j) || !j.contains("emulation")) {
+      std::printf("%7d  failed (exit %d)\n", n, code);
+      ++failures;
+      fs::remove_all(d);
+      continue;
+    }
+    const auto& e = j["emulation"];
+    const double ticks = j["ticks"].get<double>();
+    const int procs = e["processes"].get<int>();
+    std::printf("%7d %6d %12.2f %8.1f %6.0f %12.1f %12.2f %12.2f %10.2f\n", n, procs,
+                e["discovery_seconds"].get<double>(), e["ticks_per_second"].get<double>(),
+                100 * e["launcher"]["cpu_share"].get<double>(), e["launcher"]["agent_process_rss_mb_max"].get<double>(),
+                e["medium_samples_out"].get<double>() / (n * ticks), e["mean_radio_neighbours"].get<double>(),
+                e["deliveries"].get<double>() / (procs * ticks));
+    std::fflush(stdout);
+    fs::remove_all(d);
+  }
+  std::printf("# discovery_s: start of the world until every agent and the relay matched; ticks/s: lockstep ticks\n"
+              "# after that; cpu%%: CPU of all processes over wall time x cores; rss_mb/proc: peak RSS of the\n"
+              "# largest agent process; msgs/agent/t: pheromone messages delivered per agent per tick (next to the\n"
+              "# mean number of radio neighbours); samples/p/t: DDS Delivery samples per agent process per tick.\n");
+  return failures ? 1 : 0;
 }
 
 }  // namespace
 
+void add_bench_command(CLI::App& app, int* exit_code) {
+  auto* cmd = app.add_subcommand("bench-emulation",
+                                 "Measure the DDS emulation at several team sizes and print a table");
+  auto b = std::make_shared<BenchSettings>();
+  cmd->add_option("--agents", b->agents, "team sizes, e.g. 10,25,50,100")->delimiter(',')->capture_default_str();
+  cmd->add_option("--ticks", b->ticks, "lockstep ticks per run")->check(CLI::Range(1, 1000000))->capture_default_str();
+  cmd->add_option("--agents-per-process", b->per_process, "agents sharing one process")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--preset", b->preset, "maze preset")->capture_default_str();
+  cmd->add_option("--timeout-ms", b->timeout_ms, "lockstep timeout")->capture_default_str();
+  cmd->callback([b, exit_code] { *exit_code = bench_emulation(*b); });
+}
+
 void add_run_command(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand(
       "run", "Run one scenario as a multi-process emulation over Cyclone DDS (world, relay, one process per agent)");
-  auto opts = std::make_shared<ScenarioOptions>(*cmd);
+  // Built-in defaults that finish in seconds on two cores (one process per
+  // agent): the paper's 8 x 8 benchmark maze, 50 agents, penetrable walls.
+  // Every other key keeps SPEC's default; flags and --scenario override.
+  Scenario defaults;
+  defaults.preset = "B8";
+  defaults.agents = 50;
+  defaults.radio.walls = WallModel::Penetrable;
+  auto opts = std::make_shared<ScenarioOptions>(*cmd, defaults);
+  cmd->footer("Defaults differ from antsar sim's: --preset B8 --agents 50 --walls penetrable.");
   auto rs = std::make_shared<RunSettings>();
   // A smaller default team than sim: one process per agent on 2 cores.
   cmd->add_option("--clock", rs->clock, "lockstep (deterministic) or free (wall-clock ticks)")

@@ -11,5 +11,7 @@ namespace antsar {
 
 // Registers the subcommand; its exit status goes to *exit_code.
 void add_run_command(CLI::App& app, int* exit_code);
+// `antsar bench-emulation`: the emulation's scale figures as a table.
+void add_bench_command(CLI::App& app, int* exit_code);
 
 }  // namespace antsar

@@ -4,7 +4,7 @@
 
 namespace antsar {
 
-ScenarioOptions::ScenarioOptions(CLI::App& cmd) {
+ScenarioOptions::ScenarioOptions(CLI::App& cmd, Scenario defaults) : defaults_(std::move(defaults)) {
   cmd.add_option("--scenario", scenario_file_, "TOML scenario file (flags given here override it)")
       ->check(CLI::ExistingFile);
   for (const ParamInfo& k : scenario_keys()) {
@@ -21,8 +21,8 @@ ScenarioOptions::ScenarioOptions(CLI::App& cmd) {
 }
 
 Scenario ScenarioOptions::resolve() const {
-  Scenario s;
-  if (!scenario_file_.empty()) s = load_scenario(scenario_file_);
+  Scenario s = defaults_;
+  if (!scenario_file_.empty()) s = load_scenario(scenario_file_, s);
   for (const auto& [key, text] : values_) {
     if (text.empty()) continue;
     const std::string value = text == "\x01" ? std::string() : text;

@@ -10,7 +10,9 @@
 namespace antsar {
 namespace {
 
-constexpr int kPx = 12;  // pixels per cell
+// Pixels per cell: about 600 px across, whatever the maze size.
+thread_local int kPx = 12;
+void scale_for(const Grid& g) { kPx = std::clamp(600 / std::max(g.width(), g.height()), 4, 32); }
 
 void header(std::ostringstream& o, const Grid& g, int extra_h) {
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << g.width() * kPx << "\" height=\""
@@ -55,6 +57,7 @@ std::string heat_colour(double t) {  // t in [0,1]: pale yellow -> red
 }  // namespace
 
 std::string maze_svg(const Grid& g) {
+  scale_for(g);
   std::ostringstream o;
   header(o, g, 0);
   walls(o, g);
@@ -65,8 +68,9 @@ std::string maze_svg(const Grid& g) {
 }
 
 std::string run_svg(const Grid& g, const RunResult& r) {
+  scale_for(g);
   std::ostringstream o;
-  header(o, g, 18);
+  header(o, g, 34);
   uint32_t most = 1;
   for (uint32_t v : r.visits) most = std::max(most, v);
   for (int i = 0; i < g.size() && i < static_cast<int>(r.visits.size()); ++i) {
@@ -92,9 +96,11 @@ std::string run_svg(const Grid& g, const RunResult& r) {
       o << "<circle cx=\"" << c.x * kPx + kPx / 2 << "\" cy=\"" << c.y * kPx + kPx / 2 << "\" r=\"" << kPx / 3
         << "\" fill=\"#7a1fd1\"/>\n";
   }
-  o << "<text x=\"4\" y=\"" << g.height() * kPx + 13 << "\" font-family=\"sans-serif\" font-size=\"11\">"
-    << (r.ok ? "ok" : "failed") << ": tick " << r.ticks << ", found " << r.phase1.ticks << ", hops "
-    << r.phase2.hops << " (heat: visits; green: agents; purple: relay route)</text>\n</svg>\n";
+  o << "<text x=\"4\" y=\"" << g.height() * kPx + 14 << "\" font-family=\"sans-serif\" font-size=\"12\">"
+    << (r.ok ? "ok" : "failed: " + r.reason) << "; " << r.ticks << " ticks, found at " << r.phase1.ticks << ", "
+    << r.phase2.hops << " hops</text>\n<text x=\"4\" y=\"" << g.height() * kPx + 29
+    << "\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#555\">heat: visits; green: agents; "
+       "purple: relay route</text>\n</svg>\n";
   return o.str();
 }
 
