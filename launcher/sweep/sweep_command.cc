@@ -169,7 +169,8 @@ void add_sweep_command(CLI::App& app) {
   sub->add_option("--jobs,-j", args->jobs, "Parallel runs (default: hardware threads)")
       ->check(CLI::Range(1, 4096));
   sub->add_option("--engine", args->engine, "Engine: inproc (dds is not supported for sweeps yet)");
-  sub->add_option("--set", args->set, "Fix a scenario key for every run: KEY=VALUE (repeatable)");
+  sub->add_option("--set", args->set, "Fix a scenario key for every run: KEY=VALUE (repeatable)")
+      ->allow_extra_args(false);
   sub->add_flag("--fresh", args->fresh, "Ignore runs already in the output folder");
   sub->add_flag("--dry-run", args->dry_run, "Show the plan (parts, settings, runs) and stop");
   sub->add_flag("--quiet,-q", args->quiet, "No progress bar or summary line");

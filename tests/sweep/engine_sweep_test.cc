@@ -229,6 +229,15 @@ TEST_F(EngineSweep, CommandLine) {
   std::string listed = ::testing::internal::GetCapturedStdout();
   for (auto& b : builtins()) EXPECT_NE(listed.find(b.name), std::string::npos) << b.name;
 
+  // --set takes one value each time, so the experiment can follow it.
+  CLI::App app3;
+  add_sweep_command(app3);
+  ::testing::internal::CaptureStdout();
+  EXPECT_NO_THROW(app3.parse(std::vector<std::string>{"--dry-run", "models", "agents=7", "--set",
+                                                      "max_ticks=5", "--set", "sweep"}));
+  std::string plan = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(plan.find("sweep models: 1 part(s), 450 runs"), std::string::npos) << plan;
+
   CLI::App app2;
   add_sweep_command(app2);
   try {
