@@ -185,6 +185,12 @@ CsvTable run_plan(const Experiment& e, const Plan& plan, const Backend& backend,
   std::vector<size_t> todo;
   for (size_t i = 0; i < plan.runs.size(); ++i)
     if (!done[i]) todo.push_back(i);
+  // Run in a fixed pseudo-random order (by seed) rather than plan order, so
+  // that cheap and costly settings mix and the ETA means something from the
+  // start; the output order does not depend on it.
+  std::sort(todo.begin(), todo.end(), [&](size_t a, size_t b) {
+    return plan.runs[a].seed != plan.runs[b].seed ? plan.runs[a].seed < plan.runs[b].seed : a < b;
+  });
   if (todo.size() > opt.stop_after) todo.resize(opt.stop_after);
   for (size_t i = 0; i < plan.runs.size(); ++i)
     if (done[i] && have[i][c_status] != "ok") ++stats.failed;
