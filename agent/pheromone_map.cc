@@ -26,13 +26,6 @@ void PheromoneMap::deposit(int cell, float tau, uint32_t stamp) {
   log(cell, stamp);
 }
 
-bool PheromoneMap::merge(int cell, float value, uint32_t stamp) {
-  if (!(value > values_[cell])) return false;  // also rejects NaN
-  values_[cell] = value;
-  log(cell, stamp);
-  return true;
-}
-
 void PheromoneMap::merge(std::span<const PheromoneEntry> entries, uint32_t stamp) {
   for (const auto& e : entries) merge(static_cast<int>(e.cell), e.value, stamp);
 }

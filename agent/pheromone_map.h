@@ -31,7 +31,12 @@ class PheromoneMap {
   // Adds tau at cell; the change is stamped `stamp` (stamps never decrease).
   void deposit(int cell, float tau, uint32_t stamp);
   // values[cell] = max(values[cell], value); true (and logged) if it grew.
-  bool merge(int cell, float value, uint32_t stamp);
+  bool merge(int cell, float value, uint32_t stamp) {
+    if (!(value > values_[cell])) return false;  // the common case; also rejects NaN
+    values_[cell] = value;
+    log(cell, stamp);
+    return true;
+  }
   void merge(std::span<const PheromoneEntry> entries, uint32_t stamp);
   // Multiplies every value by factor (not logged: it never adds knowledge).
   void scale(float factor);
