@@ -32,8 +32,11 @@ std::string write_file(const std::string& name, const std::string& text) {
 // exit code and fills the JSON; asserts no process of the run is left.
 int run_emulation(const std::vector<std::string>& flags, int domain, json& out, std::string* log_text = nullptr) {
   const std::string json_path = temp("run-" + std::to_string(domain) + ".json");
+  // antsar run's own defaults (B8, 50, penetrable) differ from sim's: start
+  // from SPEC's so that the flags mean the same to both.
   std::vector<std::string> args = {bin("antsar"), "run", "--domain", std::to_string(domain), "--json", json_path,
-                                   "--quiet", "--wall-timeout", "240", "--timeout-ms", "20000"};
+                                   "--quiet", "--wall-timeout", "240", "--timeout-ms", "20000", "--preset", "M1",
+                                   "--agents", "100", "--walls", "impenetrable"};
   args.insert(args.end(), flags.begin(), flags.end());
   test::Proc p = test::start(args, temp("run-" + std::to_string(domain) + ".log"));
   const int code = test::wait_for(p, std::chrono::seconds(300));
@@ -45,10 +48,11 @@ int run_emulation(const std::vector<std::string>& flags, int domain, json& out, 
 }
 
 json run_sim(const std::vector<std::string>& flags) {
-  const std::string json_path = temp("sim.json");
+  static int calls = 0;
+  const std::string json_path = temp("sim-" + std::to_string(getpid()) + "-" + std::to_string(++calls) + ".json");
   std::vector<std::string> args = {bin("antsar"), "sim", "--json", json_path, "--quiet"};
   args.insert(args.end(), flags.begin(), flags.end());
-  test::Proc p = test::start(args, temp("sim.log"));
+  test::Proc p = test::start(args, json_path + ".log");
   test::wait_for(p, std::chrono::seconds(120));
   return json::parse(test::slurp(json_path));
 }

@@ -96,7 +96,8 @@ TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
   const std::string json_path = testing::TempDir() + "hostile.json";
   const std::vector<std::string> flags = {"--maze", maze, "--agents", "6", "--walls", "penetrable"};
   std::vector<std::string> args = {test::bin("antsar"), "run", "--domain", std::to_string(domain), "--json",
-                                   json_path, "--quiet", "--timeout-ms", "20000", "--wall-timeout", "120"};
+                                   json_path, "--quiet", "--timeout-ms", "20000", "--wall-timeout", "120",
+                                   "--preset", "M1", "--agents", "100", "--walls", "impenetrable"};
   args.insert(args.end(), flags.begin(), flags.end());
 
   std::atomic<bool> stop{false};
