@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -102,6 +103,10 @@ std::string format_number(double v) {
   if (std::isnan(v)) return "";
   if (v == 0) return "0";  // no "-0"
   char buf[64];
+  if (v == std::floor(v) && std::fabs(v) < 1e15) {  // counts: 100000, not 1e+05
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
   auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
 }

@@ -26,7 +26,8 @@ CsvTable parse_csv(std::string_view text);
 // Reads a file; false if it does not exist or cannot be read.
 bool read_csv_file(const std::string& path, CsvTable& out);
 
-// The shortest text that reads back as the same double ("" for NaN).
+// The shortest text that reads back as the same double ("" for NaN);
+// whole numbers below 1e15 without an exponent.
 std::string format_number(double v);
 // Parses a number written by format_number; false if empty or not a number.
 bool parse_number(std::string_view s, double& v);

@@ -40,6 +40,10 @@ TEST(Csv, CutOffLastRecordIsDropped) {
 
 TEST(Csv, Numbers) {
   EXPECT_EQ(format_number(1234.0), "1234");
+  EXPECT_EQ(format_number(100000.0), "100000");
+  EXPECT_EQ(format_number(-3.0), "-3");
+  EXPECT_EQ(format_number(1e20), "1e+20");
+  EXPECT_EQ(format_number(2.5e-7), "2.5e-07");
   EXPECT_EQ(format_number(0.1), "0.1");
   EXPECT_EQ(format_number(-0.0), "0");
   EXPECT_EQ(format_number(std::nan("")), "");
