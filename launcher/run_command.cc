@@ -45,6 +45,7 @@ struct RunSettings {
   uint64_t fault_seed = 1;
   int dds_loss = 0;
   std::vector<std::string> crashes;  // "AGENT@TICK"
+  std::vector<std::string> stalls;   // "AGENT@TICK"
   std::string json, svg, log_dir;
   bool quiet = false;
   int wall_timeout_s = 0;
@@ -183,7 +184,8 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
                                      "--run", std::to_string(run_id), "--clock", rs.clock,
                                      "--tick-ms", std::to_string(rs.tick_ms), "--timeout-ms",
                                      std::to_string(rs.timeout_ms), "--startup-ms", std::to_string(rs.startup_ms),
-                                     "--dds-loss", std::to_string(rs.dds_loss), "--parent-pid", std::to_string(me)};
+                                     "--dds-loss", std::to_string(rs.dds_loss), "--parent-pid", std::to_string(me),
+                                     "--processes", std::to_string(processes)};
   auto with = [&](std::string exe, std::vector<std::string> extra) {
     std::vector<std::string> a = {bin + "/" + exe};
     a.insert(a.end(), common.begin(), common.end());
@@ -207,16 +209,20 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   kids.push_back({"relay", spawn(with("antsar-relay", {}), logs + "/relay.log")});
   for (int p = 0; p < processes; ++p) {
     const int first = p * per, last = std::min(agents, first + per) - 1;
-    std::vector<std::string> a = {"--ids", std::to_string(first) + "-" + std::to_string(last), "--processes",
-                                  std::to_string(processes), "--loss", std::to_string(rs.loss), "--delay",
+    std::vector<std::string> a = {"--ids", std::to_string(first) + "-" + std::to_string(last), "--loss",
+                                  std::to_string(rs.loss), "--delay",
                                   std::to_string(rs.delay_ms), "--jitter", std::to_string(rs.jitter_ms),
                                   "--duplicate", std::to_string(rs.duplicate), "--fault-seed",
                                   std::to_string(rs.fault_seed)};
-    for (const std::string& c : rs.crashes) {
-      const auto at = c.find('@');
-      const int id = std::stoi(c.substr(0, at));
-      if (id >= first && id <= last) a.insert(a.end(), {"--crash-at-tick", c.substr(at + 1)});
-    }
+    auto add_fault = [&](const std::vector<std::string>& list, const char* flag) {
+      for (const std::string& c : list) {
+        const auto at = c.find('@');
+        const int id = std::stoi(c.substr(0, at));
+        if (id >= first && id <= last) a.insert(a.end(), {flag, c.substr(at + 1)});
+      }
+    };
+    add_fault(rs.crashes, "--crash-at-tick");
+    add_fault(rs.stalls, "--stall-at-tick");
     kids.push_back({"agents " + std::to_string(first) + "-" + std::to_string(last),
                     spawn(with("antsar-agent", a), logs + "/agents-" + std::to_string(p) + ".log")});
   }
@@ -352,6 +358,7 @@ void add_run_command(CLI::App& app, int* exit_code) {
   defaults.preset = "B8";
   defaults.agents = 50;
   defaults.radio.walls = WallModel::Penetrable;
+  cmd->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a later flag wins
   auto opts = std::make_shared<ScenarioOptions>(*cmd, defaults);
   cmd->footer("Defaults differ from antsar sim's: --preset B8 --agents 50 --walls penetrable.");
   auto rs = std::make_shared<RunSettings>();
@@ -374,14 +381,19 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--fault-seed", rs->fault_seed, "seed of the fault decisions")->capture_default_str();
   cmd->add_option("--dds-loss", rs->dds_loss, "Cyclone Internal/Test/XmitLossiness: per mille of all packets")
       ->check(CLI::Range(0, 1000));
+  const auto agent_at_tick = [](const std::string& v) -> std::string {
+    const auto at = v.find('@');
+    if (at == std::string::npos || at == 0 || at + 1 == v.size() ||
+        v.find_first_not_of("0123456789@") != std::string::npos || v.find('@', at + 1) != std::string::npos)
+      return "expected AGENT@TICK, got '" + v + "'";
+    return "";
+  };
   cmd->add_option("--crash", rs->crashes, "SIGKILL the process of AGENT at TICK (AGENT@TICK; repeatable)")
-      ->check([](const std::string& v) -> std::string {
-        const auto at = v.find('@');
-        if (at == std::string::npos || at == 0 || at + 1 == v.size() ||
-            v.find_first_not_of("0123456789@") != std::string::npos)
-          return "expected AGENT@TICK, got '" + v + "'";
-        return "";
-      });
+      ->check(agent_at_tick)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_option("--stall", rs->stalls, "the process of AGENT stays silent past the deadline at TICK (repeatable)")
+      ->check(agent_at_tick)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--json", rs->json, "write the result JSON to FILE, or - for stdout");
   cmd->add_option("--svg", rs->svg, "draw the final state to FILE");
   cmd->add_option("--log-dir", rs->log_dir, "keep every process's log in this folder");

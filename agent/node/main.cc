@@ -11,6 +11,7 @@
 #include <deque>
 #include <map>
 #include <set>
+#include <thread>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -53,8 +54,8 @@ struct Delayed {
 class AgentNode {
  public:
   AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, int processes, const Faults& f,
-            int64_t crash_at)
-      : opt_(opt), s_(s), first_(first), count_(count), processes_(processes), faults_(f), crash_at_(crash_at),
+            int64_t crash_at, int64_t stall_at)
+      : opt_(opt), s_(s), first_(first), count_(count), processes_(processes), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
         p_(make_participant(opt)), setup_t_(p_), tick_t_(p_), orders_t_(p_), pher_t_(p_), move_t_(p_),
         status_t_(p_), report_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), orders_(p_, orders_t_),
         delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)), pher_out_(p_, pher_t_, to_medium_qos()),
@@ -91,7 +92,7 @@ class AgentNode {
   const Scenario& s_;
   int first_, count_, processes_;
   Faults faults_;
-  int64_t crash_at_;
+  int64_t crash_at_, stall_at_;
   dds::Participant p_;
   dds::Topic<antsar_Setup> setup_t_;
   dds::Topic<antsar_WorldTick> tick_t_;
@@ -462,6 +463,10 @@ int AgentNode::run() {
         std::fflush(stderr);
         raise(SIGKILL);
       }
+      if (stall_at_ >= 0 && tick_ == stall_at_) {
+        // Fault injection: stay silent past the world's deadline once.
+        std::this_thread::sleep_for(std::chrono::milliseconds(opt_.timeout_ms + 500));
+      }
       if (!done_) send_moves(tick_ + 1);
       write_status(false);
     });
@@ -490,17 +495,16 @@ int main(int argc, char** argv) {
   ProcessOptions opt;
   opt.add_to(app);
   std::string ids = "0";
-  int processes = 1;
-  int64_t crash_at = -1;
+  int64_t crash_at = -1, stall_at = -1;
   Faults faults;
   app.add_option("--ids", ids, "agent ids hosted here: N or FIRST-LAST")->capture_default_str();
-  app.add_option("--processes", processes, "number of agent processes in the run")->check(CLI::Range(1, 100000));
   app.add_option("--loss", faults.loss, "pheromone message loss probability")->check(CLI::Range(0.0, 1.0));
   app.add_option("--delay", faults.delay_ms, "pheromone message delay, ms")->check(CLI::Range(0, 600000));
   app.add_option("--jitter", faults.jitter_ms, "pheromone delay jitter, ms")->check(CLI::Range(0, 600000));
   app.add_option("--duplicate", faults.duplicate, "pheromone duplicate probability")->check(CLI::Range(0.0, 1.0));
   app.add_option("--fault-seed", faults.seed, "seed of the fault decisions");
   app.add_option("--crash-at-tick", crash_at, "SIGKILL this process at that tick (fault injection)");
+  app.add_option("--stall-at-tick", stall_at, "stay silent past the lockstep deadline once, at that tick");
   CLI11_PARSE(app, argc, argv);
   try {
     watch_parent(opt.parent_pid);
@@ -510,7 +514,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "antsar-agent: error: --ids %s: not a range of agent ids below %d\n", ids.c_str(), s.agents);
       return 2;
     }
-    AgentNode node(opt, s, first, count, processes, faults, crash_at);
+    AgentNode node(opt, s, first, count, opt.processes, faults, crash_at, stall_at);
     return node.run();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "antsar-agent: error: %s\n", e.what());

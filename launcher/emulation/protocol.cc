@@ -23,6 +23,7 @@ void ProcessOptions::add_to(CLI::App& app) {
   app.add_option("--startup-ms", startup_ms, "wait for every process at start-up, ms")
       ->check(CLI::Range(1, 3600000));
   app.add_option("--parent-pid", parent_pid, "exit when this process is gone");
+  app.add_option("--processes", processes, "number of agent processes in the run")->check(CLI::Range(1, 100000));
 }
 
 Scenario ProcessOptions::scenario() const { return load_scenario(scenario_file); }

@@ -55,6 +55,12 @@ int run(const ProcessOptions& opt) {
   dds::Writer<antsar_Orders> orders(p, orders_topic);
   dds::Writer<antsar_AgentStatus> status(p, status_topic);
 
+  // A writer delivers only to readers it has matched itself: wait until the
+  // world and every agent process can hear the orders before saying ready.
+  const auto startup = std::chrono::milliseconds(opt.startup_ms);
+  if (!orders.wait_for_readers(static_cast<uint32_t>(opt.processes) + 1, startup) ||
+      !ticks.wait_for_writers(1, startup))
+    throw std::runtime_error("the world and the agents were not all matched within --startup-ms");
   antsar_AgentStatus ready{};
   ready.id = kRelayStatusId;
   ready.pid = static_cast<uint32_t>(getpid());

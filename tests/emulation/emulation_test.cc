@@ -212,6 +212,19 @@ TEST(Emulation, FreeRunClockFinishes) {
   EXPECT_EQ(run["emulation"]["clock"], "free");
 }
 
+TEST(Emulation, AnAgentThatMissesTheDeadlineHoversAndTheRunGoesOn) {
+  json run;
+  // Agent 2 stays silent past a 300 ms deadline at tick 30: it hovers there.
+  const int code = run_emulation({"--maze", write_file("umaze_h.txt", kUMaze), "--agents", "8", "--walls",
+                                  "penetrable", "--timeout-ms", "300", "--stall", "2@30", "--max-ticks", "20000"},
+                                 179, run);
+  ASSERT_FALSE(run.is_null());
+  EXPECT_EQ(code, 0);
+  EXPECT_TRUE(run["ok"].get<bool>());
+  EXPECT_GE(run["emulation"]["hovers"].get<int>(), 1);
+  EXPECT_TRUE(run["emulation"]["dead_agents"].empty());
+}
+
 TEST(Emulation, KillingTheLauncherTakesEveryChildWithIt) {
   const int domain = 196;
   test::Proc p = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6",

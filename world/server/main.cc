@@ -131,6 +131,7 @@ class WorldServer {
   double discovery_seconds_ = 0;
   Clk::time_point start_ = Clk::now(), last_progress_{}, run_start_{};
   int64_t ticks_at_start_ = 0;
+  uint64_t msgs_at_start_ = 0;
   std::string failure_;
 };
 
@@ -195,6 +196,17 @@ void WorldServer::await_ready() {
     status_.wait_until(std::min(deadline, after_ms(200)));
     watch_parent(opt_.parent_pid);
   }
+  // Ready statuses arrive once the agents have matched the world's writers;
+  // the world's writers must also have matched the agents' readers (a
+  // writer delivers only to readers it knows), or tick 0 could be lost.
+  const auto left = [&] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::max(deadline - Clk::now(), Clk::duration(0)));
+  };
+  const auto procs = static_cast<uint32_t>(opt_.processes);
+  bool matched = ticks_.wait_for_readers(procs + 1, left()) && moves_.wait_for_writers(procs, left()) &&
+                 pher_in_.wait_for_writers(procs, left());
+  for (auto& w : deliver_) matched = matched && w.wait_for_readers(1, left());
+  if (!matched) throw std::runtime_error("agent endpoints not all matched within --startup-ms");
   const double secs = std::chrono::duration<double>(Clk::now() - start_).count();
   spdlog::info("antsar-world: {} agents in {} processes and the relay matched in {:.2f} s", n(), deliver_.size(), secs);
   discovery_seconds_ = secs;
@@ -390,9 +402,12 @@ void WorldServer::progress(int64_t tick, Phase phase, bool force) {
   const auto now = Clk::now();
   if (!force && now - last_progress_ < std::chrono::seconds(1)) return;
   const double dt = std::chrono::duration<double>(now - last_progress_).count();
-  const double tps = last_progress_.time_since_epoch().count() == 0 ? 0 : (tick - ticks_at_start_) / dt;
+  const bool first = last_progress_.time_since_epoch().count() == 0;
+  const double tps = first ? 0 : (tick - ticks_at_start_) / dt;
+  const double mps = first ? 0 : static_cast<double>(medium_in_ - msgs_at_start_) / dt;
   last_progress_ = now;
   ticks_at_start_ = tick;
+  msgs_at_start_ = medium_in_;
   const int live = static_cast<int>(std::count(alive_.begin(), alive_.end(), true));
   const int ready = static_cast<int>(std::count(ready_.begin(), ready_.end(), true));
   if (tick == 0) {
@@ -400,9 +415,10 @@ void WorldServer::progress(int64_t tick, Phase phase, bool force) {
   } else {
     const char* chain = last_orders_.orders.closed || phase == Phase::Return || phase == Phase::Done ? "closed"
                         : phase == Phase::Relay ? "forming" : "-";
-    std::fprintf(stderr, "antsar: tick %lld  phase %s  found %s  chain %s (%d stopped)  live %d/%d  %.1f ticks/s\n",
+    std::fprintf(stderr,
+                 "antsar: tick %lld  phase %s  found %s  chain %s (%d stopped)  live %d/%d  %.1f ticks/s  %.0f msgs/s\n",
                  static_cast<long long>(tick), phase_name(phase), last_orders_.discovery_tick >= 0 ? "yes" : "no",
-                 chain, last_orders_.stopped, live, n(), tps);
+                 chain, last_orders_.stopped, live, n(), tps, mps);
   }
   std::fflush(stderr);
 }
