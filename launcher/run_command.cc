@@ -193,6 +193,10 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     return a;
   };
 
+  // Cyclone runs ~7 threads a process; glibc gives each its own malloc
+  // arena. Two arenas keep an agent process about 1 MB smaller.
+  setenv("MALLOC_ARENA_MAX", "2", /*overwrite=*/0);
+
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sigaction(SIGINT, &sa, nullptr);
@@ -288,8 +292,8 @@ struct BenchSettings {
 int bench_emulation(const BenchSettings& b) {
   std::printf("# antsar bench-emulation: preset %s, penetrable walls, iAA, %d lockstep ticks, %d agent(s) per process\n",
               b.preset.c_str(), b.ticks, b.per_process);
-  std::printf("%7s %6s %12s %8s %6s %12s %12s %12s %10s\n", "agents", "procs", "discovery_s", "ticks/s", "cpu%",
-              "rss_mb/proc", "msgs/agent/t", "neighbours", "samples/p/t");
+  std::printf("%7s %6s %12s %8s %6s %12s %12s %12s %12s %7s\n", "agents", "procs", "discovery_s", "ticks/s", "cpu%",
+              "rss_mb/proc", "msgs/agent/t", "neighbours", "samples/p/t", "hovers");
   std::fflush(stdout);
   int failures = 0;
   for (int n : b.agents) {
@@ -318,18 +322,19 @@ int bench_emulation(const BenchSettings& b) {
     const auto& e = j["emulation"];
     const double ticks = j["ticks"].get<double>();
     const int procs = e["processes"].get<int>();
-    std::printf("%7d %6d %12.2f %8.1f %6.0f %12.1f %12.2f %12.2f %10.2f\n", n, procs,
+    std::printf("%7d %6d %12.2f %8.1f %6.0f %12.1f %12.2f %12.2f %12.2f %7d\n", n, procs,
                 e["discovery_seconds"].get<double>(), e["ticks_per_second"].get<double>(),
                 100 * e["launcher"]["cpu_share"].get<double>(), e["launcher"]["agent_process_rss_mb_max"].get<double>(),
                 e["medium_samples_out"].get<double>() / (n * ticks), e["mean_radio_neighbours"].get<double>(),
-                e["deliveries"].get<double>() / (procs * ticks));
+                e["deliveries"].get<double>() / (procs * ticks), e["hovers"].get<int>());
     std::fflush(stdout);
     fs::remove_all(d);
   }
   std::printf("# discovery_s: start of the world until every agent and the relay matched; ticks/s: lockstep ticks\n"
               "# after that; cpu%%: CPU of all processes over wall time x cores; rss_mb/proc: peak RSS of the\n"
               "# largest agent process; msgs/agent/t: pheromone messages delivered per agent per tick (next to the\n"
-              "# mean number of radio neighbours); samples/p/t: DDS Delivery samples per agent process per tick.\n");
+              "# mean number of radio neighbours); samples/p/t: DDS Delivery samples per agent process per tick;\n"
+              "# hovers: moves that missed the lockstep deadline (0 means the run is the deterministic one).\n");
   return failures ? 1 : 0;
 }
 

@@ -416,9 +416,11 @@ void AgentNode::report() {
     r.sent = h.sent;
     r.bytes = h.bytes;
     r.dropped_entries = h.dropped_entries;
-    r.samples_in = samples_in_;
-    r.samples_accepted = accepted_;
-    r.samples_rejected = rejected_;
+    // Process-wide counters go in the first hosted agent's report only.
+    const bool first = h.ctrl.id() == first_;
+    r.samples_in = first ? samples_in_ : 0;
+    r.samples_accepted = first ? accepted_ : 0;
+    r.samples_rejected = first ? rejected_ : 0;
     r.hovers = h.hovers;
     dds::borrow(r.known_at_discovery, h.known_at_disc);
     reports_.write(r);

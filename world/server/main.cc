@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 #include <map>
+#include <set>
 #include <thread>
 #include <unistd.h>
 
@@ -69,6 +70,7 @@ class WorldServer {
   void publish_setup();
   void await_ready();
   void poll_status();
+  void declare_deaths(Clk::time_point tick_start);
   void collect_moves(int64_t tick);
   void publish_tick(int64_t tick, Phase phase, const std::vector<Dir>& done);
   bool await_orders(int64_t tick, OrdersMsg& out);
@@ -120,6 +122,7 @@ class WorldServer {
   dds::Reader<antsar_Pheromone> pher_in_;
   std::vector<dds::Writer<antsar_Delivery>> deliver_;
   uint64_t medium_in_ = 0, medium_out_ = 0, medium_bad_ = 0, deliveries_ = 0;
+  uint64_t medium_missing_ = 0, medium_unexpected_ = 0;  // expected but not there in time / not expected
   double neighbour_sum_ = 0, sharing_sum_ = 0;
   int64_t tick_ = 0;
   OrdersMsg last_orders_;
@@ -166,12 +169,17 @@ void WorldServer::poll_status() {
       suspect_[st.id] = true;  // liveliness lost: dead unless it still talks
     }
   });
-  // Lost packets can cost a live agent its liveliness for a moment, so an
-  // agent is only dead when its liveliness is gone and it has been silent
-  // for kSilenceMs as well.
+}
+
+// Lost packets or a busy machine can cost a live agent its liveliness for a
+// moment, so an agent is only dead when its liveliness is gone, the world is
+// waiting for its move, and it has been silent for kSilenceMs, both since its
+// last move and since the tick began. Called only while collecting moves.
+void WorldServer::declare_deaths(Clk::time_point tick_start) {
   const auto now = Clk::now();
+  if (std::chrono::duration<double, std::milli>(now - tick_start).count() < kSilenceMs) return;
   for (int i = 0; i < n(); ++i) {
-    if (!suspect_[i] || !alive_[i] || reports_in_[i].have) continue;  // reported: it ended normally
+    if (!suspect_[i] || !alive_[i] || have_move_[i]) continue;
     const double silent = std::chrono::duration<double, std::milli>(now - last_heard_[i]).count();
     if (silent < kSilenceMs) continue;
     alive_[i] = false;
@@ -215,6 +223,7 @@ void WorldServer::await_ready() {
 void WorldServer::collect_moves(int64_t tick) {
   std::fill(have_move_.begin(), have_move_.end(), false);
   const bool lockstep = opt_.clock == Clock::Lockstep;
+  const auto tick_start = Clk::now();
   const auto deadline = after_ms(lockstep ? opt_.timeout_ms : opt_.tick_ms);
   while (true) {
     moves_.take([&](const antsar_Move& m, const dds::SampleInfo&) {
@@ -230,6 +239,7 @@ void WorldServer::collect_moves(int64_t tick) {
       have_move_[m.id] = true;
     });
     poll_status();
+    declare_deaths(tick_start);
     bool all = true;
     for (int i = 0; i < n() && all; ++i)
       if (alive_[i] && !have_move_[i]) all = false;
@@ -306,18 +316,20 @@ bool WorldServer::await_orders(int64_t tick, OrdersMsg& out) {
 // its agents' radios hear. Lost or late messages are simply not forwarded.
 void WorldServer::forward_pheromones(int64_t tick) {
   std::vector<Held> held;
-  size_t expected = 0;
+  // The messages this tick must carry: (sender, receiver or kBroadcast).
+  std::set<std::pair<int, int>> expected;
   for (int i = 0; i < n(); ++i) {
     if (!alive_[i] || !(s_.sharing && states_[i] == AgentState::Searching)) continue;
-    expected += (medium_.neighbours(i).empty() ? 0 : 1) + medium_.newcomers(i).size();
+    if (!medium_.neighbours(i).empty()) expected.insert({i, dds::kBroadcast});
+    for (int j : medium_.newcomers(i)) expected.insert({i, j});
   }
   std::vector<std::vector<int>> deposits(n());  // sender -> its deposits in held (copies too)
   std::map<std::pair<int, int>, int> catch_up;  // (sender, receiver) -> index in held
-  size_t got = 0;
   const bool lockstep = opt_.clock == Clock::Lockstep;
+  const auto started = Clk::now();
   const auto deadline = after_ms(lockstep ? opt_.timeout_ms : std::max(1, opt_.tick_ms / 2));
   const uint32_t cells = static_cast<uint32_t>(grid_.size());
-  while (got < expected) {
+  while (!expected.empty()) {
     pher_in_.take([&](const antsar_Pheromone& m, const dds::SampleInfo&) {
       ++medium_in_;
       bool ok = m.tick == tick && m.sender < n() && m.entries._length <= cells &&
@@ -336,13 +348,22 @@ void WorldServer::forward_pheromones(int64_t tick) {
                                                           : !catch_up.count({m.sender, m.receiver});
       if (m.kind == dds::kPheromoneDeposit) deposits[m.sender].push_back(static_cast<int>(held.size()));
       else if (first) catch_up[{m.sender, m.receiver}] = static_cast<int>(held.size());
-      if (first) ++got;
+      if (expected.erase({m.sender, m.kind == dds::kPheromoneDeposit ? dds::kBroadcast : m.receiver}) == 0 && first)
+        ++medium_unexpected_;
       held.push_back(std::move(h));  // duplicates are forwarded too
     });
-    if (got >= expected || Clk::now() > deadline) break;
+    if (expected.empty() || Clk::now() > deadline) break;
     pher_in_.wait_until(std::min(deadline, after_ms(50)));
     poll_status();
+    // A sender whose liveliness is gone sends nothing more: stop waiting.
+    if (Clk::now() - started > std::chrono::milliseconds(static_cast<int>(kSilenceMs)))
+      std::erase_if(expected, [&](const std::pair<int, int>& k) { return suspect_[k.first] || !alive_[k.first]; });
     watch_parent(opt_.parent_pid);
+  }
+  if (!expected.empty()) {
+    medium_missing_ += expected.size();
+    spdlog::warn("antsar-world: medium forwards tick {} without {} message(s) (first: from {} to {})", tick,
+                 expected.size(), expected.begin()->first, expected.begin()->second);
   }
   // One Delivery per agent process.
   const int per = out_.per_process;
@@ -498,6 +519,8 @@ RunResult WorldServer::assemble(int64_t ticks) {
   e["medium_samples_in"] = medium_in_;
   e["medium_samples_out"] = medium_out_;
   e["medium_samples_rejected"] = medium_bad_;
+  e["medium_missing"] = medium_missing_;
+  e["medium_unexpected"] = medium_unexpected_;
   e["deliveries"] = deliveries_;
   e["mean_radio_neighbours"] = sharing_sum_ > 0 ? neighbour_sum_ / sharing_sum_ : 0.0;
   e["discovery_seconds"] = discovery_seconds_;
@@ -512,15 +535,9 @@ RunResult WorldServer::assemble(int64_t ticks) {
   int missing = 0;
   for (int i = 0; i < n(); ++i) missing += !reports_in_[i].have;
   e["missing_reports"] = missing;
-  // Sample counters are per process: sum the first agent of each process.
+  // Sample counters are per process (in each process's first report).
   uint64_t samples_in = 0, samples_ok = 0, samples_bad = 0;
-  for (int i = 0; i < n(); ++i) {
-    const Report& rep = reports_in_[i];
-    if (!rep.have) continue;
-    const bool first_of_process = i == 0 || !reports_in_[i - 1].have ||
-                                  reports_in_[i - 1].r.samples_in != rep.r.samples_in ||
-                                  reports_in_[i - 1].r.samples_rejected != rep.r.samples_rejected;
-    if (!first_of_process) continue;
+  for (const Report& rep : reports_in_) {
     samples_in += rep.r.samples_in;
     samples_ok += rep.r.samples_accepted;
     samples_bad += rep.r.samples_rejected;
