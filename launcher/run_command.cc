@@ -193,9 +193,9 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     return a;
   };
 
-  // Cyclone runs ~7 threads a process; glibc gives each its own malloc
-  // arena. Two arenas keep an agent process about 1 MB smaller.
-  setenv("MALLOC_ARENA_MAX", "2", /*overwrite=*/0);
+  // Cyclone runs ~6 threads a process and glibc gives each its own malloc
+  // arena; one arena keeps an agent process about 1 MB smaller.
+  setenv("MALLOC_ARENA_MAX", "1", /*overwrite=*/0);
 
   struct sigaction sa {};
   sa.sa_handler = on_signal;
