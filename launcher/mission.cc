@@ -16,6 +16,12 @@ const char* phase_name(Phase p) {
   return "?";
 }
 
+Phase last_phase(const std::string& stop_after) {
+  if (stop_after == "search") return Phase::Search;
+  if (stop_after == "relay") return Phase::Relay;
+  return Phase::Return;
+}
+
 bool obey(AgentController& agent, const Orders& orders, Cell here) {
   const int id = agent.id();
   auto has = [id](const std::vector<int>& v) { return std::find(v.begin(), v.end(), id) != v.end(); };
@@ -29,8 +35,8 @@ bool obey(AgentController& agent, const Orders& orders, Cell here) {
   return true;
 }
 
-Mission::Mission(const LinkTable& links, Cell base, Cell target, int agents, int64_t max_ticks)
-    : links_(&links), base_(base), target_(target), agents_(agents), max_ticks_(max_ticks), chain_(agents),
+Mission::Mission(const LinkTable& links, Cell base, Cell target, int agents, int64_t max_ticks, Phase last)
+    : links_(&links), base_(base), target_(target), agents_(agents), max_ticks_(max_ticks), last_(last), chain_(agents),
       states_(agents, AgentState::Searching), dead_(agents, false) {}
 
 int Mission::stopped_count() const {
@@ -115,6 +121,12 @@ Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const 
 }
 
 void Mission::settle(int64_t tick, const std::vector<bool>& alive) {
+  if (discovery_tick_ >= 0 && (last_ == Phase::Search || (last_ == Phase::Relay && closed_tick_ >= 0))) {
+    phase_ = Phase::Done;  // the last phase asked for is reached
+    done_tick_ = tick;
+    reason_ = "ok";
+    return;
+  }
   if (phase_ == Phase::Return) {
     bool all_home = true;
     for (int a = 0; a < agents_; ++a)

@@ -19,6 +19,8 @@ namespace antsar {
 
 enum class Phase : uint8_t { Search = 0, Relay = 1, Return = 2, Done = 3 };
 const char* phase_name(Phase p);
+// "search" -> Search, "relay" -> Relay, anything else -> Return.
+Phase last_phase(const std::string& stop_after);
 
 struct Orders {
   std::vector<int> stop;     // agents to stop (in order)
@@ -35,7 +37,9 @@ bool obey(AgentController& agent, const Orders& orders, Cell here);
 
 class Mission {
  public:
-  Mission(const LinkTable& links, Cell base, Cell target, int agents, int64_t max_ticks);
+  // last: the last phase to run (Relay: end when the chain closes; Search:
+  // end at discovery; Return: the whole run).
+  Mission(const LinkTable& links, Cell base, Cell target, int agents, int64_t max_ticks, Phase last = Phase::Return);
 
   // After tick `tick`'s moves and sharing: true positions and who is alive.
   // Returns the orders for this tick; states() then holds the states after
@@ -64,6 +68,7 @@ class Mission {
   Cell base_, target_;
   int agents_;
   int64_t max_ticks_;
+  Phase last_;
   Phase phase_ = Phase::Search;
   ChainBuilder chain_;
   std::vector<AgentState> states_;

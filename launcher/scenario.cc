@@ -202,6 +202,18 @@ const std::vector<Key>& keys() {
     t.push_back(real("energy_turn", "energy of a 90-degree turn (default 1.5)", 0, 1e6, REF(energy.turn)));
     t.push_back(real("energy_backward", "energy of a step backwards (default 2)", 0, 1e6, REF(energy.backward)));
     t.push_back(real("energy_start", "energy of the first step from rest (default 1)", 0, 1e6, REF(energy.start)));
+    {
+      Key k;
+      k.info = {"stop_after", "last phase to run: search, relay or return (default return)"};
+      k.set = [](Scenario& s, std::string_view v) -> std::string {
+        if (v != "search" && v != "relay" && v != "return")
+          return "stop_after must be search, relay or return, got '" + std::string(v) + "'";
+        s.stop_after = std::string(v);
+        return "";
+      };
+      k.get = [](const Scenario& s) { return s.stop_after; };
+      t.push_back(k);
+    }
     t.push_back(integer<uint64_t>("seed", "run seed (default 1)", 0, INT64_MAX, REF(seed)));
     t.push_back(integer<int64_t>("max_ticks", "ticks before a run fails (default 100000)", 1, INT64_MAX, REF(max_ticks)));
     return t;
@@ -284,7 +296,7 @@ Scenario load_scenario(const std::string& path, Scenario base) {
 }
 
 std::string scenario_toml(const Scenario& s) {
-  static const std::set<std::string> strings = {"preset", "maze", "model", "walls"};
+  static const std::set<std::string> strings = {"preset", "maze", "model", "walls", "stop_after"};
   std::string out;
   for (const ParamInfo& k : scenario_keys()) {
     const std::string v = get_param(s, k.key);

@@ -35,6 +35,10 @@ struct Scenario {
 
   uint64_t seed = 1;
   int64_t max_ticks = 100000;
+  // The last phase to run: "search" ends the run at discovery, "relay" when
+  // the chain closes, "return" (the default) when every released agent is
+  // home. ok then means that phase was reached.
+  std::string stop_after = "return";
 };
 
 // "file:line:col: message", one line.

@@ -42,6 +42,7 @@ metrics = ["phase1.team_steps", "phase1.ticks", "phase1.team_energy", "phase1.co
 success = "found"
 
 [fixed]
+stop_after = "search"  # the figure needs nothing after this phase
 agents = 100
 
 [grid]
@@ -68,6 +69,7 @@ metrics = ["complexity", "phase1.team_steps", "phase1.ticks", "phase1.team_energ
 success = "found"
 
 [fixed]
+stop_after = "search"  # the figure needs nothing after this phase
 agents = 100
 model = "iAA"
 
@@ -91,6 +93,7 @@ metrics = ["phase1.team_steps", "phase1.team_energy", "phase1.ticks"]
 success = "found"
 
 [fixed]
+stop_after = "search"  # the figure needs nothing after this phase
 model = "iAA"
 
 [grid]
@@ -114,6 +117,9 @@ layouts = 1
 repetitions = 30
 metrics = ["phase1.team_steps", "phase1.ticks"]
 success = "found"
+
+[fixed]
+stop_after = "search"  # the figure needs nothing after this phase
 
 [grid]
 preset = ["B8", "B15"]
@@ -142,6 +148,7 @@ metrics = ["phase1.coverage", "phase1.mapped_coverage", "phase1.team_steps"]
 success = "found"
 
 [fixed]
+stop_after = "search"  # the figure needs nothing after this phase
 preset = "M3"
 agents = 100
 model = "iAA"
@@ -171,6 +178,7 @@ metrics = ["phase2.ticks", "phase2.hops", "phase2.cost", "phase1.team_steps"]
 success = "phase2.closed"
 
 [fixed]
+stop_after = "relay"  # the figure needs nothing after this phase
 model = "iAA"
 
 [grid]

@@ -203,3 +203,29 @@ TEST(Engine, EnergyFollowsTheTable) {
 
 }  // namespace
 }  // namespace antsar
+
+namespace antsar {
+namespace {
+
+TEST(Engine, StopAfterEndsTheRunAtThatPhase) {
+  Scenario s;
+  s.radio.walls = WallModel::Penetrable;
+  const RunResult full = run_scenario(s);
+  ASSERT_TRUE(full.ok);
+  s.stop_after = "search";
+  const RunResult search = run_scenario(s);
+  EXPECT_TRUE(search.ok);
+  EXPECT_EQ(search.ticks, full.phase1.ticks);  // same run up to discovery, then done
+  EXPECT_EQ(search.phase1.team_steps, full.phase1.team_steps);
+  EXPECT_FALSE(search.phase2.closed);
+  s.stop_after = "relay";
+  const RunResult relay = run_scenario(s);
+  EXPECT_TRUE(relay.ok);
+  EXPECT_TRUE(relay.phase2.closed);
+  EXPECT_EQ(relay.ticks, full.phase1.ticks + full.phase2.ticks);
+  EXPECT_EQ(relay.phase2.route, full.phase2.route);
+  EXPECT_EQ(relay.ret.ticks, 0);
+}
+
+}  // namespace
+}  // namespace antsar
