@@ -186,15 +186,7 @@ RunResult Engine::run() {
     }
   }
   r_.total_energy = team_energy();
-  r_.messages.sent_per_agent = static_cast<double>(r_.messages.sent) / n();
-  r_.messages.bytes_per_agent = static_cast<double>(r_.messages.bytes) / n();
-  r_.complexity = complexity(grid_);
-  r_.open_cells = grid_.open_count();
-  r_.scenario = scenario_;
-  r_.scenario.base = grid_.base();
-  r_.scenario.target = grid_.target();
-  r_.final_positions.assign(world_.positions().begin(), world_.positions().end());
-  r_.visits.assign(world_.visits().begin(), world_.visits().end());
+  finish_result(r_, scenario_, grid_, world_.positions(), world_.visits());
   return r_;
 }
 

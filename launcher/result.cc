@@ -1,8 +1,11 @@
 #include "launcher/result.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "world/complexity.h"
 
 namespace antsar {
 namespace {
@@ -28,6 +31,20 @@ nlohmann::json scenario_json(const Scenario& s) {
 }
 
 }  // namespace
+
+void finish_result(RunResult& r, const Scenario& s, const Grid& grid, std::span<const Cell> positions,
+                   std::span<const uint32_t> visits) {
+  const double n = std::max(1, s.agents);
+  r.messages.sent_per_agent = static_cast<double>(r.messages.sent) / n;
+  r.messages.bytes_per_agent = static_cast<double>(r.messages.bytes) / n;
+  r.complexity = complexity(grid);
+  r.open_cells = grid.open_count();
+  r.scenario = s;
+  r.scenario.base = grid.base();
+  r.scenario.target = grid.target();
+  r.final_positions.assign(positions.begin(), positions.end());
+  r.visits.assign(visits.begin(), visits.end());
+}
 
 std::vector<std::pair<std::string, double>> flat_metrics(const RunResult& r) {
   return {

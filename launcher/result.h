@@ -3,12 +3,14 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "launcher/scenario.h"
 #include "world/cell.h"
+#include "world/grid.h"
 
 namespace antsar {
 
@@ -67,6 +69,12 @@ struct RunResult {
   std::vector<Cell> final_positions;
   std::vector<uint32_t> visits;  // per grid cell
 };
+
+// Fills what both engines derive the same way at the end of a run: per-agent
+// message figures, the maze's complexity and size, the resolved scenario
+// (with the maze's base and target), final positions and visit counts.
+void finish_result(RunResult& r, const Scenario& s, const Grid& grid, std::span<const Cell> positions,
+                   std::span<const uint32_t> visits);
 
 // Flat (name, value) metrics for tables: found, phase1.ticks, ... in a fixed order.
 std::vector<std::pair<std::string, double>> flat_metrics(const RunResult& r);

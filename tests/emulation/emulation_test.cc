@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "launcher/engine.h"
+#include "tests/test_mazes.h"
 #include "process_util.h"
 
 namespace antsar {
@@ -13,12 +14,7 @@ namespace {
 using nlohmann::json;
 using test::bin;
 
-const char* kUMaze =
-    "#######################\n"
-    "#S....................#\n"
-    "#####################.#\n"
-    "#T....................#\n"
-    "#######################\n";
+using test::kUMaze;
 
 std::string temp(const std::string& name) { return testing::TempDir() + name; }
 

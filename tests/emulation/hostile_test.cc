@@ -11,6 +11,7 @@
 #include "idl/topics.h"
 #include "launcher/emulation/protocol.h"
 #include "process_util.h"
+#include "tests/test_mazes.h"
 
 namespace antsar {
 namespace {
@@ -88,11 +89,7 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
 TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
   const int domain = 199;
   const std::string maze = testing::TempDir() + "hostile_maze.txt";
-  std::ofstream(maze) << "#######################\n"
-                         "#S....................#\n"
-                         "#####################.#\n"
-                         "#T....................#\n"
-                         "#######################\n";
+  std::ofstream(maze) << test::kUMaze;
   const std::string json_path = testing::TempDir() + "hostile.json";
   const std::vector<std::string> flags = {"--maze", maze, "--agents", "6", "--walls", "penetrable"};
   std::vector<std::string> args = {test::bin("antsar"), "run", "--domain", std::to_string(domain), "--json",

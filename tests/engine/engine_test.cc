@@ -4,20 +4,14 @@
 #include <nlohmann/json.hpp>
 
 #include "launcher/engine.h"
+#include "tests/test_mazes.h"
 #include "world/link_table.h"
 #include "world/maze_io.h"
 
 namespace antsar {
 namespace {
 
-// A U-shaped corridor: S and T are two cells apart but a wall row separates
-// them, so with impenetrable walls the chain must run the whole U (~42 m).
-const char* kUMaze =
-    "#######################\n"
-    "#S....................#\n"
-    "#####################.#\n"
-    "#T....................#\n"
-    "#######################\n";
+using test::kUMaze;  // S and T two cells apart through a wall: the chain runs the U
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = testing::TempDir() + name;

@@ -501,15 +501,7 @@ RunResult WorldServer::assemble(int64_t ticks) {
     agent_hovers += rep.r.hovers;
   }
   for (int i = 0; i < n(); ++i) r.total_energy += energy_of(i);
-  r.messages.sent_per_agent = static_cast<double>(r.messages.sent) / n();
-  r.messages.bytes_per_agent = static_cast<double>(r.messages.bytes) / n();
-  r.complexity = complexity(grid_);
-  r.open_cells = grid_.open_count();
-  r.scenario = s_;
-  r.scenario.base = grid_.base();
-  r.scenario.target = grid_.target();
-  r.final_positions.assign(world_.positions().begin(), world_.positions().end());
-  r.visits.assign(world_.visits().begin(), world_.visits().end());
+  finish_result(r, s_, grid_, world_.positions(), world_.visits());
 
   nlohmann::json e;
   const double wall = std::chrono::duration<double>(Clk::now() - run_start_).count();
