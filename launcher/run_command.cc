@@ -49,6 +49,7 @@ struct RunSettings {
   std::string json, svg, log_dir;
   bool quiet = false;
   int wall_timeout_s = 0;
+  int heartbeat_ms = 0;
 };
 
 struct Child {
@@ -163,6 +164,11 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   const int agents = scenario.agents;
   const int per = std::max(1, rs.per_process);
   const int processes = (agents + per - 1) / per;
+  // Several agents per process mean few participants but large Delivery
+  // samples: a short heartbeat repairs their lost fragments sooner (600
+  // agents in 30 processes: 1.5 -> 4.7 ticks/s), while one process per agent
+  // discovers faster with the shipped 500 ms (100 processes: 5.8 vs 9.3 s).
+  const int heartbeat_ms = rs.heartbeat_ms > 0 ? rs.heartbeat_ms : (per > 1 ? 50 : 0);
   const pid_t me = getpid();
   const int domain = rs.domain >= 0 ? rs.domain : 1 + static_cast<int>(me % 200);
   const uint64_t run_id =
@@ -185,7 +191,8 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
                                      "--tick-ms", std::to_string(rs.tick_ms), "--timeout-ms",
                                      std::to_string(rs.timeout_ms), "--startup-ms", std::to_string(rs.startup_ms),
                                      "--dds-loss", std::to_string(rs.dds_loss), "--parent-pid", std::to_string(me),
-                                     "--processes", std::to_string(processes)};
+                                     "--processes", std::to_string(processes), "--heartbeat-ms",
+                                     std::to_string(heartbeat_ms)};
   auto with = [&](std::string exe, std::vector<std::string> extra) {
     std::vector<std::string> a = {bin + "/" + exe};
     a.insert(a.end(), common.begin(), common.end());
@@ -285,6 +292,7 @@ struct BenchSettings {
   int per_process = 1;
   std::string preset = "M1";
   int timeout_ms = 30000;
+  int heartbeat_ms = 0;
 };
 
 // Runs the emulation once per team size for a fixed number of ticks and
@@ -306,6 +314,7 @@ int bench_emulation(const BenchSettings& b) {
     rs.quiet = true;
     rs.per_process = b.per_process;
     rs.timeout_ms = b.timeout_ms;
+    rs.heartbeat_ms = b.heartbeat_ms;
     char tmpl[] = "/tmp/antsar-bench-XXXXXX";
     const char* d = mkdtemp(tmpl);
     if (!d) throw std::runtime_error("cannot create a folder in /tmp");
@@ -350,6 +359,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--preset", b->preset, "maze preset")->capture_default_str();
   cmd->add_option("--timeout-ms", b->timeout_ms, "lockstep timeout")->capture_default_str();
+  cmd->add_option("--heartbeat-ms", b->heartbeat_ms, "Cyclone heartbeat interval, ms (0: the shipped config's)");
   cmd->callback([b, exit_code] { *exit_code = bench_emulation(*b); });
 }
 
@@ -403,6 +413,9 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--svg", rs->svg, "draw the final state to FILE");
   cmd->add_option("--log-dir", rs->log_dir, "keep every process's log in this folder");
   cmd->add_option("--wall-timeout", rs->wall_timeout_s, "give up after this many seconds (0: never)");
+  cmd->add_option("--heartbeat-ms", rs->heartbeat_ms,
+                  "Cyclone heartbeat interval, ms (0: 500 ms with one agent per process, else 50 ms)")
+      ->check(CLI::Range(0, 60000));
   cmd->add_flag("--quiet,-q", rs->quiet, "no progress, no summary");
   cmd->callback([opts, rs, exit_code] {
     Scenario s = opts->resolve();

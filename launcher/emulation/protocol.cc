@@ -24,6 +24,8 @@ void ProcessOptions::add_to(CLI::App& app) {
       ->check(CLI::Range(1, 3600000));
   app.add_option("--parent-pid", parent_pid, "exit when this process is gone");
   app.add_option("--processes", processes, "number of agent processes in the run")->check(CLI::Range(1, 100000));
+  app.add_option("--heartbeat-ms", heartbeat_ms, "Cyclone heartbeat interval, ms (0: the shipped config's)")
+      ->check(CLI::Range(0, 60000));
 }
 
 Scenario ProcessOptions::scenario() const { return load_scenario(scenario_file); }
@@ -35,7 +37,10 @@ void watch_parent(int parent_pid) {
 }
 
 dds::Participant make_participant(const ProcessOptions& o) {
-  return dds::Participant(o.domain, dds::config_xml(o.dds_loss));
+  dds::ConfigOptions c;
+  c.permille_loss = o.dds_loss;
+  if (o.heartbeat_ms > 0) c.heartbeat_interval = std::to_string(o.heartbeat_ms) + " ms";
+  return dds::Participant(o.domain, dds::config_xml(c));
 }
 
 OrdersMsg orders_from_idl(const antsar_Orders& m) {

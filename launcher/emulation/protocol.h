@@ -36,6 +36,7 @@ struct ProcessOptions {
   int startup_ms = 120000;     // how long to wait for everyone at start-up
   int parent_pid = 0;          // exit when this process is gone (0: not watched)
   int processes = 1;           // agent processes in the run (to wait for their endpoints)
+  int heartbeat_ms = 0;        // Cyclone heartbeat interval (0: the shipped config's)
 
   void add_to(CLI::App& app);
   Scenario scenario() const;   // loads scenario_file (throws ScenarioError)
