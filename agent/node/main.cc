@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <map>
 #include <set>
@@ -53,9 +54,9 @@ struct Delayed {
 
 class AgentNode {
  public:
-  AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, int processes, const Faults& f,
-            int64_t crash_at, int64_t stall_at)
-      : opt_(opt), s_(s), first_(first), count_(count), processes_(processes), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
+  AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, const Faults& f, int64_t crash_at,
+            int64_t stall_at)
+      : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
         p_(make_participant(opt)), setup_t_(p_), tick_t_(p_), orders_t_(p_), pher_t_(p_), move_t_(p_),
         status_t_(p_), report_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), orders_(p_, orders_t_),
         delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)), pher_out_(p_, pher_t_, to_medium_qos()),
@@ -74,7 +75,6 @@ class AgentNode {
   void await_setup();
   void await_peers();
   void write_status(bool force);
-  bool next_tick(antsar_WorldTick*& out);
   void on_tick(const antsar_WorldTick& t);
   void send_pheromones(int64_t tick);
   void receive_pheromones(int64_t tick);
@@ -90,7 +90,7 @@ class AgentNode {
 
   const ProcessOptions& opt_;
   const Scenario& s_;
-  int first_, count_, processes_;
+  int first_, count_;
   Faults faults_;
   int64_t crash_at_, stall_at_;
   dds::Participant p_;
@@ -146,11 +146,10 @@ void AgentNode::await_setup() {
     team_.push_back(std::make_unique<Hosted>(agent_config(s_, width_, height_, base, first_ + i, shared)));
 }
 
-// Every agent process must hear every other before the first tick.
+// The agent's writers must have matched the world's readers (and its readers
+// the world's and relay's writers) before it says it is ready.
 void AgentNode::await_peers() {
   const auto timeout = std::chrono::milliseconds(opt_.startup_ms);
-  const auto n = static_cast<uint32_t>(processes_);
-  (void)n;
   if (!pher_out_.wait_for_readers(1, timeout) || !deliveries_.wait_for_writers(1, timeout) ||
       !ticks_.wait_for_writers(1, timeout) || !moves_.wait_for_readers(1, timeout) ||
       !orders_.wait_for_writers(1, timeout))
@@ -206,18 +205,16 @@ bool AgentNode::valid(const antsar_Pheromone& m, int64_t tick) const {
 }
 
 void AgentNode::take_one(const antsar_Pheromone& m) {
-  {
-    ++samples_in_;
-    if (m.receiver != dds::kBroadcast && !hosts(m.receiver)) return;  // someone else's catch-up
-    if (m.tick < tick_) {
-      ++filtered_;  // too late for its tick (lockstep deadline passed)
-      return;
-    }
-    Inbound in{m.sender, m.receiver, m.kind, m.tick, {}};
-    in.entries.resize(m.entries._length);
-    std::memcpy(in.entries.data(), m.entries._buffer, sizeof(PheromoneEntry) * m.entries._length);
-    inbox_[m.tick].push_back(std::move(in));
+  ++samples_in_;
+  if (m.receiver != dds::kBroadcast && !hosts(m.receiver)) return;  // someone else's catch-up
+  if (m.tick < tick_) {
+    ++filtered_;  // too late for its tick (lockstep deadline passed)
+    return;
   }
+  Inbound in{m.sender, m.receiver, m.kind, m.tick, {}};
+  in.entries.resize(m.entries._length);
+  std::memcpy(in.entries.data(), m.entries._buffer, sizeof(PheromoneEntry) * m.entries._length);
+  inbox_[m.tick].push_back(std::move(in));
 }
 
 // The radio filter: a deposit is heard from a sharing peer in range this
@@ -421,6 +418,7 @@ void AgentNode::report() {
     r.samples_in = first ? samples_in_ : 0;
     r.samples_accepted = first ? accepted_ : 0;
     r.samples_rejected = first ? rejected_ : 0;
+    r.samples_filtered = first ? filtered_ : 0;
     r.hovers = h.hovers;
     dds::borrow(r.known_at_discovery, h.known_at_disc);
     reports_.write(r);
@@ -516,7 +514,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "antsar-agent: error: --ids %s: not a range of agent ids below %d\n", ids.c_str(), s.agents);
       return 2;
     }
-    AgentNode node(opt, s, first, count, opt.processes, faults, crash_at, stall_at);
+    AgentNode node(opt, s, first, count, faults, crash_at, stall_at);
     return node.run();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "antsar-agent: error: %s\n", e.what());

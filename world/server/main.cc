@@ -73,7 +73,7 @@ class WorldServer {
   void declare_deaths(Clk::time_point tick_start);
   void collect_moves(int64_t tick);
   void publish_tick(int64_t tick, Phase phase, const std::vector<Dir>& done);
-  bool await_orders(int64_t tick, OrdersMsg& out);
+  bool await_orders(int64_t tick);
   void collect_reports();
   void forward_pheromones(int64_t tick);
   RunResult assemble(int64_t ticks);
@@ -279,7 +279,9 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
   ticks_.write(t);
 }
 
-bool WorldServer::await_orders(int64_t tick, OrdersMsg& out) {
+// Takes the relay's orders up to this tick (keeping the last); true once
+// those of this tick are in.
+bool WorldServer::await_orders(int64_t tick) {
   const bool lockstep = opt_.clock == Clock::Lockstep;
   const auto deadline = after_ms(lockstep ? std::max(opt_.timeout_ms * 4, 20000) : 0);
   bool got = false;
@@ -299,9 +301,8 @@ bool WorldServer::await_orders(int64_t tick, OrdersMsg& out) {
         for (int a : o.route) route_cells_.push_back(world_.position(a));
       }
       states_ = o.states;
-      last_orders_ = o;
       if (o.tick == tick) got = true;
-      out = std::move(o);
+      last_orders_ = std::move(o);
     });
     if (got || !lockstep || Clk::now() > deadline) return got;
     orders_.wait_until(std::min(deadline, after_ms(100)));
@@ -528,15 +529,17 @@ RunResult WorldServer::assemble(int64_t ticks) {
   for (int i = 0; i < n(); ++i) missing += !reports_in_[i].have;
   e["missing_reports"] = missing;
   // Sample counters are per process (in each process's first report).
-  uint64_t samples_in = 0, samples_ok = 0, samples_bad = 0;
+  uint64_t samples_in = 0, samples_ok = 0, samples_bad = 0, samples_filtered = 0;
   for (const Report& rep : reports_in_) {
     samples_in += rep.r.samples_in;
     samples_ok += rep.r.samples_accepted;
     samples_bad += rep.r.samples_rejected;
+    samples_filtered += rep.r.samples_filtered;
   }
   e["pheromone_samples_in"] = samples_in;
   e["pheromone_samples_accepted"] = samples_ok;
   e["pheromone_samples_rejected"] = samples_bad;
+  e["pheromone_samples_filtered"] = samples_filtered;
   e["agent_hovers"] = agent_hovers;
   r.extra_json = e.dump();
   return r;
@@ -573,8 +576,7 @@ int WorldServer::run() {
         sharing_sum_ += 1;
       }
     forward_pheromones(tick);
-    OrdersMsg o;
-    if (!await_orders(tick, o)) {
+    if (!await_orders(tick)) {
       if (opt_.clock == Clock::Lockstep) {
         failure_ = "the relay sent no orders for tick " + std::to_string(tick);
         break;
