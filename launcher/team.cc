@@ -52,6 +52,10 @@ double mapped_coverage(const std::vector<AgentController>& team, const Grid& gri
   for (const auto& a : team)
     for (int c = 0; c < grid.size(); ++c)
       if (a.map().known(c)) known[c] = 1;
+  return known_share(known, grid);
+}
+
+double known_share(const std::vector<uint8_t>& known, const Grid& grid) {
   int count = 0;
   for (int c = 0; c < grid.size(); ++c) count += known[c] && grid.open(grid.cell(c));
   return static_cast<double>(count) / std::max(1, grid.open_count());

@@ -25,5 +25,7 @@ std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, cons
 
 // Share of open cells known (non-zero) in the union of the team's maps.
 double mapped_coverage(const std::vector<AgentController>& team, const Grid& grid);
+// Share of open cells marked in `known` (one flag per grid index).
+double known_share(const std::vector<uint8_t>& known, const Grid& grid);
 
 }  // namespace antsar

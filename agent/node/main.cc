@@ -31,8 +31,7 @@ static_assert(sizeof(antsar_PheromoneEntry) == sizeof(PheromoneEntry));
 struct Hosted {
   explicit Hosted(const AgentConfig& c) : ctrl(c) {}
   AgentController ctrl;
-  Sense sense;
-  Cell pos;
+  Sense sense;  // sense.pos is where the agent stands
   bool alive = true;
   std::vector<int> neighbours, newcomers;  // of the tick being processed
   double e_disc = 0, e_close = 0;
@@ -337,7 +336,7 @@ void AgentNode::apply(const OrdersMsg& o) {
         if (h.ctrl.map().known(c)) h.known_at_disc.push_back(static_cast<uint32_t>(c));
     }
     if (o.orders.closed) h.e_close = h.ctrl.energy();
-    obey(h.ctrl, o.orders, h.pos);
+    obey(h.ctrl, o.orders, h.sense.pos);
   }
   if (o.phase == Phase::Done) done_ = true;
 }
@@ -385,8 +384,7 @@ void AgentNode::on_tick(const antsar_WorldTick& t) {
   for (const auto& a : dds::view(t.agents)) {
     if (!hosts(a.id)) continue;
     Hosted& h = agent(a.id);
-    h.pos = {a.x, a.y};
-    h.sense.pos = h.pos;
+    h.sense.pos = {a.x, a.y};
     h.sense.open_mask = a.open_mask;
     h.sense.rssi = a.rssi;
     h.sense.on_target = a.on_target;
@@ -394,7 +392,7 @@ void AgentNode::on_tick(const antsar_WorldTick& t) {
     h.newcomers.assign(a.newcomers._buffer, a.newcomers._buffer + a.newcomers._length);
     if (t.tick > 0 && h.alive) {
       const Dir done = a.done <= 4 ? static_cast<Dir>(a.done) : Dir::Stay;
-      h.ctrl.moved(done, h.pos, static_cast<uint32_t>(t.tick));
+      h.ctrl.moved(done, h.sense.pos, static_cast<uint32_t>(t.tick));
     }
   }
 }

@@ -464,9 +464,7 @@ RunResult WorldServer::assemble(int64_t ticks) {
     for (const Report& rep : reports_in_)
       for (uint32_t c : rep.known)
         if (c < known.size()) known[c] = 1;
-    int count = 0;
-    for (int c = 0; c < grid_.size(); ++c) count += known[c] && grid_.open(grid_.cell(c));
-    r.phase1.mapped_coverage = static_cast<double>(count) / std::max(1, grid_.open_count());
+    r.phase1.mapped_coverage = known_share(known, grid_);
     r.phase1.target_agent = o.target_agent;
   }
   if (o.closed_tick >= 0) {
