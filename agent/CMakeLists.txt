@@ -4,6 +4,8 @@ add_library(antsar_agent
   roulette.cc
   energy.cc
   home_path.cc
+  home_field.cc
+  relay_point.cc
   controller.cc)
 target_include_directories(antsar_agent PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(antsar_agent PUBLIC antsar_world)

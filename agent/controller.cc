@@ -23,7 +23,8 @@ AgentController::AgentController(const AgentConfig& config)
     : config_(config),
       rng_(Rng::stream(config.run_seed, static_cast<uint64_t>(config.id))),
       map_(config.width * config.height),
-      last_exchange_(static_cast<size_t>(std::max(config.agents, 0)), 0) {}
+      last_exchange_(static_cast<size_t>(std::max(config.agents, 0)), 0),
+      pos_(config.base) {}
 
 double AgentController::read(int cell) const {
   const ModelParams& m = config_.model;
@@ -71,6 +72,10 @@ Dir AgentController::decide(const Sense& here) {
     return Dir::Stay;
   }
   if (state_ != AgentState::Searching) return Dir::Stay;
+  if (point_) {
+    const std::optional<Dir> towards = toward_point(here);
+    if (towards) return *towards;
+  }
   Dir candidates[5];
   double weights[5];
   int n = 0;
@@ -88,7 +93,44 @@ Dir AgentController::decide(const Sense& here) {
   return pick < 0 ? Dir::Stay : candidates[pick];
 }
 
+// The step towards the named relay point, Stay once there; nullopt (move
+// by the model) while the map does not know the point or no way to it.
+std::optional<Dir> AgentController::toward_point(const Sense& here) {
+  const Cell p = *point_;
+  if (p.x < 0 || p.y < 0 || p.x >= config_.width || p.y >= config_.height) return std::nullopt;
+  if (here.pos == p) return Dir::Stay;
+  if (!map_.known(p.y * config_.width + p.x)) return std::nullopt;
+  const bool on_plan = planned_ && to_point_next_ < to_point_.size() &&
+                       dir_between(here.pos, to_point_[to_point_next_]) != Dir::Stay;
+  if (!on_plan) {  // first time, or the agent is off its plan (a refused or missed move)
+    std::vector<Cell> path = home_path(map_, config_.width, here.pos, p);
+    planned_ = !path.empty();
+    if (!planned_) return std::nullopt;
+    to_point_.assign(path.begin() + 1, path.end());
+    to_point_next_ = 0;
+  }
+  const Dir d = dir_between(here.pos, to_point_[to_point_next_]);
+  return here.open(d) ? std::optional<Dir>(d) : std::nullopt;
+}
+
+void AgentController::set_relay_point(std::optional<Cell> point) {
+  if (point == point_) return;
+  point_ = point;
+  planned_ = false;
+  to_point_.clear();
+  to_point_next_ = 0;
+}
+
+int AgentController::home_distance() { return home_field_.distance(map_, config_.width, pos_, config_.base); }
+
+std::optional<RelayPoint> AgentController::relay_point() const {
+  const std::vector<Cell> home = home_path(map_, config_.width, pos_, config_.base);
+  return antsar::relay_point(map_, config_.width, home, config_.radio);
+}
+
 void AgentController::moved(Dir done, Cell now, uint32_t tick) {
+  pos_ = now;
+  if (planned_ && to_point_next_ < to_point_.size() && to_point_[to_point_next_] == now) ++to_point_next_;
   if (state_ == AgentState::Home) return;  // landed: no more energy
   const double cost = motion_.apply(done, config_.energy);
   energy_ += cost;

@@ -6,13 +6,17 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "agent/energy.h"
+#include "agent/home_field.h"
 #include "agent/model.h"
 #include "agent/pheromone_map.h"
+#include "agent/relay_point.h"
 #include "agent/sense.h"
 #include "world/cell.h"
+#include "world/radio.h"
 #include "world/rng.h"
 
 namespace antsar {
@@ -40,6 +44,7 @@ struct AgentConfig {
   uint64_t run_seed = 1;
   ModelParams model;
   EnergyParams energy;
+  RadioParams radio;  // its own radio: judges which cells of its way home it links to
   // iAA-B: the beacon prior n0 per grid cell (shared, never merged).
   std::shared_ptr<const std::vector<float>> prior;
 };
@@ -55,8 +60,10 @@ class AgentController {
   double return_energy() const { return return_energy_; }
   const Motion& motion() const { return motion_; }
 
-  // Searching: draws the move for this tick from the model (one RNG draw).
-  // Returning: the next step home. Other states: Stay.
+  // Searching: draws the move for this tick from the model (one RNG draw),
+  // unless a relay point is named and its map knows it: then the next step
+  // towards it (no draw), or Stay once there. Returning: the next step home.
+  // Other states: Stay.
   Dir decide(const Sense& here);
 
   // The world performed `done` (a refused move is Stay) and the agent now
@@ -87,7 +94,20 @@ class AgentController {
   // the map are ignored; returns how many were ignored.
   int receive(std::span<const PheromoneEntry> entries, uint32_t tick);
 
+  // Where the agent stands (the base until the first moved()).
+  Cell position() const { return pos_; }
+  // Steps home from where it stands through the cells its map knows
+  // (kNoWayHome if none): what it reports to the relay with its state.
+  int home_distance();
+  // The relay point it would name as the last stopped agent (relay_point.h),
+  // from its current way home; nullopt if its map knows no way home.
+  std::optional<RelayPoint> relay_point() const;
+
   // Relay commands.
+  // The relay point in force (nullopt: none): while searching, an agent
+  // that knows it flies to it along its known cells and stays there.
+  void set_relay_point(std::optional<Cell> point);
+  std::optional<Cell> named_point() const { return point_; }
   void stop() { if (state_ == AgentState::Searching) state_ = AgentState::Stopped; }
   void resume() { if (state_ == AgentState::Stopped) state_ = AgentState::Searching; }
   void hold() { state_ = AgentState::Holding; }
@@ -96,6 +116,7 @@ class AgentController {
   bool release(Cell here);
 
  private:
+  std::optional<Dir> toward_point(const Sense& here);
   double read(int cell) const;  // the model's n_i for a cell (before iAA-R averaging)
   double weight(Cell cell) const;
 
@@ -111,6 +132,12 @@ class AgentController {
   std::vector<uint32_t> stamps_;         // scratch for catch_up
   std::vector<Cell> home_;               // remaining way home, next step first
   size_t home_next_ = 0;
+  Cell pos_;
+  HomeField home_field_;
+  std::optional<Cell> point_;            // the relay point in force
+  std::vector<Cell> to_point_;           // planned way to it, next step first
+  size_t to_point_next_ = 0;
+  bool planned_ = false;
 };
 
 }  // namespace antsar

@@ -41,7 +41,9 @@ size_t PheromoneMap::first_after(uint32_t since) const {
 }
 
 void PheromoneMap::deposit(int cell, float tau, uint32_t stamp) {
+  const bool was_known = values_[cell] > 0.0f;
   values_[cell] += tau;
+  if (was_known != (values_[cell] > 0.0f)) ++known_version_;
   log(cell, stamp);
 }
 
@@ -50,7 +52,11 @@ void PheromoneMap::merge(std::span<const PheromoneEntry> entries, uint32_t stamp
 }
 
 void PheromoneMap::scale(float factor) {
-  for (float& v : values_) v *= factor;
+  for (float& v : values_) {
+    const bool was_known = v > 0.0f;
+    v *= factor;
+    if (was_known && !(v > 0.0f)) ++known_version_;  // evaporated to nothing
+  }
   for (LogEntry& e : log_)
     if (e.cell != kStale) e.value = values_[e.cell];
 }

@@ -34,6 +34,7 @@ class PheromoneMap {
   // values[cell] = max(values[cell], value); true (and logged) if it grew.
   bool merge(int cell, float value, uint32_t stamp) {
     if (!(value > values_[cell])) return false;  // the common case; also rejects NaN
+    if (values_[cell] == 0.0f) ++known_version_;
     values_[cell] = value;
     log(cell, stamp);
     return true;
@@ -60,6 +61,9 @@ class PheromoneMap {
   int gains_since(uint32_t since, const PheromoneMap& into, std::span<float> offered,
                   std::vector<PheromoneEntry>& gains) const;
   int known_count() const;
+  // Changes whenever the set of known (non-zero) cells changes: a cache of
+  // anything derived from that set (the way home) is valid while it holds.
+  uint64_t known_version() const { return known_version_; }
 
  private:
   // A catch-up reads only the log, front to back: each live entry carries
@@ -79,6 +83,7 @@ class PheromoneMap {
   std::vector<LogEntry> log_;        // stamp order; stale entries removed by compact()
   std::vector<uint32_t> log_stamp_;  // the stamp of each log_ entry
   size_t live_ = 0;              // cells with a change (= live log entries)
+  uint64_t known_version_ = 0;
 };
 
 }  // namespace antsar

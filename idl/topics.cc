@@ -36,6 +36,8 @@ Qos orders() { return Qos().reliable(DDS_SECS(1)).keep_last(8).volatile_durabili
 
 Qos delivery() { return Qos().reliable(DDS_SECS(1)).keep_last(8).volatile_durability(); }
 
+Qos home_reports() { return Qos().reliable(DDS_SECS(1)).keep_last(4).volatile_durability(); }
+
 Qos agent_report() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
 
 }  // namespace antsar::dds::topic_qos

@@ -57,6 +57,7 @@ Qos tick();          // reliable, keep_last 8
 Qos orders();        // reliable, keep_last 8
 Qos agent_report();  // reliable, keep_last 1 per id, transient_local
 Qos delivery();      // reliable, keep_last 8 (give it a partition per process)
+Qos home_reports();  // reliable, keep_last 4 per process
 }  // namespace topic_qos
 
 #define ANTSAR_DDS_TOPIC_TRAITS(Type, qosfn)                                     \
@@ -80,6 +81,7 @@ ANTSAR_DDS_TOPIC_TRAITS(WorldTick, tick)
 ANTSAR_DDS_TOPIC_TRAITS(Orders, orders)
 ANTSAR_DDS_TOPIC_TRAITS(AgentReport, agent_report)
 ANTSAR_DDS_TOPIC_TRAITS(Delivery, delivery)
+ANTSAR_DDS_TOPIC_TRAITS(HomeReports, home_reports)
 #undef ANTSAR_DDS_TOPIC_TRAITS
 
 // ---- IDL sequences ------------------------------------------------------

@@ -40,8 +40,8 @@ class Engine {
       : scenario_(s), options_(o), grid_(scenario_grid(s)), links_(grid_, s.radio),
         beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents),
         team_(make_team(s, grid_, beacon_)), medium_(links_, s.agents),
-        mission_(links_, grid_.base(), grid_.target(), s.agents, s.max_ticks, last_phase(s.stop_after),
-                 s.stop_unreached),
+        mission_(links_, grid_.base(), grid_.target(), s.agents, mission_limits(s), s.relay),
+        reports_([this](int id) { return id >= 0 && id < n() ? &team_[id] : nullptr; }),
         alive_(s.agents, true), participating_(s.agents, true), dirs_(s.agents), gains_(s.agents),
         deposits_(grid_.size()), offered_(std::max(o.threads, 1), std::vector<float>(grid_.size(), -1.0f)) {
     medium_.update(world_.positions(), participating_);  // tick 0: everyone at S
@@ -69,6 +69,7 @@ class Engine {
   std::vector<AgentController> team_;
   Medium medium_;
   Mission mission_;
+  ControllerReports reports_;
   std::vector<bool> alive_, participating_;
   std::vector<Dir> dirs_;
   std::vector<std::vector<PheromoneEntry>> gains_;  // per receiver, this tick
@@ -197,7 +198,7 @@ RunResult Engine::run() {
     const auto t = static_cast<uint32_t>(tick);
     move(t);
     if (scenario_.sharing) share(t);
-    carry_out(mission_.after_tick(tick, world_.positions(), alive_), tick);
+    carry_out(mission_.after_tick(tick, world_.positions(), alive_, reports_), tick);
     if (options_.progress && options_.progress_every > 0 && tick % options_.progress_every == 0) {
       Progress p;
       p.tick = tick;
@@ -219,8 +220,9 @@ RunResult Engine::run() {
       r_.ret.energy += team_[i].return_energy();
     }
   }
+  r_.phase2.stopped = mission_.stopped_count();
   r_.total_energy = team_energy();
-  finish_result(r_, scenario_, grid_, world_.positions(), world_.visits());
+  finish_result(r_, scenario_, grid_, world_.positions(), world_.visits(), mission_.states());
   return r_;
 }
 

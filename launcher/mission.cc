@@ -25,6 +25,7 @@ Phase last_phase(const std::string& stop_after) {
 bool obey(AgentController& agent, const Orders& orders, Cell here) {
   const int id = agent.id();
   auto has = [id](const std::vector<int>& v) { return std::find(v.begin(), v.end(), id) != v.end(); };
+  agent.set_relay_point(orders.relay_point);
   if (has(orders.resume)) agent.resume();
   if (has(orders.stop)) agent.stop();
   if (has(orders.hold)) agent.hold();
@@ -35,11 +36,17 @@ bool obey(AgentController& agent, const Orders& orders, Cell here) {
   return true;
 }
 
-Mission::Mission(const LinkTable& links, Cell base, Cell target, int agents, int64_t max_ticks, Phase last,
-                 bool stop_unreached)
-    : links_(&links), base_(base), target_(target), agents_(agents), max_ticks_(max_ticks), last_(last),
-      stop_unreached_(stop_unreached), chain_(agents, stop_unreached),
-      states_(agents, AgentState::Searching), dead_(agents, false) {}
+Mission::Mission(const LinkTable& links, Cell base, Cell target, int agents, MissionLimits limits, RelayRules rules)
+    : links_(&links), base_(base), target_(target), agents_(agents), limits_(limits), rules_(rules),
+      chain_(agents, rules), states_(agents, AgentState::Searching), dead_(agents, false) {}
+
+bool Mission::wants_reports(std::span<const Cell> positions, const std::vector<bool>& alive) const {
+  if (phase_ == Phase::Relay) return true;
+  if (phase_ != Phase::Search) return false;
+  for (int a = 0; a < agents_; ++a)
+    if (alive[a] && states_[a] == AgentState::Searching && positions[a] == target_) return true;
+  return false;
+}
 
 int Mission::stopped_count() const {
   return static_cast<int>(std::count(chain_.stopped().begin(), chain_.stopped().end(), true));
@@ -58,7 +65,7 @@ void Mission::note_deaths(const std::vector<bool>& alive, Orders& orders) {
       states_[s] = AgentState::Searching;
     }
     if (chain_.target_agent() < 0) {  // T's agent died: search again
-      chain_ = ChainBuilder(agents_, stop_unreached_);
+      chain_ = ChainBuilder(agents_, rules_);
       phase_ = Phase::Search;
     }
   }
@@ -82,7 +89,8 @@ void Mission::close(int64_t tick, Orders& orders) {
   phase_ = Phase::Return;
 }
 
-Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive) {
+Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive,
+                           const AgentReports& reports) {
   Orders orders;
   if (phase_ == Phase::Done) return orders;
   // What moved() did this tick: a returning agent that reached S is home.
@@ -100,7 +108,7 @@ Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const 
       }
       orders.stop.push_back(found);
       states_[found] = AgentState::Stopped;
-      chain_.start(found, AgentGraph(*links_, positions, base_, alive));
+      chain_.start(found, AgentGraph(*links_, positions, base_, alive), reports);
       phase_ = Phase::Relay;
     }
   }
@@ -108,12 +116,13 @@ Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const 
     if (!chain_.closed()) {
       std::vector<bool> moving(agents_);
       for (int a = 0; a < agents_; ++a) moving[a] = alive[a] && states_[a] == AgentState::Searching;
-      for (int a : chain_.step(AgentGraph(*links_, positions, base_, alive), moving)) {
+      for (int a : chain_.step(AgentGraph(*links_, positions, base_, alive), moving, reports)) {
         orders.stop.push_back(a);
         states_[a] = AgentState::Stopped;
       }
     }
     if (chain_.closed()) close(tick, orders);
+    else orders.relay_point = chain_.relay_point();
   }
   // release() of an agent standing on S makes it home at once.
   for (int a : orders.release)
@@ -123,7 +132,8 @@ Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const 
 }
 
 void Mission::settle(int64_t tick, const std::vector<bool>& alive) {
-  if (discovery_tick_ >= 0 && (last_ == Phase::Search || (last_ == Phase::Relay && closed_tick_ >= 0))) {
+  if (discovery_tick_ >= 0 &&
+      (limits_.last == Phase::Search || (limits_.last == Phase::Relay && closed_tick_ >= 0))) {
     phase_ = Phase::Done;  // the last phase asked for is reached
     done_tick_ = tick;
     reason_ = "ok";
@@ -140,7 +150,23 @@ void Mission::settle(int64_t tick, const std::vector<bool>& alive) {
       return;
     }
   }
-  if (tick >= max_ticks_) {
+  if (phase_ == Phase::Relay) {
+    bool moving = false;
+    for (int a = 0; a < agents_ && !moving; ++a) moving = alive[a] && states_[a] == AgentState::Searching;
+    if (!moving) {
+      reason_ = "not enough agents to close the chain";
+      phase_ = Phase::Done;
+      done_tick_ = tick;
+      return;
+    }
+    if (limits_.max_relay_ticks > 0 && tick - discovery_tick_ >= limits_.max_relay_ticks) {
+      reason_ = "max_relay_ticks reached before the chain closed";
+      phase_ = Phase::Done;
+      done_tick_ = tick;
+      return;
+    }
+  }
+  if (tick >= limits_.max_ticks) {
     if (phase_ == Phase::Search) reason_ = "max_ticks reached before discovery";
     else if (phase_ == Phase::Relay) reason_ = "max_ticks reached before the chain closed";
     else reason_ = "max_ticks reached before every agent returned";

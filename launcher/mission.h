@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -29,25 +30,36 @@ struct Orders {
   std::vector<int> resume;   // stopped agents back to searching (a chain agent died)
   bool discovered = false;   // discovery happened this tick
   bool closed = false;       // the chain closed this tick
+  // The relay point in force (relay_motion = recruit, chain open): moving
+  // agents that know it fly there. Sent with every tick's orders.
+  std::optional<Cell> relay_point;
 };
 
 // What an agent does with its orders (both engines call this).
 // Returns false if a release found no way home (the agent then holds).
 bool obey(AgentController& agent, const Orders& orders, Cell here);
 
+struct MissionLimits {
+  int64_t max_ticks = 100000;
+  int64_t max_relay_ticks = 0;  // ticks from discovery to a closed chain; 0 = no limit
+  Phase last = Phase::Return;   // the last phase to run (Relay: end when the
+                                // chain closes; Search: end at discovery)
+};
+
 class Mission {
  public:
-  // last: the last phase to run (Relay: end when the chain closes; Search:
-  // end at discovery; Return: the whole run).
-  // stop_unreached: see ChainBuilder.
-  Mission(const LinkTable& links, Cell base, Cell target, int agents, int64_t max_ticks, Phase last = Phase::Return,
-          bool stop_unreached = false);
+  Mission(const LinkTable& links, Cell base, Cell target, int agents, MissionLimits limits = {}, RelayRules rules = {});
 
-  // After tick `tick`'s moves and sharing: true positions and who is alive.
+  // After tick `tick`'s moves and sharing: true positions, who is alive and
+  // what the agents report (asked only during Phase II and at discovery).
   // Returns the orders for this tick; states() then holds the states after
-  // them, and phase() is Done when every released agent is home or
-  // max_ticks has passed.
-  Orders after_tick(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive);
+  // them, and phase() is Done when every released agent is home, a limit
+  // has passed, or no moving agent is left to close the chain.
+  Orders after_tick(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive,
+                    const AgentReports& reports);
+  // Whether after_tick() of a tick at which these agents stand on T (or
+  // not) will ask for reports: the relay process waits for them only then.
+  bool wants_reports(std::span<const Cell> positions, const std::vector<bool>& alive) const;
   // A released agent whose map knew no way home holds instead.
   void stranded(int agent) { states_[agent] = AgentState::Holding; }
 
@@ -69,10 +81,9 @@ class Mission {
   const LinkTable* links_;
   Cell base_, target_;
   int agents_;
-  int64_t max_ticks_;
-  Phase last_;
+  MissionLimits limits_;
+  RelayRules rules_;
   Phase phase_ = Phase::Search;
-  bool stop_unreached_ = false;
   ChainBuilder chain_;
   std::vector<AgentState> states_;
   std::vector<bool> dead_;

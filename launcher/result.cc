@@ -10,6 +10,11 @@
 namespace antsar {
 namespace {
 
+// Phase II ticks per step of the S-T maze path (0 while the chain is open).
+double ticks_per_path(const RunResult& r) {
+  return r.phase2.closed && r.path_length > 0 ? static_cast<double>(r.phase2.ticks) / r.path_length : 0.0;
+}
+
 nlohmann::json cell_json(Cell c) { return nlohmann::json::array({c.x, c.y}); }
 
 nlohmann::json scenario_json(const Scenario& s) {
@@ -33,16 +38,19 @@ nlohmann::json scenario_json(const Scenario& s) {
 }  // namespace
 
 void finish_result(RunResult& r, const Scenario& s, const Grid& grid, std::span<const Cell> positions,
-                   std::span<const uint32_t> visits) {
+                   std::span<const uint32_t> visits, std::span<const AgentState> states) {
   const double n = std::max(1, s.agents);
   r.messages.sent_per_agent = static_cast<double>(r.messages.sent) / n;
   r.messages.bytes_per_agent = static_cast<double>(r.messages.bytes) / n;
   r.complexity = complexity(grid);
   r.open_cells = grid.open_count();
+  const std::vector<Cell> path = shortest_path(grid, grid.base(), grid.target());
+  r.path_length = path.empty() ? -1 : static_cast<int>(path.size()) - 1;
   r.scenario = s;
   r.scenario.base = grid.base();
   r.scenario.target = grid.target();
   r.final_positions.assign(positions.begin(), positions.end());
+  r.final_states.assign(states.begin(), states.end());
   r.visits.assign(visits.begin(), visits.end());
 }
 
@@ -71,6 +79,8 @@ std::vector<std::pair<std::string, double>> flat_metrics(const RunResult& r) {
       {"messages.bytes_per_agent", r.messages.bytes_per_agent},
       {"total_energy", r.total_energy},
       {"complexity", static_cast<double>(r.complexity)},
+      {"path_length", static_cast<double>(r.path_length)},
+      {"phase2.ticks_per_path", ticks_per_path(r)},
   };
 }
 
@@ -90,7 +100,8 @@ std::string result_json(const RunResult& r, int indent) {
   for (Cell c : r.phase2.route_cells) cells.push_back(cell_json(c));
   j["phase2"] = {{"closed", r.phase2.closed}, {"ticks", r.phase2.ticks},   {"hops", r.phase2.hops},
                  {"cost", r.phase2.cost},     {"route", r.phase2.route},   {"route_cells", cells},
-                 {"stopped", r.phase2.stopped}, {"energy", r.phase2.energy}};
+                 {"stopped", r.phase2.stopped}, {"energy", r.phase2.energy},
+                 {"ticks_per_path", ticks_per_path(r)}};
   j["return"] = {{"ticks", r.ret.ticks},
                  {"energy", r.ret.energy},
                  {"hover_energy", r.ret.hover_energy},
@@ -102,8 +113,19 @@ std::string result_json(const RunResult& r, int indent) {
                    {"bytes_per_agent", r.messages.bytes_per_agent},
                    {"dropped", r.messages.dropped}};
   j["total_energy"] = r.total_energy;
-  j["maze"] = {{"complexity", r.complexity}, {"open_cells", r.open_cells}};
+  j["maze"] = {{"complexity", r.complexity}, {"open_cells", r.open_cells}, {"path_length", r.path_length}};
+  nlohmann::json agents = nlohmann::json::array();
+  for (size_t i = 0; i < r.final_positions.size(); ++i) {
+    const bool on_route = std::find(r.phase2.route.begin(), r.phase2.route.end(), static_cast<int>(i)) !=
+                          r.phase2.route.end();
+    agents.push_back({{"id", i},
+                      {"cell", cell_json(r.final_positions[i])},
+                      {"state", i < r.final_states.size() ? state_name(r.final_states[i]) : "?"},
+                      {"on_route", on_route}});
+  }
+  j["agents"] = agents;
   j["scenario"] = scenario_json(r.scenario);
+  j["scenario"]["max_relay_ticks"] = r.scenario.max_relay_ticks;
   if (!r.extra_json.empty()) j["emulation"] = nlohmann::json::parse(r.extra_json);
   return j.dump(indent);
 }
@@ -113,8 +135,8 @@ std::string result_summary(const RunResult& r) {
   const Scenario& s = r.scenario;
   o << "scenario: " << (s.maze_file.empty() ? s.preset + " layout " + std::to_string(s.layout) : s.maze_file)
     << ", " << s.agents << " agents, " << model_name(s.model.model) << ", "
-    << (s.radio.walls == WallModel::Impenetrable ? "impenetrable" : "penetrable") << " walls, seed " << s.seed
-    << "\n";
+    << (s.radio.walls == WallModel::Impenetrable ? "impenetrable" : "penetrable") << " walls, relay "
+    << relay_rule_name(s.relay.rule) << "/" << relay_motion_name(s.relay.motion) << ", seed " << s.seed << "\n";
   o << "result:   " << (r.ok ? "ok" : "FAILED: " + r.reason) << " after " << r.ticks << " ticks\n";
   if (r.found) {
     char buf[256];
@@ -124,6 +146,14 @@ std::string result_summary(const RunResult& r) {
                   static_cast<long long>(r.phase1.ticks), r.phase1.target_agent,
                   static_cast<long long>(r.phase1.team_steps), r.phase1.team_energy, 100 * r.phase1.coverage,
                   100 * r.phase1.mapped_coverage);
+    o << buf;
+  }
+  if (r.found && !r.phase2.closed) {
+    const auto count = [&](AgentState st) { return std::count(r.final_states.begin(), r.final_states.end(), st); };
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "relay:    chain open after %lld ticks: %d agents stopped, %d still moving\n",
+                  static_cast<long long>(r.ticks - r.phase1.ticks), r.phase2.stopped,
+                  static_cast<int>(count(AgentState::Searching)));
     o << buf;
   }
   if (r.phase2.closed) {

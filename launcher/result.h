@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "agent/controller.h"
 #include "launcher/scenario.h"
 #include "world/cell.h"
 #include "world/grid.h"
@@ -59,22 +60,28 @@ struct RunResult {
   double total_energy = 0.0;
   int complexity = -1;
   int open_cells = 0;
+  int path_length = -1;      // steps of the shortest maze path from S to T
   Scenario scenario;
 
   // Extra JSON object text (e.g. the emulation's own figures), written
   // under "emulation" when not empty.
   std::string extra_json;
 
-  // For pictures (not in the JSON): final positions and visit counts.
+  // Every agent at the end: where it stands and its state (in the JSON as
+  // "agents", so a failed chain can be read: stopped agents off the route,
+  // route relays, moving and released ones).
   std::vector<Cell> final_positions;
+  std::vector<AgentState> final_states;
+  // For pictures (not in the JSON): visit counts.
   std::vector<uint32_t> visits;  // per grid cell
 };
 
 // Fills what both engines derive the same way at the end of a run: per-agent
-// message figures, the maze's complexity and size, the resolved scenario
-// (with the maze's base and target), final positions and visit counts.
+// message figures, the maze's complexity, size and S-T path length, the
+// resolved scenario (with the maze's base and target), final positions and
+// states, and visit counts.
 void finish_result(RunResult& r, const Scenario& s, const Grid& grid, std::span<const Cell> positions,
-                   std::span<const uint32_t> visits);
+                   std::span<const uint32_t> visits, std::span<const AgentState> states);
 
 // Flat (name, value) metrics for tables: found, phase1.ticks, ... in a fixed order.
 std::vector<std::pair<std::string, double>> flat_metrics(const RunResult& r);

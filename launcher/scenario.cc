@@ -214,11 +214,36 @@ const std::vector<Key>& keys() {
       k.get = [](const Scenario& s) { return s.stop_after; };
       t.push_back(k);
     }
-    t.push_back(boolean("stop_unreached",
-                        "relay may also stop agents of infinite depth (default false: never)",
-                        REF(stop_unreached)));
+    {
+      Key k;
+      k.info = {"relay_rule", "Phase II stopping rule: home, paper or strict (default home)"};
+      k.set = [](Scenario& s, std::string_view v) -> std::string {
+        auto r = parse_relay_rule(v);
+        if (!r) return "relay_rule must be home, paper or strict, got '" + std::string(v) + "'";
+        s.relay.rule = *r;
+        return "";
+      };
+      k.get = [](const Scenario& s) { return std::string(relay_rule_name(s.relay.rule)); };
+      t.push_back(k);
+    }
+    {
+      Key k;
+      k.info = {"relay_motion", "Phase II motion of the agents still moving: recruit or model (default recruit)"};
+      k.set = [](Scenario& s, std::string_view v) -> std::string {
+        auto m = parse_relay_motion(v);
+        if (!m) return "relay_motion must be recruit or model, got '" + std::string(v) + "'";
+        s.relay.motion = *m;
+        return "";
+      };
+      k.get = [](const Scenario& s) { return std::string(relay_motion_name(s.relay.motion)); };
+      t.push_back(k);
+    }
     t.push_back(integer<uint64_t>("seed", "run seed (default 1)", 0, INT64_MAX, REF(seed)));
     t.push_back(integer<int64_t>("max_ticks", "ticks before a run fails (default 100000)", 1, INT64_MAX, REF(max_ticks)));
+    t.push_back(integer<int64_t>("max_relay_ticks",
+                                 "ticks from discovery before an open chain fails; 0 = no limit but max_ticks "
+                                 "(default 0)",
+                                 0, INT64_MAX, REF(max_relay_ticks)));
     return t;
   }();
   return table;
@@ -299,7 +324,8 @@ Scenario load_scenario(const std::string& path, Scenario base) {
 }
 
 std::string scenario_toml(const Scenario& s) {
-  static const std::set<std::string> strings = {"preset", "maze", "model", "walls", "stop_after"};
+  static const std::set<std::string> strings = {"preset", "maze", "model", "walls", "stop_after", "relay_rule",
+                                                "relay_motion"};
   std::string out;
   for (const ParamInfo& k : scenario_keys()) {
     const std::string v = get_param(s, k.key);

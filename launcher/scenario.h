@@ -12,6 +12,7 @@
 
 #include "agent/energy.h"
 #include "agent/model.h"
+#include "relay/relay_rules.h"
 #include "world/cell.h"
 #include "world/grid.h"
 #include "world/radio.h"
@@ -39,9 +40,10 @@ struct Scenario {
   // the chain closes, "return" (the default) when every released agent is
   // home. ok then means that phase was reached.
   std::string stop_after = "return";
-  // Phase II: the stopping repetition may also stop agents of infinite
-  // depth. false is SPEC's reading (never).
-  bool stop_unreached = false;
+  // Phase II readings: relay_rule and relay_motion (relay/relay_rules.h).
+  RelayRules relay;
+  // Ticks from discovery before an open chain fails; 0 = only max_ticks.
+  int64_t max_relay_ticks = 0;
 };
 
 // "file:line:col: message", one line.

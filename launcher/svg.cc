@@ -83,10 +83,35 @@ std::string run_svg(const Grid& g, const RunResult& r) {
   walls(o, g);
   marker(o, g.base(), "#1f6fd1", "S");
   marker(o, g.target(), "#d11f1f", "T");
-  o << "<g fill=\"#00a050\" fill-opacity=\"0.8\">\n";
-  for (Cell c : r.final_positions)
-    o << "<circle cx=\"" << c.x * kPx + kPx / 2 << "\" cy=\"" << c.y * kPx + kPx / 2 << "\" r=\"" << kPx / 4
-      << "\"/>\n";
+  // Agents by state: moving (green dots), stopped by the relay but not on
+  // the route (orange squares), released (blue dots); route relays are
+  // drawn with the route below.
+  auto state_of = [&](size_t i) {
+    return i < r.final_states.size() ? r.final_states[i] : AgentState::Searching;
+  };
+  const std::pair<AgentState, const char*> kDots[] = {{AgentState::Searching, "#00a050"},
+                                                      {AgentState::Returning, "#1f6fd1"},
+                                                      {AgentState::Home, "#1f6fd1"}};
+  for (const auto& [state, fill] : kDots) {
+    o << "<g fill=\"" << fill << "\" fill-opacity=\"0.8\">\n";
+    for (size_t i = 0; i < r.final_positions.size(); ++i) {
+      if (state_of(i) != state) continue;
+      const Cell c = r.final_positions[i];
+      o << "<circle cx=\"" << c.x * kPx + kPx / 2 << "\" cy=\"" << c.y * kPx + kPx / 2 << "\" r=\"" << kPx / 4
+        << "\"/>\n";
+    }
+    o << "</g>\n";
+  }
+  o << "<g fill=\"#f08c00\" stroke=\"#000\" stroke-width=\"0.5\">\n";
+  for (size_t i = 0; i < r.final_positions.size(); ++i) {
+    const AgentState st = state_of(i);
+    const bool on_route =
+        std::find(r.phase2.route.begin(), r.phase2.route.end(), static_cast<int>(i)) != r.phase2.route.end();
+    if (on_route || (st != AgentState::Stopped && st != AgentState::Holding)) continue;
+    const Cell c = r.final_positions[i];
+    o << "<rect x=\"" << c.x * kPx + kPx / 6 << "\" y=\"" << c.y * kPx + kPx / 6 << "\" width=\""
+      << kPx - kPx / 3 << "\" height=\"" << kPx - kPx / 3 << "\"/>\n";
+  }
   o << "</g>\n";
   if (!r.phase2.route_cells.empty()) {
     o << "<polyline fill=\"none\" stroke=\"#7a1fd1\" stroke-width=\"2.5\" points=\"";
@@ -98,9 +123,9 @@ std::string run_svg(const Grid& g, const RunResult& r) {
   }
   o << "<text x=\"4\" y=\"" << g.height() * kPx + 14 << "\" font-family=\"sans-serif\" font-size=\"12\">"
     << (r.ok ? "ok" : "failed: " + r.reason) << "; " << r.ticks << " ticks, found at " << r.phase1.ticks << ", "
-    << r.phase2.hops << " hops</text>\n<text x=\"4\" y=\"" << g.height() * kPx + 29
-    << "\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#555\">heat: visits; green: agents; "
-       "purple: relay route</text>\n</svg>\n";
+    << r.phase2.hops << " hops, " << r.phase2.stopped << " stopped</text>\n<text x=\"4\" y=\"" << g.height() * kPx + 29
+    << "\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#555\">heat: visits; green: moving; "
+       "orange: stopped off the route; purple: relay route; blue: released</text>\n</svg>\n";
   return o.str();
 }
 

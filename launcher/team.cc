@@ -33,6 +33,7 @@ AgentConfig agent_config(const Scenario& s, int width, int height, Cell base, in
   c.run_seed = s.seed;
   c.model = s.model;
   c.energy = s.energy;
+  c.radio = s.radio;
   if (s.model.model == Model::IAAB) c.prior = std::move(prior);
   return c;
 }
@@ -59,6 +60,29 @@ double known_share(const std::vector<uint8_t>& known, const Grid& grid) {
   int count = 0;
   for (int c = 0; c < grid.size(); ++c) count += known[c] && grid.open(grid.cell(c));
   return static_cast<double>(count) / std::max(1, grid.open_count());
+}
+
+int ControllerReports::home_distance(int id) const {
+  AgentController* a = agent_(id);
+  if (!a) return kUnreachable;
+  const int h = a->home_distance();
+  return h == kNoWayHome ? kUnreachable : h;
+}
+
+std::optional<AgentReports::Point> ControllerReports::relay_point(int id) const {
+  AgentController* a = agent_(id);
+  if (!a) return std::nullopt;
+  const std::optional<RelayPoint> p = a->relay_point();
+  if (!p) return std::nullopt;
+  return Point{p->cell, p->home_distance};
+}
+
+MissionLimits mission_limits(const Scenario& s) {
+  MissionLimits l;
+  l.max_ticks = s.max_ticks;
+  l.max_relay_ticks = s.max_relay_ticks;
+  l.last = last_phase(s.stop_after);
+  return l;
 }
 
 }  // namespace antsar

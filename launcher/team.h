@@ -3,10 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <vector>
 
 #include "agent/controller.h"
+#include "launcher/mission.h"
 #include "launcher/scenario.h"
 #include "world/grid.h"
 
@@ -22,6 +24,22 @@ AgentConfig agent_config(const Scenario& s, int width, int height, Cell base, in
                          std::shared_ptr<const std::vector<float>> prior);
 
 std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, const Eigen::ArrayXXd& beacon);
+
+// The relay's questions answered by the controllers themselves (each from
+// its own map): how both engines' agents compute what they report.
+class ControllerReports : public AgentReports {
+ public:
+  // agent(id) gives the controller of agent `id` (nullptr: not here).
+  explicit ControllerReports(std::function<AgentController*(int)> agent) : agent_(std::move(agent)) {}
+  int home_distance(int id) const override;
+  std::optional<Point> relay_point(int id) const override;
+
+ private:
+  std::function<AgentController*(int)> agent_;
+};
+
+// The limits and readings of a scenario's mission.
+MissionLimits mission_limits(const Scenario& s);
 
 // Share of open cells known (non-zero) in the union of the team's maps.
 double mapped_coverage(const std::vector<AgentController>& team, const Grid& grid);

@@ -6,41 +6,69 @@
 
 namespace antsar {
 
-ChainBuilder::ChainBuilder(int agents, bool stop_unreached) : stop_unreached_(stop_unreached), stopped_(agents, false) {}
+ChainBuilder::ChainBuilder(int agents, RelayRules rules)
+    : rules_(rules), stopped_(agents, false), home_(agents, kUnreachable), point_(agents) {}
 
-void ChainBuilder::start(int target_agent, const AgentGraph& g) {
-  target_agent_ = last_ = target_agent;
-  stopped_[target_agent] = true;
-  order_.push_back(target_agent);
-  Route all = cheapest_path(g, target_agent, g.base());
-  if (!all.nodes.empty()) close(g, /*any_agent=*/true);
+void ChainBuilder::stop(int agent, const AgentReports& reports) {
+  stopped_[agent] = true;
+  order_.push_back(agent);
+  last_ = agent;
+  if (rules_.rule == RelayRule::Home) home_[agent] = reports.home_distance(agent);
+  if (rules_.motion == RelayMotion::Recruit) point_[agent] = reports.relay_point(agent);
 }
 
-std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>& moving) {
+void ChainBuilder::start(int target_agent, const AgentGraph& g, const AgentReports& reports) {
+  target_agent_ = target_agent;
+  Route all = cheapest_path(g, target_agent, g.base());
+  if (!all.nodes.empty()) {
+    stopped_[target_agent] = true;
+    order_.push_back(target_agent);
+    last_ = target_agent;
+    close(g, /*any_agent=*/true);
+    return;
+  }
+  stop(target_agent, reports);
+}
+
+std::optional<Cell> ChainBuilder::relay_point() const {
+  if (closed_ || last_ < 0 || !point_[last_]) return std::nullopt;
+  return point_[last_]->cell;
+}
+
+std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>& moving,
+                                    const AgentReports& reports) {
   std::vector<int> newly;
   if (closed_ || last_ < 0 || target_agent_ < 0) return newly;
   const std::vector<int> depth = depths(g);
+  const bool by_home = rules_.rule == RelayRule::Home;
   while (!g.linked(last_, g.base())) {
-    // The moving agent linked to L with the smallest finite depth (with
-    // stop_unreached, any depth); ties go to the cheaper link to L (the
-    // nearer), then the lower id.
-    int best = -1;
+    // The home distance a candidate must not exceed, from L's report.
+    int limit = kUnreachable;
+    if (by_home) limit = home_[last_] == kUnreachable ? -1 : home_[last_] - 1;  // strictly below L's
+    if (rules_.motion == RelayMotion::Recruit && point_[last_]) limit = std::min(limit, point_[last_]->home_distance);
+    const bool limited = by_home || (rules_.motion == RelayMotion::Recruit && point_[last_]);
+    int best = -1, best_home = 0;
     double best_cost = 0.0;
     for (const Edge& e : g.edges(last_)) {
       const int a = e.to;
       if (a == g.base() || !moving[a] || stopped_[a]) continue;
-      if (depth[a] == kInfiniteDepth && !stop_unreached_) continue;
-      if (best < 0 || depth[a] < depth[best] ||
-          (depth[a] == depth[best] && (e.cost < best_cost || (e.cost == best_cost && a < best)))) {
+      if (depth[a] == kInfiniteDepth && rules_.rule == RelayRule::Strict) continue;
+      const int h = limited ? reports.home_distance(a) : 0;
+      if (limited && (h == kUnreachable || h > limit)) continue;
+      bool better = best < 0 || depth[a] < depth[best];
+      if (!better && depth[a] == depth[best]) {
+        if (by_home) better = h < best_home || (h == best_home && a < best);
+        else better = e.cost < best_cost || (e.cost == best_cost && a < best);
+      }
+      if (better) {
         best = a;
+        best_home = h;
         best_cost = e.cost;
       }
     }
     if (best < 0) return newly;
-    stopped_[best] = true;
-    order_.push_back(best);
+    stop(best, reports);
     newly.push_back(best);
-    last_ = best;
   }
   close(g, /*any_agent=*/false);
   return newly;

@@ -1,38 +1,50 @@
-// Phase II (SPEC section 4, the paper's Algorithm 2): from the agent on the
-// target, stop agents one by one along decreasing depth until the last
-// stopped agent L links to S, then pick the cheapest route over the stopped
-// agents with Dijkstra. Pure logic over agent graphs: the caller moves the
-// agents and rebuilds the graph every tick.
+// Phase II (SPEC section 4): from the agent on the target, stop agents one by
+// one, each linked to the last stopped agent L and chosen by the relay rule,
+// until L links to S, then pick the cheapest route over the stopped agents
+// with Dijkstra. Pure logic over agent graphs and what agents report: the
+// caller moves the agents and rebuilds the graph every tick.
+// Invariant: under RelayRule::Home every stop lowers L's home distance, so
+// the chain never has more links than T's agent has steps home.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "relay/agent_graph.h"
 #include "relay/dijkstra.h"
+#include "relay/relay_rules.h"
 
 namespace antsar {
 
 class ChainBuilder {
  public:
-  // stop_unreached: agents of infinite depth may be stopped too (false is
-  // SPEC's reading: they never are). L's neighbours share one component, so
-  // in one step the candidates are all finite or all infinite.
-  explicit ChainBuilder(int agents, bool stop_unreached = false);
+  explicit ChainBuilder(int agents, RelayRules rules = {});
 
   // Discovery: `target_agent` stands on T and stops. If the graph of all
   // agents already connects it to S, the chain closes at once over any agent
   // (Dijkstra over the whole graph).
-  void start(int target_agent, const AgentGraph& g);
+  void start(int target_agent, const AgentGraph& g, const AgentReports& reports);
 
   // After a tick's moves: the stopping repetition. moving[i] says whether
   // agent i may still be stopped (searching and alive). Returns the agents
   // stopped this call, in order.
-  std::vector<int> step(const AgentGraph& g, const std::vector<bool>& moving);
+  //  - candidates: moving agents linked to L; Strict drops infinite depth;
+  //    Home keeps only home distances below L's; Recruit keeps only home
+  //    distances at most L's relay point's;
+  //  - best: smallest depth (finite before infinite), then the smaller home
+  //    distance (Home) or the cheaper link to L (Paper, Strict), then the
+  //    lower id.
+  std::vector<int> step(const AgentGraph& g, const std::vector<bool>& moving, const AgentReports& reports);
 
   bool closed() const { return closed_; }
   int last() const { return last_; }
   int target_agent() const { return target_agent_; }
+  const RelayRules& rules() const { return rules_; }
   const std::vector<bool>& stopped() const { return stopped_; }
+  // Agents stopped so far, in stopping order (T's agent first).
+  const std::vector<int>& order() const { return order_; }
+  // Under Recruit while the chain is open: the relay point L named.
+  std::optional<Cell> relay_point() const;
   // Valid once closed(): agent ids from the victim to the base (S excluded).
   const std::vector<int>& route() const { return route_; }
   double route_cost() const { return route_cost_; }
@@ -45,11 +57,16 @@ class ChainBuilder {
   std::vector<int> drop(int agent);
 
  private:
+  void stop(int agent, const AgentReports& reports);
   void close(const AgentGraph& g, bool any_agent);
 
-  bool stop_unreached_ = false;
+  RelayRules rules_;
   std::vector<bool> stopped_;
   std::vector<int> order_;  // stopped agents in stopping order
+  // Of each stopped agent, as it reported when stopped: its home distance
+  // (Home rule) and the relay point it names (Recruit).
+  std::vector<int> home_;
+  std::vector<std::optional<AgentReports::Point>> point_;
   int target_agent_ = -1;
   int last_ = -1;
   bool closed_ = false;

@@ -11,47 +11,8 @@ double path_loss(const RadioParams& p, double distance_m, int walls) {
          p.wall_db * walls;
 }
 
-// Supercover traversal between the centres of a and b in exact integer
-// arithmetic. With dx = |bx-ax|, dy = |by-ay|, the segment crosses its i-th
-// vertical cell boundary (i = 0..dx-1) at parameter t = (i + 1/2) / dx and its
-// j-th horizontal boundary at t = (j + 1/2) / dy. Comparing
-// (2i+1)*dy with (2j+1)*dx decides which comes first; equality is an exact
-// corner crossing, where both side cells are touched before the diagonal step.
 int wall_count(const Grid& grid, Cell a, Cell b) {
-  const int64_t dx = std::llabs(static_cast<int64_t>(b.x) - a.x);
-  const int64_t dy = std::llabs(static_cast<int64_t>(b.y) - a.y);
-  const int sx = b.x > a.x ? 1 : -1;
-  const int sy = b.y > a.y ? 1 : -1;
-  int count = grid.wall(a) ? 1 : 0;
-  Cell c = a;
-  int64_t i = 0, j = 0;
-  while (i < dx || j < dy) {
-    int64_t cmp;  // < 0: vertical boundary first (step x), > 0: step y, 0: corner
-    if (i == dx) {
-      cmp = 1;
-    } else if (j == dy) {
-      cmp = -1;
-    } else {
-      const int64_t lhs = (2 * i + 1) * dy, rhs = (2 * j + 1) * dx;
-      cmp = lhs < rhs ? -1 : (lhs > rhs ? 1 : 0);
-    }
-    if (cmp < 0) {
-      c.x += sx;
-      ++i;
-    } else if (cmp > 0) {
-      c.y += sy;
-      ++j;
-    } else {
-      count += grid.wall({c.x + sx, c.y}) ? 1 : 0;
-      count += grid.wall({c.x, c.y + sy}) ? 1 : 0;
-      c.x += sx;
-      c.y += sy;
-      ++i;
-      ++j;
-    }
-    count += grid.wall(c) ? 1 : 0;
-  }
-  return count;
+  return wall_count_if(a, b, [&grid](Cell c) { return grid.wall(c); });
 }
 
 double distance_m(const RadioParams& p, Cell a, Cell b) {
@@ -60,19 +21,19 @@ double distance_m(const RadioParams& p, Cell a, Cell b) {
   return p.cell_size * std::sqrt(dx * dx + dy * dy);
 }
 
-std::optional<double> link_cost(const Grid& grid, const RadioParams& p, Cell a, Cell b) {
-  const double d = distance_m(p, a, b);
+std::optional<double> link_cost_from(const RadioParams& p, double d, int walls) {
   if (p.walls == WallModel::Impenetrable) {
-    if (d > p.range) return std::nullopt;
-    if (wall_count(grid, a, b) != 0) return std::nullopt;
+    if (d > p.range || walls != 0) return std::nullopt;
     return d;
   }
   const double base = std::max(d, p.d0);
-  if (base > p.range) return std::nullopt;  // walls only lengthen the link
-  const int c = wall_count(grid, a, b);
-  const double d_eff = c == 0 ? base : base * std::pow(10.0, p.wall_db * c / p.n);
+  const double d_eff = walls == 0 ? base : base * std::pow(10.0, p.wall_db * walls / p.n);
   if (d_eff > p.range) return std::nullopt;
   return d_eff;
+}
+
+std::optional<double> link_cost(const Grid& grid, const RadioParams& p, Cell a, Cell b) {
+  return link_cost_if(p, a, b, [&grid](Cell c) { return grid.wall(c); });
 }
 
 Eigen::ArrayXXd beacon_field(const Grid& grid, const RadioParams& p) {

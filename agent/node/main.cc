@@ -57,9 +57,9 @@ class AgentNode {
             int64_t stall_at)
       : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
         p_(make_participant(opt)), setup_t_(p_), tick_t_(p_), orders_t_(p_), pher_t_(p_), move_t_(p_),
-        status_t_(p_), report_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), orders_(p_, orders_t_),
+        status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), orders_(p_, orders_t_),
         delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)), pher_out_(p_, pher_t_, to_medium_qos()),
-        moves_(p_, move_t_), status_(p_, status_t_), reports_(p_, report_t_) {}
+        moves_(p_, move_t_), status_(p_, status_t_), reports_(p_, report_t_), home_out_(p_, home_t_) {}
 
   int run();
 
@@ -85,6 +85,7 @@ class AgentNode {
   bool await_orders(int64_t tick);
   void apply(const OrdersMsg& o);
   void send_moves(int64_t tick);
+  void send_home_reports(int64_t tick);
   void report();
 
   const ProcessOptions& opt_;
@@ -100,6 +101,7 @@ class AgentNode {
   dds::Topic<antsar_Move> move_t_;
   dds::Topic<antsar_AgentStatus> status_t_;
   dds::Topic<antsar_AgentReport> report_t_;
+  dds::Topic<antsar_HomeReports> home_t_;
   dds::Reader<antsar_Setup> setup_;
   dds::Reader<antsar_WorldTick> ticks_;
   dds::Reader<antsar_Orders> orders_;
@@ -109,6 +111,7 @@ class AgentNode {
   dds::Writer<antsar_Move> moves_;
   dds::Writer<antsar_AgentStatus> status_;
   dds::Writer<antsar_AgentReport> reports_;
+  dds::Writer<antsar_HomeReports> home_out_;
   std::set<int64_t> delivered_;  // ticks whose Delivery has arrived
 
   int width_ = 0, height_ = 0;
@@ -151,7 +154,7 @@ void AgentNode::await_peers() {
   const auto timeout = std::chrono::milliseconds(opt_.startup_ms);
   if (!pher_out_.wait_for_readers(1, timeout) || !deliveries_.wait_for_writers(1, timeout) ||
       !ticks_.wait_for_writers(1, timeout) || !moves_.wait_for_readers(1, timeout) ||
-      !orders_.wait_for_writers(1, timeout))
+      !orders_.wait_for_writers(1, timeout) || !home_out_.wait_for_readers(1, timeout))
     throw std::runtime_error("peers not matched within --startup-ms");
 }
 
@@ -379,6 +382,35 @@ void AgentNode::send_moves(int64_t tick) {
   }
 }
 
+// What each searching agent computed from its own map, for the relay's
+// stopping rule; the relay point only under recruiting motion.
+void AgentNode::send_home_reports(int64_t tick) {
+  std::vector<antsar_HomeReport> out;
+  for (auto& hp : team_) {
+    Hosted& h = *hp;
+    if (!h.alive || h.ctrl.state() != AgentState::Searching) continue;
+    antsar_HomeReport r{};
+    r.id = static_cast<uint16_t>(h.ctrl.id());
+    const int d = h.ctrl.home_distance();
+    r.home_distance = d == kNoWayHome ? -1 : d;
+    if (s_.relay.motion == RelayMotion::Recruit) {
+      if (const auto p = h.ctrl.relay_point()) {
+        r.has_point = true;
+        r.point_x = static_cast<int16_t>(p->cell.x);
+        r.point_y = static_cast<int16_t>(p->cell.y);
+        r.point_distance = p->home_distance;
+      }
+    }
+    out.push_back(r);
+  }
+  antsar_HomeReports m{};
+  m.run = opt_.run;
+  m.tick = static_cast<int32_t>(tick);
+  m.first = static_cast<uint16_t>(first_);
+  dds::borrow(m.agents, out);
+  home_out_.write(m);
+}
+
 void AgentNode::on_tick(const antsar_WorldTick& t) {
   tick_ = t.tick;
   for (const auto& a : dds::view(t.agents)) {
@@ -453,6 +485,7 @@ int AgentNode::run() {
         send_pheromones(tick_);
         receive_pheromones(tick_);
         merge_delayed(tick_, false);
+        if (home_reports_due(t)) send_home_reports(tick_);
         await_orders(tick_);
       }
       if (crash_at_ >= 0 && tick_ >= crash_at_) {

@@ -66,7 +66,40 @@ OrdersMsg orders_from_idl(const antsar_Orders& m) {
   o.route = ints(m.route);
   o.route_cost = m.route_cost;
   o.reason = m.reason ? m.reason : "";
+  if (m.has_point) o.orders.relay_point = Cell{m.point_x, m.point_y};
   return o;
+}
+
+bool home_reports_due(const antsar_WorldTick& t) {
+  if (t.phase == static_cast<uint8_t>(Phase::Relay)) return true;
+  if (t.phase != static_cast<uint8_t>(Phase::Search)) return false;
+  for (const auto& a : dds::view(t.agents))
+    if (a.alive && a.sharing && a.on_target) return true;
+  return false;
+}
+
+void ReportTable::clear() {
+  std::fill(home_.begin(), home_.end(), kUnreachable);
+  std::fill(point_.begin(), point_.end(), std::nullopt);
+  std::fill(have_.begin(), have_.end(), false);
+}
+
+bool ReportTable::take(const antsar_HomeReports& m, uint64_t run, int64_t tick, int width, int height) {
+  const int n = static_cast<int>(home_.size());
+  if (m.run != run || m.tick != tick || m.agents._length > static_cast<uint32_t>(n)) return false;
+  const int64_t cells = static_cast<int64_t>(width) * height;
+  for (const auto& r : dds::view(m.agents)) {
+    const bool point_ok = !r.has_point || (r.point_x >= 0 && r.point_y >= 0 && r.point_x < width &&
+                                           r.point_y < height && r.point_distance >= 0 && r.point_distance < cells);
+    if (r.id >= n || r.home_distance < -1 || r.home_distance >= cells || !point_ok) return false;
+  }
+  for (const auto& r : dds::view(m.agents)) {
+    home_[r.id] = r.home_distance < 0 ? kUnreachable : r.home_distance;
+    point_[r.id] = r.has_point ? std::optional<Point>(Point{Cell{r.point_x, r.point_y}, r.point_distance})
+                               : std::nullopt;
+    have_[r.id] = true;
+  }
+  return true;
 }
 
 std::vector<uint16_t> to_u16(const std::vector<int>& v) { return {v.begin(), v.end()}; }

@@ -63,6 +63,29 @@ struct OrdersMsg {
 };
 OrdersMsg orders_from_idl(const antsar_Orders& m);
 
+// Whether the agents send HomeReports after the exchange of tick t: when the
+// relay's mission will ask (Mission::wants_reports), as the tick shows it:
+// Phase II, or a searching agent on T.
+bool home_reports_due(const antsar_WorldTick& t);
+
+// The relay's side of the reports of one tick: filled from HomeReports
+// samples, answering what each agent said (unreported: no way home).
+class ReportTable : public AgentReports {
+ public:
+  explicit ReportTable(int agents) : home_(agents, kUnreachable), point_(agents), have_(agents, false) {}
+  void clear();
+  // Takes one sample's reports for `tick`; false (nothing taken) if malformed.
+  bool take(const antsar_HomeReports& m, uint64_t run, int64_t tick, int width, int height);
+  bool has(int agent) const { return have_[agent]; }
+  int home_distance(int agent) const override { return home_[agent]; }
+  std::optional<Point> relay_point(int agent) const override { return point_[agent]; }
+
+ private:
+  std::vector<int> home_;
+  std::vector<std::optional<Point>> point_;
+  std::vector<bool> have_;
+};
+
 std::vector<uint16_t> to_u16(const std::vector<int>& v);
 
 using Clk = std::chrono::steady_clock;

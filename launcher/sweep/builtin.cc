@@ -171,18 +171,20 @@ labels = { "5,5" = "near base (5,5)", "25,25" = "midway (25,25)", "49,49" = "far
 constexpr const char* kRelay = R"TOML(name = "relay"
 title = "Fig. 17: the relay chain"
 description = """Phase II (from discovery to a closed relay chain): ticks, hops and cost \
-against the agent count on M1 and M3, with impenetrable and penetrable walls (iAA). \
-Under SPEC's strict depth rule a sparse swarm may never close the chain, so a run \
-still open at tick 10000 fails and counts in n_failed."""
+against the agent count on M1 and M3, with impenetrable and penetrable walls (iAA), \
+under SPEC's default readings: the home stopping rule and recruiting motion. A chain \
+still open 30000 ticks after discovery fails and counts in n_failed."""
 layouts = 1
 repetitions = 10
-metrics = ["phase2.ticks", "phase2.hops", "phase2.cost", "phase1.team_steps"]
+metrics = ["success_share", "phase2.ticks", "phase2.hops", "phase2.cost", "phase1.team_steps"]
 success = "phase2.closed"
 
 [fixed]
 stop_after = "relay"  # the figure needs nothing after this phase
 model = "iAA"
-max_ticks = 10000     # open chains would otherwise run to 100000 ticks
+relay_rule = "home"        # SPEC's defaults, named so the report shows them
+relay_motion = "recruit"
+max_relay_ticks = 30000
 
 [grid]
 preset = ["M1", "M3"]
@@ -191,12 +193,75 @@ agents = [100, 200, 300, 400, 500, 600]
 
 [[figure]]
 name = "fig17_relay"
-title = "Relay chain"
+title = "Relay chain (home rule, recruiting motion)"
 kind = "lines"
 x = "agents"
 series = ["preset", "walls"]
 y = ["phase2.ticks", "phase2.hops", "phase2.cost"]
 x_label = "agents"
+)TOML";
+
+// One maze of the relay-rules study: every rule x motion pair, both wall
+// models, 50..300 agents.
+#define ANTSAR_RELAY_RULES_PART(PRESET)                                                              \
+  "name = \"relay-rules-" PRESET "\"\n"                                                            \
+  "title = \"Relay rules and motions on " PRESET "\"\n"                                            \
+  "description = \"\"\"The three stopping rules (home, paper, strict) and two motions (recruit, "   \
+  "model) on " PRESET ", iAA, both wall models, 50 to 300 agents: the share of chains closed "       \
+  "within 30000 ticks of discovery, and of the closed ones the Phase II ticks (also per step of "   \
+  "the S-T maze path), hops and cost.\"\"\"\n"                                                      \
+  "layouts = 5\nrepetitions = 2\n"                                                                  \
+  "metrics = [\"success_share\", \"phase2.ticks\", \"phase2.ticks_per_path\", \"phase2.hops\", "   \
+  "\"phase2.cost\", \"phase2.stopped\", \"path_length\"]\n"                                        \
+  "success = \"phase2.closed\"\n\n"                                                                 \
+  "[fixed]\npreset = \"" PRESET "\"\nmodel = \"iAA\"\nstop_after = \"relay\"\n"                   \
+  "max_relay_ticks = 30000\n\n"                                                                     \
+  "[grid]\nwalls = [\"impenetrable\", \"penetrable\"]\nagents = [50, 100, 200, 300]\n"             \
+  "relay_rule = [\"home\", \"paper\", \"strict\"]\nrelay_motion = [\"recruit\", \"model\"]\n\n"   \
+  "[[figure]]\nname = \"relay_rules_" PRESET "\"\ntitle = \"Relay rules on " PRESET "\"\n"         \
+  "kind = \"lines\"\nx = \"agents\"\nseries = [\"relay_rule\", \"relay_motion\"]\n"               \
+  "panel = \"walls\"\ny = [\"success_share\", \"phase2.ticks\", \"phase2.hops\"]\n"               \
+  "x_label = \"agents\"\n"
+
+constexpr const char* kRelayRulesM1 = ANTSAR_RELAY_RULES_PART("M1");
+constexpr const char* kRelayRulesM2 = ANTSAR_RELAY_RULES_PART("M2");
+constexpr const char* kRelayRulesM3 = ANTSAR_RELAY_RULES_PART("M3");
+#undef ANTSAR_RELAY_RULES_PART
+
+constexpr const char* kRelayDefaults = R"TOML(name = "relay-defaults"
+title = "Phase II under the default readings"
+description = """The home stopping rule with recruiting motion (SPEC's defaults) on M1, M2 and \
+M3, 100 and 300 agents, both wall models, iAA: the share of chains closed within 30000 ticks \
+of discovery, and Phase II ticks per step of the S-T maze path (target: below 1.5)."""
+layouts = 5
+repetitions = 2
+metrics = ["success_share", "phase2.ticks", "phase2.ticks_per_path", "path_length", "phase2.hops", "phase2.cost"]
+success = "phase2.closed"
+
+[fixed]
+model = "iAA"
+stop_after = "relay"
+relay_rule = "home"
+relay_motion = "recruit"
+max_relay_ticks = 30000
+
+[grid]
+preset = ["M1", "M2", "M3"]
+walls = ["impenetrable", "penetrable"]
+agents = [100, 300]
+
+[[figure]]
+name = "relay_defaults"
+title = "Default readings: Phase II ticks per maze-path step"
+kind = "bars"
+x = "preset"
+series = ["walls", "agents"]
+y = ["success_share", "phase2.ticks_per_path"]
+)TOML";
+
+constexpr const char* kRelayRules = R"TOML(name = "relay-rules"
+title = "Does the paper's relay procedure work, and what works better"
+include = ["relay-rules-M1", "relay-rules-M2", "relay-rules-M3"]
 )TOML";
 
 constexpr const char* kPaper = R"TOML(name = "paper"
@@ -217,8 +282,16 @@ const std::vector<Builtin>& builtins() {
       {"agents", "iAA, 100..600 agents on M1-M5: team steps and energy (Fig. 10)", kAgents},
       {"benchmark", "iAA and iAA-B on B8, B15 with 2, 5, 10 agents: team steps (Fig. 11)", kBenchmark},
       {"coverage", "iAA, 100 agents, victim near/midway/far: coverage (Fig. 12)", kCoverage},
-      {"relay", "Phase II ticks, hops, cost vs agents, M1/M3, both wall models (Fig. 17)", kRelay},
-      {"paper", "all of the above at the paper's scale (10 layouts, 50 reps)", kPaper},
+      {"relay", "Phase II ticks, hops, cost vs agents, M1/M3, both wall models, default readings (Fig. 17)",
+       kRelay},
+      {"relay-rules", "every relay rule x motion on M1-M3, both walls, 50..300 agents (Phase II study)",
+       kRelayRules},
+      {"relay-defaults", "home rule + recruiting motion on M1-M3, 100/300 agents, both walls: closed share, "
+                         "Phase II ticks per path step", kRelayDefaults},
+      {"relay-rules-M1", "relay-rules on M1 only", kRelayRulesM1},
+      {"relay-rules-M2", "relay-rules on M2 only", kRelayRulesM2},
+      {"relay-rules-M3", "relay-rules on M3 only", kRelayRulesM3},
+      {"paper", "table1 to relay at the paper's scale (10 layouts, 50 reps)", kPaper},
   };
   return list;
 }

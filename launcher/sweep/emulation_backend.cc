@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 // the maze figures sit under "maze". NaN if absent.
 double metric(const nlohmann::json& j, const std::string& name) {
   const nlohmann::json* node = &j;
-  std::string path = name == "complexity" || name == "open_cells" ? "maze." + name : name;
+  std::string path = name == "complexity" || name == "open_cells" || name == "path_length" ? "maze." + name : name;
   std::stringstream parts(path);
   for (std::string key; std::getline(parts, key, '.');) {
     if (!node->is_object() || !node->contains(key)) return std::numeric_limits<double>::quiet_NaN();

@@ -389,8 +389,9 @@ class Parser {
       const toml::array* arr = metrics->as_array();
       for (size_t i = 0; i < p.metrics.size(); ++i) {
         const toml::node& at = arr ? (*arr)[i] : *metrics;
-        if (std::find(backend_.metric_names.begin(), backend_.metric_names.end(), p.metrics[i]) ==
-            backend_.metric_names.end())
+        if (p.metrics[i] != kSuccessShare &&
+            std::find(backend_.metric_names.begin(), backend_.metric_names.end(), p.metrics[i]) ==
+                backend_.metric_names.end())
           fail(source_, at.source(), "unknown metric '" + p.metrics[i] + "'");
         if (std::find(p.metrics.begin(), p.metrics.begin() + i, p.metrics[i]) !=
             p.metrics.begin() + i)

@@ -10,7 +10,9 @@
 //   kind = "run" | "maze"       # "maze": build the maze only (complexity)
 //   layouts = 10 | [0, 3, 7]    # a count (layouts 0..n-1) or a list
 //   repetitions = 30            # runs per (setting, layout); 1 for "maze"
-//   metrics = ["phase1.team_steps", ...]   (required; Backend::metric_names)
+//   metrics = ["phase1.team_steps", ...]   (required; Backend::metric_names,
+//                               # or "success_share": the share of a setting's
+//                               # runs that count as successful, 0..1)
 //   success = "ok" | "found" | ...  # when a run counts as successful for the
 //                               # statistics: "ok" (the run's status: the whole
 //                               # mission), or a metric that must be non-zero
@@ -38,6 +40,9 @@
 #include "launcher/sweep/backend.h"
 
 namespace antsar::sweep {
+
+// The pseudo-metric "share of runs that succeeded" (every run counts: 1 or 0).
+inline constexpr const char* kSuccessShare = "success_share";
 
 // "file:line:col: message" (or "source: message" where there is no place).
 class SweepError : public std::runtime_error {

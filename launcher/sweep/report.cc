@@ -41,6 +41,8 @@ std::string metric_text(const std::string& m) {
       {"phase1.mapped_coverage", "mapped coverage"},
       {"phase2.ticks", "Phase II ticks (discovery to closed chain)"},
       {"phase2.hops", "hops in the relay route"},
+      {"phase2.ticks_per_path", "Phase II ticks per step of the S-T maze path"},
+      {"success_share", "share of successful runs"},
       {"phase2.cost", "relay route cost (m)"},
       {"phase2.energy", "Phase II team energy"},
       {"return.ticks", "return ticks"},
@@ -162,7 +164,13 @@ Summary summarize_runs(const CsvTable& rows, const std::vector<size_t>& runs,
     if (i >= rows.rows.size() || rows.rows[i].empty()) continue;
     const CsvRow& row = rows.rows[i];
     ++present;
-    if (!is_success(rows, row, success)) {
+    const bool ok = is_success(rows, row, success);
+    if (metric == kSuccessShare) {
+      failed += !ok;
+      values.push_back(ok ? 1.0 : 0.0);
+      continue;
+    }
+    if (!ok) {
       ++failed;
       continue;
     }

@@ -16,7 +16,8 @@ namespace antsar::sweep {
 
 // Statistics of `metric` over the given runs (rows parallel to plan.runs).
 // A run is successful if its status is "ok", or, when `success` names a
-// metric, if that metric is non-zero; the others count as failed.
+// metric, if that metric is non-zero; the others count as failed. For
+// kSuccessShare every run is a value, 1 if it succeeded and 0 if not.
 Summary summarize_runs(const CsvTable& rows, const std::vector<size_t>& runs,
                        const std::string& metric, const std::string& success = "ok");
 

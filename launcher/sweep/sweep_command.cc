@@ -33,9 +33,11 @@ extern "C" void on_sigint(int) {
 int sweep_main(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   if (a.list) {
     out << "Built-in experiments (antsar sweep NAME; --show NAME prints the TOML):\n";
+    int width = 0;
+    for (auto& b : builtins()) width = std::max(width, static_cast<int>(std::strlen(b.name)));
     for (auto& b : builtins()) {
-      char line[200];
-      std::snprintf(line, sizeof line, "  %-10s %s\n", b.name, b.title);
+      char line[300];
+      std::snprintf(line, sizeof line, "  %-*s %s\n", width, b.name, b.title);
       out << line;
     }
     return 0;

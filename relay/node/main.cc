@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "launcher/emulation/protocol.h"
+#include "launcher/team.h"
 #include "world/link_table.h"
 #include "world/radio.h"
 
@@ -38,21 +39,56 @@ void publish(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mi
   msg.route_cost = m.chain().closed() ? m.chain().route_cost() : 0.0;
   const std::string reason = m.reason();
   dds::borrow(msg.reason, reason);
+  msg.has_point = o.relay_point.has_value();
+  if (o.relay_point) {
+    msg.point_x = static_cast<int16_t>(o.relay_point->x);
+    msg.point_y = static_cast<int16_t>(o.relay_point->y);
+  }
   w.write(msg);
+}
+
+// Collects the HomeReports of `tick` until every live searching agent has
+// reported (lockstep) or the deadline passes; returns how many are missing.
+int await_reports(dds::Reader<antsar_HomeReports>& in, ReportTable& table, const Mission& mission,
+                  const std::vector<bool>& alive, const ProcessOptions& opt, const Scenario& s, const Grid& grid,
+                  int64_t tick, uint64_t& bad) {
+  table.clear();
+  const auto deadline = after_ms(opt.clock == Clock::Lockstep ? opt.timeout_ms : 0);
+  auto missing = [&] {
+    int m = 0;
+    for (int a = 0; a < s.agents; ++a)
+      m += alive[a] && mission.states()[a] == AgentState::Searching && !table.has(a);
+    return m;
+  };
+  while (true) {
+    in.take([&](const antsar_HomeReports& m, const dds::SampleInfo&) {
+      if (m.run == opt.run && m.tick != tick) return;  // a tick the relay does not wait for now
+      if (!table.take(m, opt.run, tick, grid.width(), grid.height()) && ++bad <= 10)
+        spdlog::warn("antsar-relay: dropped a malformed HomeReports sample (tick {}, {} entries)", m.tick,
+                     m.agents._length);
+    });
+    const int left = missing();
+    if (left == 0 || Clk::now() >= deadline) return left;
+    in.wait_until(std::min(deadline, after_ms(100)));
+    watch_parent(opt.parent_pid);
+  }
 }
 
 int run(const ProcessOptions& opt) {
   const Scenario s = opt.scenario();
   const Grid grid = scenario_grid(s);
   const LinkTable links(grid, s.radio);
-  Mission mission(links, grid.base(), grid.target(), s.agents, s.max_ticks, last_phase(s.stop_after),
-                  s.stop_unreached);
+  Mission mission(links, grid.base(), grid.target(), s.agents, mission_limits(s), s.relay);
+  ReportTable reports(s.agents);
+  uint64_t bad_reports = 0, missing_reports = 0;
 
   dds::Participant p = make_participant(opt);
   dds::Topic<antsar_WorldTick> tick_topic(p);
   dds::Topic<antsar_Orders> orders_topic(p);
   dds::Topic<antsar_AgentStatus> status_topic(p);
+  dds::Topic<antsar_HomeReports> reports_topic(p);
   dds::Reader<antsar_WorldTick> ticks(p, tick_topic);
+  dds::Reader<antsar_HomeReports> home_in(p, reports_topic);
   dds::Writer<antsar_Orders> orders(p, orders_topic);
   dds::Writer<antsar_AgentStatus> status(p, status_topic);
 
@@ -60,7 +96,7 @@ int run(const ProcessOptions& opt) {
   // world and every agent process can hear the orders before saying ready.
   const auto startup = std::chrono::milliseconds(opt.startup_ms);
   if (!orders.wait_for_readers(static_cast<uint32_t>(opt.processes) + 1, startup) ||
-      !ticks.wait_for_writers(1, startup))
+      !ticks.wait_for_writers(1, startup) || !home_in.wait_for_writers(static_cast<uint32_t>(opt.processes), startup))
     throw std::runtime_error("the world and the agents were not all matched within --startup-ms");
   antsar_AgentStatus ready{};
   ready.id = kRelayStatusId;
@@ -94,13 +130,23 @@ int run(const ProcessOptions& opt) {
         alive[a.id] = a.alive;
       }
       last = t.tick;
-      const Orders o = mission.after_tick(t.tick, pos, alive);
+      if (mission.wants_reports(pos, alive)) {
+        const int missing = await_reports(home_in, reports, mission, alive, opt, s, grid, t.tick, bad_reports);
+        if (missing > 0) {
+          missing_reports += static_cast<uint64_t>(missing);
+          spdlog::warn("antsar-relay: tick {}: {} agents' reports missing (taken as no way home)", t.tick, missing);
+        }
+      }
+      const Orders o = mission.after_tick(t.tick, pos, alive, reports);
       publish(orders, opt.run, t.tick, mission, o);
     });
     if (done) break;
     deadline = after_ms(std::max(opt.timeout_ms * 4, 30000));
   }
   orders.wait_for_acks(std::chrono::seconds(2));
+  if (bad_reports > 0 || missing_reports > 0)
+    spdlog::warn("antsar-relay: {} malformed report samples dropped, {} agent reports missing in all", bad_reports,
+                 missing_reports);
   return 0;
 }
 

@@ -99,8 +99,15 @@ INSTANTIATE_TEST_SUITE_P(
         std::make_tuple(Case{"m1_penetrable", with(kM1_10, {"--walls", "penetrable", "--seed", "3"})}, 185),
         std::make_tuple(Case{"umaze_penetrable", {"--agents", "8", "--walls", "penetrable"}}, 186),
         std::make_tuple(Case{"umaze_depth_procedure", {"--agents", "20", "--seed", "1"}}, 187),
-        std::make_tuple(Case{"umaze_stop_unreached", {"--agents", "20", "--seed", "1", "--stop-unreached", "true"}},
-                        188)),
+        std::make_tuple(Case{"umaze_paper_model",
+                             {"--agents", "20", "--seed", "1", "--relay-rule", "paper", "--relay-motion", "model"}},
+                        188),
+        std::make_tuple(Case{"umaze_strict_model",
+                             {"--agents", "20", "--seed", "2", "--relay-rule", "strict", "--relay-motion", "model"}},
+                        170),
+        // Recruiting (the default) over M1 with few agents: the chain runs
+        // out of agents, and the run says so at once.
+        std::make_tuple(Case{"m1_recruit_not_enough", with(kM1_10, {"--seed", "3", "--max-ticks", "5000"})}, 171)),
     [](const auto& info) { return std::get<0>(info.param).name; });
 
 TEST(Emulation, DepthProcedureScenarioReallyUsesIt) {
@@ -143,7 +150,9 @@ TEST(Emulation, KilledAgentMidSearchIsDroppedAndTheRunGoesOn) {
 
 TEST(Emulation, KilledAgentWhileTheChainFormsDoesNotStopIt) {
   const std::string maze = write_file("umaze_c.txt", kUMaze);
-  const std::vector<std::string> flags = {"--maze", maze, "--agents", "20", "--seed", "1"};
+  // The paper's motion keeps the chain forming for a while (recruiting
+  // closes this one in 5 ticks).
+  const std::vector<std::string> flags = {"--maze", maze, "--agents", "20", "--seed", "1", "--relay-motion", "model"};
   const json sim = run_sim(flags);
   ASSERT_TRUE(sim["ok"].get<bool>());
   const int disc = sim["phase1"]["ticks"].get<int>();

@@ -201,26 +201,27 @@ TEST(Engine, EnergyFollowsTheTable) {
 namespace antsar {
 namespace {
 
-// M1, 200 agents, impenetrable walls: under SPEC's strict depth rule the
-// chain is still open after 1500 ticks; letting the relay stop agents of
-// infinite depth closes it, over a real route.
-TEST(Engine, StopUnreachedClosesWhereTheStrictRuleWaits) {
+// M1, 200 agents, impenetrable walls: under the strict depth rule with the
+// paper's motion the chain is still open after 1500 ticks; the defaults
+// (home rule, recruiting motion) close it, over a real route.
+TEST(Engine, DefaultRelayReadingsCloseWhereTheStrictRuleWaits) {
   Scenario s;
   s.agents = 200;
   s.seed = 3;
   s.max_ticks = 1500;
   s.stop_after = "relay";
+  s.relay = {RelayRule::Strict, RelayMotion::Model};
   const RunResult strict = run_scenario(s);
   ASSERT_TRUE(strict.found);
   EXPECT_FALSE(strict.phase2.closed);
   EXPECT_FALSE(strict.ok);
-  s.stop_unreached = true;
-  const RunResult relaxed = run_scenario(s);
-  EXPECT_TRUE(relaxed.ok) << relaxed.reason;
-  expect_valid_route(s, relaxed);
-  // Phase I does not depend on the relay rule.
-  EXPECT_EQ(relaxed.phase1.ticks, strict.phase1.ticks);
-  EXPECT_EQ(relaxed.phase1.team_steps, strict.phase1.team_steps);
+  s.relay = {};
+  const RunResult home = run_scenario(s);
+  EXPECT_TRUE(home.ok) << home.reason;
+  expect_valid_route(s, home);
+  // Phase I does not depend on the relay readings.
+  EXPECT_EQ(home.phase1.ticks, strict.phase1.ticks);
+  EXPECT_EQ(home.phase1.team_steps, strict.phase1.team_steps);
 }
 
 TEST(Engine, StopAfterEndsTheRunAtThatPhase) {

@@ -23,6 +23,24 @@ Grid hall() {
 constexpr Cell kS{1, 2};
 constexpr int kN = 12;
 constexpr int kInf_ = kInfiniteDepth;
+// The readings without home distances or relay points (the paper's motion).
+constexpr RelayRules kStrict{RelayRule::Strict, RelayMotion::Model};
+constexpr RelayRules kPaper{RelayRule::Paper, RelayMotion::Model};
+
+// What agents report, set by hand (unset: no way home, no relay point).
+class FakeReports : public AgentReports {
+ public:
+  explicit FakeReports(int n = kN) : home(static_cast<size_t>(n), kUnreachable), point(static_cast<size_t>(n)) {}
+  int home_distance(int a) const override {
+    ++asked;
+    return home[static_cast<size_t>(a)];
+  }
+  std::optional<Point> relay_point(int a) const override { return point[static_cast<size_t>(a)]; }
+  std::vector<int> home;
+  std::vector<std::optional<Point>> point;
+  mutable int asked = 0;
+};
+const FakeReports kNone;
 
 std::vector<bool> all_but(std::initializer_list<int> not_moving, std::vector<bool> base = std::vector<bool>(kN, true)) {
   for (int a : not_moving) base[static_cast<size_t>(a)] = false;
@@ -83,8 +101,8 @@ TEST(ChainBuilder, ClosesAtOnceWhenTheWholeGraphConnects) {
   Scene s(hall(), radio(WallModel::Impenetrable));
   const auto pos = layout_b();  // every agent reaches S
   const AgentGraph g(s.links, pos, kS);
-  ChainBuilder cb(kN);
-  cb.start(0, g);
+  ChainBuilder cb(kN, kStrict);
+  cb.start(0, g, kNone);
   ASSERT_TRUE(cb.closed());
   EXPECT_EQ(cb.target_agent(), 0);
   const Route all = cheapest_path(g, 0, g.base());
@@ -95,7 +113,7 @@ TEST(ChainBuilder, ClosesAtOnceWhenTheWholeGraphConnects) {
   EXPECT_EQ(cb.route(), (std::vector<int>{0, 3, 4, 5, 6, 7, 8, 9}));
   EXPECT_NEAR(cb.route_cost(), 32.0, 1e-9);
   // Nothing more to do.
-  EXPECT_TRUE(cb.step(g, all_but({0})).empty());
+  EXPECT_TRUE(cb.step(g, all_but({0}), kNone).empty());
   EXPECT_TRUE(cb.closed());
 }
 
@@ -104,8 +122,8 @@ TEST(ChainBuilder, TargetAgentLinkedToS) {
   std::vector<Cell> pos(kN, Cell{30, 3});
   pos[5] = {4, 3};  // 3.16 m from S
   const AgentGraph g(s.links, pos, kS);
-  ChainBuilder cb(kN);
-  cb.start(5, g);
+  ChainBuilder cb(kN, kStrict);
+  cb.start(5, g, kNone);
   ASSERT_TRUE(cb.closed());
   EXPECT_EQ(cb.route(), std::vector<int>{5});
   EXPECT_NEAR(cb.route_cost(), std::sqrt(10.0), 1e-12);
@@ -114,12 +132,12 @@ TEST(ChainBuilder, TargetAgentLinkedToS) {
 // The depth procedure over three calls with agents moved in between.
 TEST(ChainBuilder, BuildsTheChainByDepthOverSeveralSteps) {
   Scene s(hall(), radio(WallModel::Impenetrable));
-  ChainBuilder cb(kN);
+  ChainBuilder cb(kN, kStrict);
 
   // Discovery: not connected, nothing closes.
   const auto pa = layout_a();
   const AgentGraph ga(s.links, pa, kS);
-  cb.start(0, ga);
+  cb.start(0, ga, kNone);
   EXPECT_FALSE(cb.closed());
   EXPECT_EQ(cb.last(), 0);
   EXPECT_EQ(cb.target_agent(), 0);
@@ -132,7 +150,7 @@ TEST(ChainBuilder, BuildsTheChainByDepthOverSeveralSteps) {
     ASSERT_TRUE(ga.linked(0, 2));
     ASSERT_EQ(d[1], kInf_);
     ASSERT_EQ(d[2], kInf_);
-    EXPECT_TRUE(cb.step(ga, all_but({0})).empty());
+    EXPECT_TRUE(cb.step(ga, all_but({0}), kNone).empty());
     EXPECT_EQ(cb.last(), 0);
     EXPECT_FALSE(cb.closed());
     EXPECT_EQ(cb.stopped(), stopped_set({0}));
@@ -145,12 +163,12 @@ TEST(ChainBuilder, BuildsTheChainByDepthOverSeveralSteps) {
   const auto pb = layout_b();
   const AgentGraph gb(s.links, pb, kS);
   ASSERT_EQ(depths(gb), (std::vector<int>{7, 7, 6, 6, 5, 4, 3, 2, 1, 0, 0, 0}));
-  EXPECT_EQ(cb.step(gb, all_but({0, 7})), (std::vector<int>{3, 4, 5, 6}));
+  EXPECT_EQ(cb.step(gb, all_but({0, 7}), kNone), (std::vector<int>{3, 4, 5, 6}));
   EXPECT_EQ(cb.last(), 6);
   EXPECT_FALSE(cb.closed());
   EXPECT_EQ(cb.stopped(), stopped_set({0, 3, 4, 5, 6}));
   // Another call with nothing changed stops nobody.
-  EXPECT_TRUE(cb.step(gb, all_but({0, 3, 4, 5, 6, 7})).empty());
+  EXPECT_TRUE(cb.step(gb, all_but({0, 3, 4, 5, 6, 7}), kNone).empty());
   EXPECT_EQ(cb.last(), 6);
 
   // Call C: 10 and 11 arrive at equal cost 4.12 m and equal depth 2 from L =
@@ -162,7 +180,7 @@ TEST(ChainBuilder, BuildsTheChainByDepthOverSeveralSteps) {
   ASSERT_EQ(dc[10], 2);
   ASSERT_EQ(dc[11], 2);
   ASSERT_EQ(gc.cost(6, 10), gc.cost(6, 11));
-  EXPECT_EQ(cb.step(gc, all_but({0, 3, 4, 5, 6, 7})), (std::vector<int>{10, 8, 9}));
+  EXPECT_EQ(cb.step(gc, all_but({0, 3, 4, 5, 6, 7}), kNone), (std::vector<int>{10, 8, 9}));
   ASSERT_TRUE(cb.closed());
   EXPECT_EQ(cb.last(), 9);
   EXPECT_EQ(cb.stopped(), stopped_set({0, 3, 4, 5, 6, 10, 8, 9}));
@@ -175,43 +193,44 @@ TEST(ChainBuilder, BuildsTheChainByDepthOverSeveralSteps) {
   expect_route_over_stopped(cb, gc);
 
   // Closed: later calls change nothing.
-  EXPECT_TRUE(cb.step(gc, all_but({0, 3, 4, 5, 6, 7, 8, 9, 10})).empty());
+  EXPECT_TRUE(cb.step(gc, all_but({0, 3, 4, 5, 6, 7, 8, 9, 10}), kNone).empty());
   EXPECT_EQ(cb.route(), (std::vector<int>{0, 3, 4, 5, 6, 10, 8, 9}));
 }
 
-// With stop_unreached the agents of infinite depth of call A are stopped
-// too: the nearer first (agent 1, 2 m from L), then agent 2 from it; then
-// nothing links to L and the procedure waits.
-TEST(ChainBuilder, StopUnreachedStopsAgentsOfInfiniteDepth) {
+// Under `paper` the agents of infinite depth of call A are stopped too (the
+// paper's Algorithm 2 as written): the nearer first (agent 1, 2 m from L),
+// then agent 2 from it; then nothing links to L and the procedure waits.
+// `strict` never stops them.
+TEST(ChainBuilder, PaperStopsAgentsOfInfiniteDepthStrictDoesNot) {
   Scene s(hall(), radio(WallModel::Impenetrable));
   const auto pa = layout_a();
   const AgentGraph ga(s.links, pa, kS);
-  ChainBuilder strict(kN), relaxed(kN, /*stop_unreached=*/true);
-  strict.start(0, ga);
-  relaxed.start(0, ga);
-  EXPECT_TRUE(strict.step(ga, all_but({0})).empty());
-  EXPECT_EQ(relaxed.step(ga, all_but({0})), (std::vector<int>{1, 2}));
+  ChainBuilder strict(kN, kStrict), relaxed(kN, kPaper);
+  strict.start(0, ga, kNone);
+  relaxed.start(0, ga, kNone);
+  EXPECT_TRUE(strict.step(ga, all_but({0}), kNone).empty());
+  EXPECT_EQ(relaxed.step(ga, all_but({0}), kNone), (std::vector<int>{1, 2}));
   EXPECT_EQ(relaxed.last(), 2);
   EXPECT_EQ(relaxed.stopped(), stopped_set({0, 1, 2}));
   EXPECT_FALSE(relaxed.closed());
   // Where every candidate has a finite depth the two rules agree.
   const auto pb = layout_b();
   const AgentGraph gb(s.links, pb, kS);
-  ChainBuilder a(kN), b(kN, true);
-  a.start(0, ga);
-  b.start(0, ga);
+  ChainBuilder a(kN, kStrict), b(kN, kPaper);
+  a.start(0, ga, kNone);
+  b.start(0, ga, kNone);
   const auto moving = all_but({0, 7});
-  EXPECT_EQ(a.step(gb, moving), (std::vector<int>{3, 4, 5, 6}));
-  EXPECT_EQ(b.step(gb, moving), (std::vector<int>{3, 4, 5, 6}));
+  EXPECT_EQ(a.step(gb, moving, kNone), (std::vector<int>{3, 4, 5, 6}));
+  EXPECT_EQ(b.step(gb, moving, kNone), (std::vector<int>{3, 4, 5, 6}));
   EXPECT_EQ(a.stopped(), b.stopped());
 }
 
 TEST(ChainBuilder, DropOfTheLastStoppedFallsBackToThePreviousOne) {
   Scene s(hall(), radio(WallModel::Impenetrable));
-  ChainBuilder cb(kN);
-  cb.start(0, AgentGraph(s.links, layout_a(), kS));
+  ChainBuilder cb(kN, kStrict);
+  cb.start(0, AgentGraph(s.links, layout_a(), kS), kNone);
   const auto pb = layout_b();
-  ASSERT_EQ(cb.step(AgentGraph(s.links, pb, kS), all_but({0, 7})), (std::vector<int>{3, 4, 5, 6}));
+  ASSERT_EQ(cb.step(AgentGraph(s.links, pb, kS), all_but({0, 7}), kNone), (std::vector<int>{3, 4, 5, 6}));
   ASSERT_EQ(cb.last(), 6);
 
   // Dropping an agent that is not stopped changes nothing.
@@ -234,15 +253,15 @@ TEST(ChainBuilder, DropOfTheLastStoppedFallsBackToThePreviousOne) {
   alive[6] = false;
   const AgentGraph gd(s.links, pd, kS, alive);
   ASSERT_EQ(depths(gd)[11], 3);
-  EXPECT_EQ(cb.step(gd, all_but({0, 3, 4, 5, 6})), (std::vector<int>{11, 7, 8, 9}));
+  EXPECT_EQ(cb.step(gd, all_but({0, 3, 4, 5, 6}), kNone), (std::vector<int>{11, 7, 8, 9}));
   ASSERT_TRUE(cb.closed());
   EXPECT_EQ(cb.route(), (std::vector<int>{0, 3, 4, 5, 11, 7, 8, 9}));
   expect_route_over_stopped(cb, gd);
 
   // Two drops in a row fall back twice, in stopping order.
-  ChainBuilder cb2(kN);
-  cb2.start(0, AgentGraph(s.links, layout_a(), kS));
-  ASSERT_EQ(cb2.step(AgentGraph(s.links, pb, kS), all_but({0, 7})), (std::vector<int>{3, 4, 5, 6}));
+  ChainBuilder cb2(kN, kStrict);
+  cb2.start(0, AgentGraph(s.links, layout_a(), kS), kNone);
+  ASSERT_EQ(cb2.step(AgentGraph(s.links, pb, kS), all_but({0, 7}), kNone), (std::vector<int>{3, 4, 5, 6}));
   cb2.drop(6);
   cb2.drop(5);
   EXPECT_EQ(cb2.last(), 4);
@@ -258,9 +277,9 @@ TEST(ChainBuilder, DropOfTheLastStoppedFallsBackToThePreviousOne) {
 // (the agents stopped after it move again) and grows back across the gap.
 TEST(ChainBuilder, DropInTheMiddleStillLetsTheChainClose) {
   Scene s(hall(), radio(WallModel::Impenetrable));
-  ChainBuilder cb(kN);
-  cb.start(0, AgentGraph(s.links, layout_a(), kS));
-  ASSERT_EQ(cb.step(AgentGraph(s.links, layout_b(), kS), all_but({0, 7})), (std::vector<int>{3, 4, 5, 6}));
+  ChainBuilder cb(kN, kStrict);
+  cb.start(0, AgentGraph(s.links, layout_a(), kS), kNone);
+  ASSERT_EQ(cb.step(AgentGraph(s.links, layout_b(), kS), all_but({0, 7}), kNone), (std::vector<int>{3, 4, 5, 6}));
   // Agent 4 at (25,2), between 3 (29,2) and 5 (21,2), dies.
   EXPECT_EQ(cb.drop(4), (std::vector<int>{5, 6}));
   EXPECT_EQ(cb.last(), 3);
@@ -273,7 +292,7 @@ TEST(ChainBuilder, DropInTheMiddleStillLetsTheChainClose) {
   const AgentGraph g(s.links, pos, kS, alive);
   ASSERT_TRUE(g.linked(1, 3));
   ASSERT_TRUE(g.linked(1, 5));
-  for (int tick = 0; tick < 10 && !cb.closed(); ++tick) cb.step(g, all_but({0, 3, 4, 7}));
+  for (int tick = 0; tick < 10 && !cb.closed(); ++tick) cb.step(g, all_but({0, 3, 4, 7}), kNone);
   EXPECT_TRUE(cb.closed()) << "the chain never closes across the gap left by agent 4";
   if (cb.closed()) expect_route_over_stopped(cb, g);
 }
@@ -282,16 +301,16 @@ TEST(ChainBuilder, DropInTheMiddleStillLetsTheChainClose) {
 // mission restarts the search); no chain without T's agent.
 TEST(ChainBuilder, DropOfTheTargetAgentDoesNotCrashLaterSteps) {
   Scene s(hall(), radio(WallModel::Impenetrable));
-  ChainBuilder cb(kN);
-  cb.start(0, AgentGraph(s.links, layout_a(), kS));
-  ASSERT_EQ(cb.step(AgentGraph(s.links, layout_b(), kS), all_but({0, 7})), (std::vector<int>{3, 4, 5, 6}));
+  ChainBuilder cb(kN, kStrict);
+  cb.start(0, AgentGraph(s.links, layout_a(), kS), kNone);
+  ASSERT_EQ(cb.step(AgentGraph(s.links, layout_b(), kS), all_but({0, 7}), kNone), (std::vector<int>{3, 4, 5, 6}));
   EXPECT_EQ(cb.drop(0), (std::vector<int>{3, 4, 5, 6}));
   EXPECT_EQ(cb.last(), -1);
   EXPECT_EQ(cb.target_agent(), -1);
   std::vector<bool> alive(kN, true);
   alive[0] = false;
   const AgentGraph g(s.links, layout_b(), kS, alive);
-  cb.step(g, all_but({0, 3, 4, 5, 6}));  // 7, 8, 9 bring L to S: crashes in close()
+  cb.step(g, all_but({0, 3, 4, 5, 6}), kNone);  // 7, 8, 9 bring L to S: crashes in close()
   EXPECT_FALSE(cb.closed());
 }
 
@@ -321,8 +340,8 @@ TEST(ChainBuilder, FollowsTheRuleOnRandomRuns) {
         if (s.grid.open(next)) pos[static_cast<size_t>(a)] = next;
       }
     }
-    ChainBuilder cb(n);
-    cb.start(target, AgentGraph(s.links, pos, s.grid.base()));
+    ChainBuilder cb(n, kStrict);
+    cb.start(target, AgentGraph(s.links, pos, s.grid.base()), kNone);
     if (cb.closed()) ++closed_at_start;
     for (int tick = 0; tick < 300 && !cb.closed(); ++tick) {
       // Moving agents take a random step (or stay); stopped ones hold.
@@ -338,7 +357,7 @@ TEST(ChainBuilder, FollowsTheRuleOnRandomRuns) {
       const auto depth = depths(g);
       std::vector<bool> stopped = cb.stopped();
       int l = cb.last();
-      const auto newly = cb.step(g, moving);
+      const auto newly = cb.step(g, moving, kNone);
       stops += static_cast<int>(newly.size());
       auto eligible = [&](int b) {
         return b != g.base() && moving[static_cast<size_t>(b)] && !stopped[static_cast<size_t>(b)] &&
@@ -376,6 +395,98 @@ TEST(ChainBuilder, FollowsTheRuleOnRandomRuns) {
   // Most runs built their chain by the procedure, not at once.
   EXPECT_GT(closed_runs - closed_at_start, 10) << closed_at_start << " closed at start";
   EXPECT_GT(stops, 50);
+}
+
+}  // namespace
+}  // namespace antsar
+
+namespace antsar {
+namespace {
+
+using namespace relay_test;
+
+constexpr RelayRules kHome{RelayRule::Home, RelayMotion::Model};
+constexpr RelayRules kHomeRecruit{RelayRule::Home, RelayMotion::Recruit};
+constexpr RelayRules kPaperRecruit{RelayRule::Paper, RelayMotion::Recruit};
+
+// Call A's agents 1 and 2 (infinite depth, both linked to T's agent 0):
+// `home` may stop agents of infinite depth, but only those closer to S than
+// L by their own home distance. Agent 2's map knows only a detour (40 steps
+// against L's 32): refused, also once L is agent 1 (30 steps).
+TEST(ChainBuilderHome, RefusesACandidateFartherFromSThanL) {
+  Scene s(hall(), radio(WallModel::Impenetrable));
+  const AgentGraph ga(s.links, layout_a(), kS);
+  FakeReports r;
+  r.home[0] = 32;
+  r.home[1] = 30;
+  r.home[2] = 40;
+  ChainBuilder home(kN, kHome), paper(kN, kPaper);
+  home.start(0, ga, r);
+  paper.start(0, ga, r);
+  ASSERT_TRUE(ga.linked(1, 2));
+  EXPECT_EQ(home.step(ga, all_but({0}), r), std::vector<int>{1});
+  EXPECT_EQ(home.last(), 1);
+  EXPECT_EQ(paper.step(ga, all_but({0}), r), (std::vector<int>{1, 2}));
+  // Agent 2 learns a way home of 29 steps: now closer than L (30).
+  r.home[2] = 29;
+  EXPECT_EQ(home.step(ga, all_but({0, 1}), r), std::vector<int>{2});
+  // An agent whose map knows no way home is never a candidate.
+  ChainBuilder lost(kN, kHome);
+  r.home[1] = r.home[2] = kUnreachable;
+  lost.start(0, ga, r);
+  EXPECT_TRUE(lost.step(ga, all_but({0}), r).empty());
+}
+
+// Ranking under `home`: smallest depth, then smallest home distance (not the
+// cheaper link, as `strict` and `paper` do), then the lower id.
+TEST(ChainBuilderHome, RanksByDepthThenHomeDistanceThenId) {
+  Scene s(hall(), radio(WallModel::Impenetrable));
+  FakeReports r;
+  r.home = {32, 31, 26, 28, 22, 18, 14, 10, 8, 4, 12, 12};
+  ChainBuilder home(kN, kHome), strict(kN, kStrict);
+  home.start(0, AgentGraph(s.links, layout_a(), kS), r);
+  strict.start(0, AgentGraph(s.links, layout_a(), kS), r);
+  const AgentGraph gb(s.links, layout_b(), kS);
+  // 2 and 3 share depth 6: strict takes 3 (4 m from L, 2 is 4.12 m);
+  // home takes 2 (26 steps home against 28).
+  EXPECT_EQ(strict.step(gb, all_but({0, 7}), r), (std::vector<int>{3, 4, 5, 6}));
+  EXPECT_EQ(home.step(gb, all_but({0, 7}), r), (std::vector<int>{2, 4, 5, 6}));
+  // Layout C: 10 and 11 tie on depth 2 and on link cost; equal home
+  // distances go to the lower id, a smaller one wins.
+  const AgentGraph gc(s.links, layout_c(), kS);
+  ChainBuilder tie = home;
+  EXPECT_EQ(tie.step(gc, all_but({0, 2, 4, 5, 6, 7}), r).front(), 10);
+  r.home[11] = 11;
+  EXPECT_EQ(home.step(gc, all_but({0, 2, 4, 5, 6, 7}), r).front(), 11);
+}
+
+// Under `recruit`, L's relay point is the one it reported when stopped; a
+// candidate must be no farther from S than that point (so relays are
+// stopped at the point, not on their way to it), under any rule.
+TEST(ChainBuilderRecruit, CandidatesNoFartherFromSThanTheRelayPoint) {
+  Scene s(hall(), radio(WallModel::Impenetrable));
+  const AgentGraph ga(s.links, layout_a(), kS);
+  FakeReports r;
+  r.home[0] = 32;
+  r.point[0] = AgentReports::Point{{29, 2}, 28};
+  r.home[2] = 30;  // closer than L (32), farther than L's point (28)
+  const auto only_2 = all_but({0, 1});
+  ChainBuilder home(kN, kHome), recruit(kN, kHomeRecruit), paper(kN, kPaperRecruit);
+  for (ChainBuilder* cb : {&home, &recruit, &paper}) cb->start(0, ga, r);
+  EXPECT_EQ(recruit.relay_point(), (std::optional<Cell>{Cell{29, 2}}));
+  EXPECT_EQ(home.relay_point(), std::nullopt);  // the paper's motion names none
+  EXPECT_EQ(home.step(ga, only_2, r), std::vector<int>{2});
+  EXPECT_TRUE(recruit.step(ga, only_2, r).empty());
+  EXPECT_TRUE(paper.step(ga, only_2, r).empty());
+  // At the point (28 steps home) it is stopped, and its own point is in force.
+  r.home[2] = 28;
+  r.point[2] = AgentReports::Point{{26, 2}, 24};
+  EXPECT_EQ(recruit.step(ga, only_2, r), std::vector<int>{2});
+  EXPECT_EQ(recruit.relay_point(), (std::optional<Cell>{Cell{26, 2}}));
+  EXPECT_EQ(paper.step(ga, only_2, r), std::vector<int>{2});
+  // A cut chain falls back to the point of the agent that is L again.
+  recruit.drop(2);
+  EXPECT_EQ(recruit.relay_point(), (std::optional<Cell>{Cell{29, 2}}));
 }
 
 }  // namespace

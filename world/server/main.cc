@@ -500,7 +500,8 @@ RunResult WorldServer::assemble(int64_t ticks) {
     agent_hovers += rep.r.hovers;
   }
   for (int i = 0; i < n(); ++i) r.total_energy += energy_of(i);
-  finish_result(r, s_, grid_, world_.positions(), world_.visits());
+  r.phase2.stopped = o.stopped;
+  finish_result(r, s_, grid_, world_.positions(), world_.visits(), states_);
 
   nlohmann::json e;
   const double wall = std::chrono::duration<double>(Clk::now() - run_start_).count();
