@@ -67,6 +67,8 @@ OrdersMsg orders_from_idl(const antsar_Orders& m) {
   o.route_cost = m.route_cost;
   o.reason = m.reason ? m.reason : "";
   if (m.has_point) o.orders.relay_point = Cell{m.point_x, m.point_y};
+  o.reports_rejected = m.reports_rejected;
+  o.reports_missing = m.reports_missing;
   return o;
 }
 

@@ -60,6 +60,7 @@ struct OrdersMsg {
   std::vector<int> route;
   double route_cost = 0;
   std::string reason;
+  uint64_t reports_rejected = 0, reports_missing = 0;
 };
 OrdersMsg orders_from_idl(const antsar_Orders& m);
 

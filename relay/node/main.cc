@@ -15,7 +15,13 @@ using namespace antsar::emu;
 
 namespace {
 
-void publish(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o) {
+// What the relay drops or misses, reported with every orders sample.
+struct Counters {
+  uint64_t bad_reports = 0, missing_reports = 0;
+};
+
+void publish(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
+             const Counters& c) {
   antsar_Orders msg{};
   msg.run = run;
   msg.tick = static_cast<int32_t>(tick);
@@ -39,6 +45,8 @@ void publish(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mi
   msg.route_cost = m.chain().closed() ? m.chain().route_cost() : 0.0;
   const std::string reason = m.reason();
   dds::borrow(msg.reason, reason);
+  msg.reports_rejected = c.bad_reports;
+  msg.reports_missing = c.missing_reports;
   msg.has_point = o.relay_point.has_value();
   if (o.relay_point) {
     msg.point_x = static_cast<int16_t>(o.relay_point->x);
@@ -80,7 +88,7 @@ int run(const ProcessOptions& opt) {
   const LinkTable links(grid, s.radio);
   Mission mission(links, grid.base(), grid.target(), s.agents, mission_limits(s), s.relay);
   ReportTable reports(s.agents);
-  uint64_t bad_reports = 0, missing_reports = 0;
+  Counters counters;
 
   dds::Participant p = make_participant(opt);
   dds::Topic<antsar_WorldTick> tick_topic(p);
@@ -131,22 +139,23 @@ int run(const ProcessOptions& opt) {
       }
       last = t.tick;
       if (mission.wants_reports(pos, alive)) {
-        const int missing = await_reports(home_in, reports, mission, alive, opt, s, grid, t.tick, bad_reports);
+        const int missing =
+            await_reports(home_in, reports, mission, alive, opt, s, grid, t.tick, counters.bad_reports);
         if (missing > 0) {
-          missing_reports += static_cast<uint64_t>(missing);
+          counters.missing_reports += static_cast<uint64_t>(missing);
           spdlog::warn("antsar-relay: tick {}: {} agents' reports missing (taken as no way home)", t.tick, missing);
         }
       }
       const Orders o = mission.after_tick(t.tick, pos, alive, reports);
-      publish(orders, opt.run, t.tick, mission, o);
+      publish(orders, opt.run, t.tick, mission, o, counters);
     });
     if (done) break;
     deadline = after_ms(std::max(opt.timeout_ms * 4, 30000));
   }
   orders.wait_for_acks(std::chrono::seconds(2));
-  if (bad_reports > 0 || missing_reports > 0)
-    spdlog::warn("antsar-relay: {} malformed report samples dropped, {} agent reports missing in all", bad_reports,
-                 missing_reports);
+  if (counters.bad_reports > 0 || counters.missing_reports > 0)
+    spdlog::warn("antsar-relay: {} malformed report samples dropped, {} agent reports missing in all",
+                 counters.bad_reports, counters.missing_reports);
   return 0;
 }
 

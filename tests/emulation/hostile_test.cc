@@ -20,12 +20,15 @@ using nlohmann::json;
 
 // Publishes, for every world tick it sees, one sample of each kind of
 // malformed pheromone traffic, to the medium and straight into the
-// partitions of agent processes 0 and 1.
+// partitions of agent processes 0 and 1, and malformed HomeReports to the
+// relay.
 void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
   dds::Participant p(domain, dds::config_xml());
   dds::Topic<antsar_WorldTick> tick_t(p);
   dds::Topic<antsar_Pheromone> pher_t(p);
   dds::Topic<antsar_Delivery> del_t(p);
+  dds::Topic<antsar_HomeReports> home_t(p);
+  dds::Writer<antsar_HomeReports> to_relay(p, home_t);
   dds::Reader<antsar_WorldTick> ticks(p, tick_t);
   dds::Writer<antsar_Pheromone> to_medium(p, pher_t, dds::topic_qos::pheromone().partition(emu::kMediumPartition));
   dds::Writer<antsar_Delivery> to_a0(p, del_t, dds::topic_qos::delivery().partition(emu::delivery_partition(0)));
@@ -77,6 +80,21 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
       wrong_first.tick = tick;
       wrong_first.first = 7;
       to_a1.write(wrong_first);
+      // To the relay: reports naming an agent that does not exist, a home
+      // distance and a relay point that cannot be in this maze.
+      for (int kind = 0; kind < 3; ++kind) {
+        std::vector<antsar_HomeReport> one(1);
+        one[0].id = kind == 0 ? 9999 : 2;
+        one[0].home_distance = kind == 1 ? 1 << 28 : 3;
+        one[0].has_point = kind == 2;
+        one[0].point_x = kind == 2 ? -4 : 0;
+        antsar_HomeReports h{};
+        h.run = run;
+        h.tick = tick;
+        h.first = static_cast<uint16_t>(200 + kind);
+        dds::borrow(h.agents, one);
+        to_relay.write(h);
+      }
       antsar_Delivery future{};
       future.run = run;
       future.tick = tick + 500;
@@ -91,7 +109,9 @@ TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
   const std::string maze = testing::TempDir() + "hostile_maze.txt";
   std::ofstream(maze) << test::kUMaze;
   const std::string json_path = testing::TempDir() + "hostile.json";
-  const std::vector<std::string> flags = {"--maze", maze, "--agents", "6", "--walls", "penetrable"};
+  // Impenetrable walls: the chain forms over 30 ticks, so the relay is
+  // waiting for HomeReports while the injector sends its own.
+  const std::vector<std::string> flags = {"--maze", maze, "--agents", "10", "--walls", "impenetrable"};
   std::vector<std::string> args = {test::bin("antsar"), "run", "--domain", std::to_string(domain), "--json",
                                    json_path, "--quiet", "--timeout-ms", "20000", "--wall-timeout", "120",
                                    "--preset", "M1", "--agents", "100", "--walls", "impenetrable"};
@@ -114,6 +134,8 @@ TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
   const json e = run["emulation"];
   EXPECT_GT(e["medium_samples_rejected"].get<int>(), 0);
   EXPECT_GT(e["pheromone_samples_rejected"].get<int>(), 0);
+  EXPECT_GT(e["relay_reports_rejected"].get<int>(), 0);
+  EXPECT_EQ(e["relay_reports_missing"].get<int>(), 0);
   run.erase("emulation");
 
   const std::string sim_path = testing::TempDir() + "hostile_sim.json";

@@ -225,6 +225,31 @@ TEST_F(RunnerTest, SuccessCriterionPerPart) {
   EXPECT_THROW(parse_experiment("metrics = [\"found\"]\nsuccess = \"nope\"\n", "x.toml", b), SweepError);
 }
 
+TEST_F(RunnerTest, SuccessShareIsTheShareOfSuccessfulRunsOverAllRuns) {
+  Backend b = fake_backend();
+  std::string text = kSmall;
+  text.replace(text.find("metrics = ["), std::string("metrics = [").size(), "metrics = [\"success_share\", ");
+  text.replace(text.find("metrics = "), 0, "success = \"found\"\n");
+  Experiment e = parse_experiment(text, "small.toml", b);
+  Plan plan = make_plan(e, b);
+  RunnerStats st;
+  CsvTable rows = run_plan(e, plan, b, options("share"), st);
+  const size_t c_found = std::find(rows.header.begin(), rows.header.end(), "found") - rows.header.begin();
+  int checked = 0;
+  for (const Setting& s : plan.parts[0].settings) {
+    int found = 0;
+    for (size_t i : s.runs) found += rows.rows[i][c_found] == "1";
+    const Summary sm = summarize_runs(rows, s.runs, "success_share", "found");
+    EXPECT_EQ(sm.n, static_cast<int>(s.runs.size()));
+    EXPECT_EQ(sm.n_used, static_cast<int>(s.runs.size()));  // failed runs count as 0, not left out
+    EXPECT_EQ(sm.n_failed, static_cast<int>(s.runs.size()) - found);
+    EXPECT_DOUBLE_EQ(sm.mean, static_cast<double>(found) / s.runs.size());
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+  EXPECT_THROW(parse_experiment("metrics = [\"success_shares\"]\n", "x.toml", b), SweepError);
+}
+
 TEST_F(RunnerTest, EveryOutputFile) {
   Backend b = fake_backend();
   Experiment e = parse_experiment(kSmall, "small.toml", b);

@@ -521,6 +521,8 @@ RunResult WorldServer::assemble(int64_t ticks) {
   e["hovers"] = hovers_;
   e["bad_moves"] = bad_moves_;
   e["bad_orders"] = bad_orders_;
+  e["relay_reports_rejected"] = last_orders_.reports_rejected;
+  e["relay_reports_missing"] = last_orders_.reports_missing;
   nlohmann::json dead = nlohmann::json::array();
   for (size_t k = 0; k < deaths_.size(); ++k) dead.push_back({{"agent", deaths_[k]}, {"tick", death_ticks_[k]}, {"noticed_after_ms", death_ms_[k]}});
   e["dead_agents"] = dead;
