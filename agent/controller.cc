@@ -100,11 +100,15 @@ std::optional<Dir> AgentController::toward_point(const Sense& here) {
   if (p.x < 0 || p.y < 0 || p.x >= config_.width || p.y >= config_.height) return std::nullopt;
   if (here.pos == p) return Dir::Stay;
   if (!map_.known(p.y * config_.width + p.x)) return std::nullopt;
-  const bool on_plan = planned_ && to_point_next_ < to_point_.size() &&
+  // The plan holds while the map knows the same cells (it is then still
+  // the shortest way) and the agent is on it (a refused or missed move
+  // takes it off).
+  const bool on_plan = planned_ && plan_version_ == map_.known_version() && to_point_next_ < to_point_.size() &&
                        dir_between(here.pos, to_point_[to_point_next_]) != Dir::Stay;
-  if (!on_plan) {  // first time, or the agent is off its plan (a refused or missed move)
+  if (!on_plan) {
     std::vector<Cell> path = home_path(map_, config_.width, here.pos, p);
     planned_ = !path.empty();
+    plan_version_ = map_.known_version();
     if (!planned_) return std::nullopt;
     to_point_.assign(path.begin() + 1, path.end());
     to_point_next_ = 0;
@@ -124,8 +128,15 @@ void AgentController::set_relay_point(std::optional<Cell> point) {
 int AgentController::home_distance() { return home_field_.distance(map_, config_.width, pos_, config_.base); }
 
 std::optional<RelayPoint> AgentController::relay_point() const {
+  // Cached while the agent stands still on an unchanged map (a stopped
+  // agent is asked every tick).
+  if (point_cached_ && point_cache_version_ == map_.known_version() && point_cache_pos_ == pos_) return point_cache_;
   const std::vector<Cell> home = home_path(map_, config_.width, pos_, config_.base);
-  return antsar::relay_point(map_, config_.width, home, config_.radio);
+  point_cache_ = antsar::relay_point(map_, config_.width, home, config_.radio);
+  point_cached_ = true;
+  point_cache_version_ = map_.known_version();
+  point_cache_pos_ = pos_;
+  return point_cache_;
 }
 
 void AgentController::moved(Dir done, Cell now, uint32_t tick) {

@@ -138,6 +138,11 @@ class AgentController {
   std::vector<Cell> to_point_;           // planned way to it, next step first
   size_t to_point_next_ = 0;
   bool planned_ = false;
+  uint64_t plan_version_ = 0;            // the map's known_version() when planned
+  mutable std::optional<RelayPoint> point_cache_;
+  mutable bool point_cached_ = false;
+  mutable uint64_t point_cache_version_ = 0;
+  mutable Cell point_cache_pos_;
 };
 
 }  // namespace antsar

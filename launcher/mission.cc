@@ -116,7 +116,7 @@ Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const 
     if (!chain_.closed()) {
       std::vector<bool> moving(agents_);
       for (int a = 0; a < agents_; ++a) moving[a] = alive[a] && states_[a] == AgentState::Searching;
-      for (int a : chain_.step(AgentGraph(*links_, positions, base_, alive), moving, reports)) {
+      for (int a : chain_.step(AgentGraph(*links_, positions, base_, alive), moving, reports, positions)) {
         orders.stop.push_back(a);
         states_[a] = AgentState::Stopped;
       }

@@ -187,7 +187,8 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   if (!rs.quiet) wargs.push_back("--progress");
   // The world's progress goes to our stderr; everything else to log files.
   kids.push_back({"world", spawn(with("antsar-world", wargs), rs.quiet ? logs + "/world.log" : "")});
-  kids.push_back({"relay", spawn(with("antsar-relay", {}), logs + "/relay.log")});
+  kids.push_back(
+      {"relay", spawn(with("antsar-relay", {"--agents-per-process", std::to_string(per)}), logs + "/relay.log")});
   for (int p = 0; p < processes; ++p) {
     const int first = p * per, last = std::min(agents, first + per) - 1;
     std::vector<std::string> a = {"--ids", std::to_string(first) + "-" + std::to_string(last), "--loss",

@@ -35,10 +35,18 @@ std::optional<Cell> ChainBuilder::relay_point() const {
   return point_[last_]->cell;
 }
 
+// L's record is what it reported when stopped; a report that was missing
+// then (a lost sample, a late process) is asked for again.
+void ChainBuilder::refresh_last(const AgentReports& reports) {
+  if (rules_.rule == RelayRule::Home && home_[last_] == kUnreachable) home_[last_] = reports.home_distance(last_);
+  if (rules_.motion == RelayMotion::Recruit && !point_[last_]) point_[last_] = reports.relay_point(last_);
+}
+
 std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>& moving,
-                                    const AgentReports& reports) {
+                                    const AgentReports& reports, std::span<const Cell> positions) {
   std::vector<int> newly;
   if (closed_ || last_ < 0 || target_agent_ < 0) return newly;
+  refresh_last(reports);
   const std::vector<int> depth = depths(g);
   const bool by_home = rules_.rule == RelayRule::Home;
   while (!g.linked(last_, g.base())) {
@@ -47,6 +55,10 @@ std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>
     if (by_home) limit = home_[last_] == kUnreachable ? -1 : home_[last_] - 1;  // strictly below L's
     if (rules_.motion == RelayMotion::Recruit && point_[last_]) limit = std::min(limit, point_[last_]->home_distance);
     const bool limited = by_home || (rules_.motion == RelayMotion::Recruit && point_[last_]);
+    // An agent standing on L's point is where the point wants it, whatever
+    // its own map says of the way home from there (the Home limit stays).
+    const bool point_limit = rules_.motion == RelayMotion::Recruit && point_[last_];
+    const int home_limit = by_home ? (home_[last_] == kUnreachable ? -1 : home_[last_] - 1) : kUnreachable;
     int best = -1, best_home = 0;
     double best_cost = 0.0;
     for (const Edge& e : g.edges(last_)) {
@@ -54,7 +66,11 @@ std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>
       if (a == g.base() || !moving[a] || stopped_[a]) continue;
       if (depth[a] == kInfiniteDepth && rules_.rule == RelayRule::Strict) continue;
       const int h = limited ? reports.home_distance(a) : 0;
-      if (limited && (h == kUnreachable || h > limit)) continue;
+      if (limited && (h == kUnreachable || h > limit)) {
+        const bool on_point = point_limit && static_cast<size_t>(a) < positions.size() &&
+                              positions[a] == point_[last_]->cell;
+        if (!on_point || h == kUnreachable || h > home_limit) continue;
+      }
       bool better = best < 0 || depth[a] < depth[best];
       if (!better && depth[a] == depth[best]) {
         if (by_home) better = h < best_home || (h == best_home && a < best);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "relay/agent_graph.h"
@@ -26,15 +27,16 @@ class ChainBuilder {
   void start(int target_agent, const AgentGraph& g, const AgentReports& reports);
 
   // After a tick's moves: the stopping repetition. moving[i] says whether
-  // agent i may still be stopped (searching and alive). Returns the agents
-  // stopped this call, in order.
+  // agent i may still be stopped (searching and alive); positions are where
+  // the agents stand. Returns the agents stopped this call, in order.
   //  - candidates: moving agents linked to L; Strict drops infinite depth;
   //    Home keeps only home distances below L's; Recruit keeps only home
-  //    distances at most L's relay point's;
+  //    distances at most L's relay point's, or agents standing on the point;
   //  - best: smallest depth (finite before infinite), then the smaller home
   //    distance (Home) or the cheaper link to L (Paper, Strict), then the
   //    lower id.
-  std::vector<int> step(const AgentGraph& g, const std::vector<bool>& moving, const AgentReports& reports);
+  std::vector<int> step(const AgentGraph& g, const std::vector<bool>& moving, const AgentReports& reports,
+                        std::span<const Cell> positions = {});
 
   bool closed() const { return closed_; }
   int last() const { return last_; }
@@ -58,6 +60,7 @@ class ChainBuilder {
 
  private:
   void stop(int agent, const AgentReports& reports);
+  void refresh_last(const AgentReports& reports);
   void close(const AgentGraph& g, bool any_agent);
 
   RelayRules rules_;

@@ -382,13 +382,15 @@ void AgentNode::send_moves(int64_t tick) {
   }
 }
 
-// What each searching agent computed from its own map, for the relay's
-// stopping rule; the relay point only under recruiting motion.
+// What each searching or stopped agent computed from its own map, for the
+// relay's stopping rule (a stopped agent may be L, or be resumed); the relay
+// point only under recruiting motion.
 void AgentNode::send_home_reports(int64_t tick) {
   std::vector<antsar_HomeReport> out;
   for (auto& hp : team_) {
     Hosted& h = *hp;
-    if (!h.alive || h.ctrl.state() != AgentState::Searching) continue;
+    const AgentState st = h.ctrl.state();
+    if (!h.alive || (st != AgentState::Searching && st != AgentState::Stopped)) continue;
     antsar_HomeReport r{};
     r.id = static_cast<uint16_t>(h.ctrl.id());
     const int d = h.ctrl.home_distance();

@@ -1,5 +1,6 @@
 #include "launcher/emulation/protocol.h"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <sys/prctl.h>
@@ -80,26 +81,25 @@ bool home_reports_due(const antsar_WorldTick& t) {
   return false;
 }
 
-void ReportTable::clear() {
-  std::fill(home_.begin(), home_.end(), kUnreachable);
-  std::fill(point_.begin(), point_.end(), std::nullopt);
-  std::fill(have_.begin(), have_.end(), false);
-}
-
 bool ReportTable::take(const antsar_HomeReports& m, uint64_t run, int64_t tick, int width, int height) {
   const int n = static_cast<int>(home_.size());
-  if (m.run != run || m.tick != tick || m.agents._length > static_cast<uint32_t>(n)) return false;
   const int64_t cells = static_cast<int64_t>(width) * height;
+  if (m.run != run || m.first >= n || m.first % per_ != 0 || m.agents._length > static_cast<uint32_t>(per_))
+    return false;
   for (const auto& r : dds::view(m.agents)) {
     const bool point_ok = !r.has_point || (r.point_x >= 0 && r.point_y >= 0 && r.point_x < width &&
                                            r.point_y < height && r.point_distance >= 0 && r.point_distance < cells);
-    if (r.id >= n || r.home_distance < -1 || r.home_distance >= cells || !point_ok) return false;
+    if (r.id < m.first || r.id >= std::min(n, m.first + per_) || r.home_distance < -1 || r.home_distance >= cells ||
+        !point_ok)
+      return false;
   }
+  if (m.tick > tick) return true;  // valid, but for a tick the relay has not reached (free-run)
   for (const auto& r : dds::view(m.agents)) {
+    if (tick_[r.id] > m.tick) continue;
     home_[r.id] = r.home_distance < 0 ? kUnreachable : r.home_distance;
     point_[r.id] = r.has_point ? std::optional<Point>(Point{Cell{r.point_x, r.point_y}, r.point_distance})
                                : std::nullopt;
-    have_[r.id] = true;
+    tick_[r.id] = m.tick;
   }
   return true;
 }

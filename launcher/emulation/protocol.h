@@ -69,24 +69,29 @@ OrdersMsg orders_from_idl(const antsar_Orders& m);
 // Phase II, or a searching agent on T.
 bool home_reports_due(const antsar_WorldTick& t);
 
-// The relay's side of the reports of one tick: filled from HomeReports
-// samples, answering what each agent said (unreported: no way home).
+// The relay's side of the agents' reports: filled from HomeReports
+// samples, answering with each agent's newest report (unreported: no way
+// home). A process hosting ids first..first+per-1 may report only those.
 class ReportTable : public AgentReports {
  public:
-  explicit ReportTable(int agents) : home_(agents, kUnreachable), point_(agents), have_(agents, false) {}
-  void clear();
-  // Takes one sample's reports for `tick`; false (nothing taken) if malformed.
+  ReportTable(int agents, int per_process)
+      : per_(std::max(per_process, 1)), home_(agents, kUnreachable), point_(agents), tick_(agents, -1) {}
+  // Takes one sample's reports, if for this run and no newer than `tick`
+  // (older reports of an agent never replace newer ones). Returns false,
+  // taking nothing, if it is malformed (ids outside the sender's block,
+  // distances or points that cannot exist in a width x height maze).
   bool take(const antsar_HomeReports& m, uint64_t run, int64_t tick, int width, int height);
-  bool has(int agent) const { return have_[agent]; }
+  // The tick of the agent's newest report (-1: none yet).
+  int64_t reported(int agent) const { return tick_[agent]; }
   int home_distance(int agent) const override { return home_[agent]; }
   std::optional<Point> relay_point(int agent) const override { return point_[agent]; }
 
  private:
+  int per_;
   std::vector<int> home_;
   std::vector<std::optional<Point>> point_;
-  std::vector<bool> have_;
+  std::vector<int64_t> tick_;
 };
-
 std::vector<uint16_t> to_u16(const std::vector<int>& v);
 
 using Clk = std::chrono::steady_clock;

@@ -55,25 +55,29 @@ void publish(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mi
   w.write(msg);
 }
 
-// Collects the HomeReports of `tick` until every live searching agent has
-// reported (lockstep) or the deadline passes; returns how many are missing.
+// Takes the HomeReports that have come in; in lockstep, waits until every
+// live agent that is searching or stopped has reported for `tick`, or the
+// deadline passes. Returns how many of those have no report of `tick`.
 int await_reports(dds::Reader<antsar_HomeReports>& in, ReportTable& table, const Mission& mission,
                   const std::vector<bool>& alive, const ProcessOptions& opt, const Scenario& s, const Grid& grid,
                   int64_t tick, uint64_t& bad) {
-  table.clear();
-  const auto deadline = after_ms(opt.clock == Clock::Lockstep ? opt.timeout_ms : 0);
+  const bool lockstep = opt.clock == Clock::Lockstep;
+  // Agents report after the tick's pheromone exchange, which may itself wait
+  // timeout_ms: give them as long as the world gives the relay.
+  const auto deadline = after_ms(lockstep ? std::max(opt.timeout_ms * 4, 20000) : 0);
   auto missing = [&] {
     int m = 0;
-    for (int a = 0; a < s.agents; ++a)
-      m += alive[a] && mission.states()[a] == AgentState::Searching && !table.has(a);
+    for (int a = 0; a < s.agents; ++a) {
+      const AgentState st = mission.states()[a];
+      m += alive[a] && (st == AgentState::Searching || st == AgentState::Stopped) && table.reported(a) != tick;
+    }
     return m;
   };
   while (true) {
     in.take([&](const antsar_HomeReports& m, const dds::SampleInfo&) {
-      if (m.run == opt.run && m.tick != tick) return;  // a tick the relay does not wait for now
       if (!table.take(m, opt.run, tick, grid.width(), grid.height()) && ++bad <= 10)
-        spdlog::warn("antsar-relay: dropped a malformed HomeReports sample (tick {}, {} entries)", m.tick,
-                     m.agents._length);
+        spdlog::warn("antsar-relay: dropped a malformed HomeReports sample (run {}, tick {}, first {}, {} entries)",
+                     m.run, m.tick, m.first, m.agents._length);
     });
     const int left = missing();
     if (left == 0 || Clk::now() >= deadline) return left;
@@ -82,12 +86,12 @@ int await_reports(dds::Reader<antsar_HomeReports>& in, ReportTable& table, const
   }
 }
 
-int run(const ProcessOptions& opt) {
+int run(const ProcessOptions& opt, int per_process) {
   const Scenario s = opt.scenario();
   const Grid grid = scenario_grid(s);
   const LinkTable links(grid, s.radio);
   Mission mission(links, grid.base(), grid.target(), s.agents, mission_limits(s), s.relay);
-  ReportTable reports(s.agents);
+  ReportTable reports(s.agents, per_process);
   Counters counters;
 
   dds::Participant p = make_participant(opt);
@@ -165,10 +169,13 @@ int main(int argc, char** argv) {
   CLI::App app{"antsar-relay: runs Phase II (depth-guided chain, Dijkstra) of an emulation run; started by antsar run"};
   ProcessOptions opt;
   opt.add_to(app);
+  int per_process = 1;
+  app.add_option("--agents-per-process", per_process, "agents per agent process (ids in blocks of this size)")
+      ->check(CLI::Range(1, 100000));
   CLI11_PARSE(app, argc, argv);
   try {
     watch_parent(opt.parent_pid);
-    return run(opt);
+    return run(opt, per_process);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "antsar-relay: error: %s\n", e.what());
     return 2;

@@ -183,6 +183,31 @@ TEST(RecruitMotion, AnAgentThatKnowsThePointFliesThereAndStays) {
   EXPECT_EQ(a.decide(corridor_sense(at)), Dir::West);
 }
 
+// The way to the point is planned over the cells the map knows, and planned
+// again when the map learns more: a shortcut learned on the way is taken.
+TEST(RecruitMotion, APlanIsRedoneWhenTheMapLearnsAShorterWay) {
+  // 7 x 5 room, the agent at (1,1) knows the long way round to (5,1): down
+  // to row 3, across, and up.
+  AgentConfig c = corridor_config();
+  c.width = 7;
+  c.height = 5;
+  AgentController a(c);
+  std::vector<PheromoneEntry> detour;
+  for (Cell p : {Cell{1, 2}, Cell{1, 3}, Cell{2, 3}, Cell{3, 3}, Cell{4, 3}, Cell{5, 3}, Cell{5, 2}, Cell{5, 1}})
+    detour.push_back({static_cast<uint32_t>(p.y * 7 + p.x), 1.0f});
+  a.receive(detour, 1);
+  a.set_relay_point(Cell{5, 1});
+  Sense here;
+  here.pos = {1, 1};
+  here.open_mask = 0xF;
+  EXPECT_EQ(a.decide(here), Dir::South);
+  // It learns the straight row 1; the next decision takes it.
+  std::vector<PheromoneEntry> row;
+  for (int x = 2; x <= 4; ++x) row.push_back({static_cast<uint32_t>(7 + x), 1.0f});
+  a.receive(row, 2);
+  EXPECT_EQ(a.decide(here), Dir::East);
+}
+
 // An agent whose map does not know the point keeps the Phase I model: the
 // same moves, draw for draw, as an agent with no point named.
 TEST(RecruitMotion, AnAgentThatDoesNotKnowThePointKeepsItsModel) {

@@ -489,5 +489,28 @@ TEST(ChainBuilderRecruit, CandidatesNoFartherFromSThanTheRelayPoint) {
   EXPECT_EQ(recruit.relay_point(), (std::optional<Cell>{Cell{29, 2}}));
 }
 
+// An agent standing on L's point passes the point limit whatever its own
+// map says of the way home from there (it only knows a detour), but not
+// the home limit: it must still be closer to S than L.
+TEST(ChainBuilderRecruit, AnAgentOnThePointPassesThePointLimit) {
+  Scene s(hall(), radio(WallModel::Impenetrable));
+  auto pos = layout_a();
+  pos[2] = {29, 2};  // on agent 0's point
+  const AgentGraph g(s.links, pos, kS);
+  FakeReports r;
+  r.home[0] = 32;
+  r.point[0] = AgentReports::Point{{29, 2}, 28};
+  r.home[2] = 31;  // more than the point's 28, less than L's 32
+  const auto only_2 = all_but({0, 1});
+  ChainBuilder cb(kN, kHomeRecruit);
+  cb.start(0, g, r);
+  EXPECT_TRUE(cb.step(g, only_2, r).empty()) << "without positions nobody is known to stand on the point";
+  EXPECT_EQ(cb.step(g, only_2, r, pos), std::vector<int>{2});
+  ChainBuilder far(kN, kHomeRecruit);
+  r.home[2] = 32;  // not closer to S than L
+  far.start(0, g, r);
+  EXPECT_TRUE(far.step(g, only_2, r, pos).empty());
+}
+
 }  // namespace
 }  // namespace antsar

@@ -501,7 +501,12 @@ RunResult WorldServer::assemble(int64_t ticks) {
   }
   for (int i = 0; i < n(); ++i) r.total_energy += energy_of(i);
   r.phase2.stopped = o.stopped;
-  finish_result(r, s_, grid_, world_.positions(), world_.visits(), states_);
+  // Final states as the agents report them (a released agent that knew no
+  // way home holds: the relay's mirror cannot know that).
+  std::vector<AgentState> states = states_;
+  for (int i = 0; i < n(); ++i)
+    if (reports_in_[i].have) states[i] = static_cast<AgentState>(std::min<uint8_t>(reports_in_[i].r.state, 4));
+  finish_result(r, s_, grid_, world_.positions(), world_.visits(), states);
 
   nlohmann::json e;
   const double wall = std::chrono::duration<double>(Clk::now() - run_start_).count();
