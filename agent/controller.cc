@@ -22,7 +22,7 @@ const char* state_name(AgentState s) {
 AgentController::AgentController(const AgentConfig& config)
     : config_(config),
       rng_(Rng::stream(config.run_seed, static_cast<uint64_t>(config.id))),
-      map_(config.width * config.height),
+      map_(config.width, config.height),
       last_exchange_(static_cast<size_t>(std::max(config.agents, 0)), 0),
       pos_(config.base) {}
 
@@ -165,31 +165,19 @@ void AgentController::catch_up(int peer, uint32_t tick, std::vector<PheromoneEnt
   last_exchange_[peer] = deposit_stamp(tick);
 }
 
-void AgentController::catch_up(std::span<const int> peers, uint32_t tick, std::vector<PheromoneEntry>& snapshot,
+void AgentController::catch_up(std::span<const int> peers, uint32_t tick, std::vector<PheromoneEntry>& payloads,
                                std::vector<uint32_t>& starts) {
   starts.clear();
-  if (peers.empty()) return;
-  uint32_t oldest = UINT32_MAX;
-  for (int p : peers)
-    if (p >= 0 && p < static_cast<int>(last_exchange_.size())) oldest = std::min(oldest, last_exchange_[p]);
-  const size_t base = snapshot.size();
-  stamps_.clear();
-  if (oldest != UINT32_MAX) map_.changes_since(oldest, snapshot, stamps_);
   for (int p : peers) {
-    if (p < 0 || p >= static_cast<int>(last_exchange_.size())) {
-      starts.push_back(static_cast<uint32_t>(snapshot.size()));
-      continue;
-    }
-    const auto k = std::upper_bound(stamps_.begin(), stamps_.end(), last_exchange_[p]) - stamps_.begin();
-    starts.push_back(static_cast<uint32_t>(base + k));
-    last_exchange_[p] = deposit_stamp(tick);
+    starts.push_back(static_cast<uint32_t>(payloads.size()));
+    catch_up(p, tick, payloads);
   }
+  starts.push_back(static_cast<uint32_t>(payloads.size()));
 }
 
-int AgentController::catch_up_gains(int peer, uint32_t tick, const PheromoneMap& receiver, std::span<float> offered,
-                                    std::vector<PheromoneEntry>& gains) {
+int AgentController::catch_up_into(int peer, uint32_t tick, PheromoneInbox& inbox) {
   if (peer < 0 || peer >= static_cast<int>(last_exchange_.size())) return 0;
-  const int size = map_.gains_since(last_exchange_[peer], receiver, offered, gains);
+  const int size = map_.offer_since(last_exchange_[peer], inbox);
   last_exchange_[peer] = deposit_stamp(tick);
   return size;
 }

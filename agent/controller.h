@@ -76,20 +76,18 @@ class AgentController {
   // Every change since the last catch-up with `peer` (the whole non-zero map
   // the first time), then records this tick as that exchange.
   void catch_up(int peer, uint32_t tick, std::vector<PheromoneEntry>& out);
-  // The catch-ups for several peers at once, sharing one snapshot: appends to
-  // `snapshot` the changes since the oldest of their last exchanges, and for
-  // each peer k sets starts[k] so that its payload is snapshot[starts[k]..end).
-  // Equivalent to calling catch_up() per peer, without the copies.
-  void catch_up(std::span<const int> peers, uint32_t tick, std::vector<PheromoneEntry>& snapshot,
+  // The catch-ups for several peers at once: appends peer k's payload to
+  // `payloads` as payloads[starts[k]..starts[k+1]) (starts gets one more
+  // entry than peers). Equivalent to calling catch_up() per peer.
+  void catch_up(std::span<const int> peers, uint32_t tick, std::vector<PheromoneEntry>& payloads,
                 std::vector<uint32_t>& starts);
-  // The same exchange seen from the receiving side: appends to `gains` the
-  // entries of the catch-up with `peer` that would grow `receiver` (the
-  // peer's map) beyond `offered` (see PheromoneMap::gains_since), returns the
-  // catch-up's size in entries, and records this tick as that exchange.
-  // receive(gains) then leaves the receiver exactly as receiving the whole
-  // catch-up would.
-  int catch_up_gains(int peer, uint32_t tick, const PheromoneMap& receiver, std::span<float> offered,
-                     std::vector<PheromoneEntry>& gains);
+  // The same exchange seen from the receiving side, without a payload:
+  // offers the catch-up with `peer` to
+  // the peer's `inbox` (PheromoneMap::offer_since), returns its size in
+  // entries and records this tick as that exchange.
+  int catch_up_into(int peer, uint32_t tick, PheromoneInbox& inbox);
+  // Merges everything offered to `inbox` during tick `tick` and empties it.
+  void take(PheromoneInbox& inbox, uint32_t tick) { map_.take(inbox, merge_stamp(tick)); }
   // Merges entries received during tick `tick`. Entries naming cells outside
   // the map are ignored; returns how many were ignored.
   int receive(std::span<const PheromoneEntry> entries, uint32_t tick);
@@ -129,7 +127,6 @@ class AgentController {
   double return_energy_ = 0.0;
   PheromoneEntry last_deposit_{0, 0.0f};
   std::vector<uint32_t> last_exchange_;  // per peer, the stamp of the last catch-up
-  std::vector<uint32_t> stamps_;         // scratch for catch_up
   std::vector<Cell> home_;               // remaining way home, next step first
   size_t home_next_ = 0;
   Cell pos_;

@@ -1,50 +1,93 @@
 #include "agent/pheromone_map.h"
 
 #include <algorithm>
+#include <map>
+#include <mutex>
+#include <utility>
 
 namespace antsar {
+namespace {
 
-PheromoneMap::PheromoneMap(int cells) : values_(cells, 0.0f), stamp_(cells, 0), entry_(cells, 0) {}
-
-// A cell has at most one live log entry: the one whose stamp is its latest.
-void PheromoneMap::log(int cell, uint32_t stamp) {
-  if (stamp_[cell] == stamp && stamp != 0) {  // already logged at this stamp
-    log_[entry_[cell]].value = values_[cell];
-    return;
+// Masked maximum over one tile, written so that the compiler vectorises it:
+// only cells changed since `since` are offered.
+void offer_tile(const uint32_t* __restrict st, const float* __restrict mine, float* __restrict best,
+                uint32_t since) {
+  for (int i = 0; i < PheromoneMap::kTile; ++i) {
+    const float m = mine[i];
+    const float b = best[i];
+    const float v = st[i] > since ? m : 0.0f;
+    best[i] = v > b ? v : b;
   }
-  if (stamp_[cell] == 0) ++live_;
-  else log_[entry_[cell]].cell = kStale;
-  stamp_[cell] = stamp;
-  entry_[cell] = static_cast<uint32_t>(log_.size());
-  log_.push_back({static_cast<uint32_t>(cell), values_[cell]});
-  log_stamp_.push_back(stamp);
-  // Keep stale entries under a third of the log so scans stay cheap.
-  if (log_.size() > live_ + live_ / 2 + 64) compact();
 }
 
-// Drops superseded entries; the survivors stay in stamp order.
-void PheromoneMap::compact() {
-  size_t kept = 0;
-  for (size_t k = 0; k < log_.size(); ++k) {
-    if (log_[k].cell == kStale) continue;
-    log_[kept] = log_[k];
-    log_stamp_[kept] = log_stamp_[k];
-    entry_[log_[kept].cell] = static_cast<uint32_t>(kept);
-    ++kept;
+// Merges one tile of an inbox into a map's tile; returns grown and fresh
+// (grown from zero) cell counts. Empties the inbox tile.
+void take_tile(float* __restrict b, float* __restrict v, uint32_t* __restrict st, uint32_t stamp, int& grown,
+               int& fresh) {
+  uint32_t g = 0, f = 0;
+  for (int i = 0; i < PheromoneMap::kTile; ++i) {
+    const float bi = b[i], vi = v[i];
+    const uint32_t grows = bi > vi ? ~0u : 0u;
+    const uint32_t zero = vi == 0.0f ? 1u : 0u;
+    g += grows & 1u;
+    f += grows & zero;
+    v[i] = bi > vi ? bi : vi;
+    st[i] = (st[i] & ~grows) | (stamp & grows);
+    b[i] = 0.0f;
   }
-  log_.resize(kept);
-  log_stamp_.resize(kept);
+  grown = static_cast<int>(g);
+  fresh = static_cast<int>(f);
 }
 
-size_t PheromoneMap::first_after(uint32_t since) const {
-  return static_cast<size_t>(std::upper_bound(log_stamp_.begin(), log_stamp_.end(), since) - log_stamp_.begin());
+std::shared_ptr<const PheromoneMap::Layout> make_layout(int width, int height) {
+  auto l = std::make_shared<PheromoneMap::Layout>();
+  l->width = std::max(width, 0);
+  l->height = std::max(height, 0);
+  const int tx = (l->width + 7) / 8, ty = (l->height + 7) / 8;
+  l->tiles = tx * ty;
+  l->slot.resize(static_cast<size_t>(l->width) * l->height);
+  l->cell.assign(static_cast<size_t>(l->tiles) * PheromoneMap::kTile, -1);
+  for (int y = 0; y < l->height; ++y)
+    for (int x = 0; x < l->width; ++x) {
+      const uint32_t s = static_cast<uint32_t>(((y / 8) * tx + x / 8) * PheromoneMap::kTile + (y % 8) * 8 + x % 8);
+      const int c = y * l->width + x;
+      l->slot[c] = s;
+      l->cell[s] = c;
+    }
+  return l;
+}
+
+// One layout per grid size, shared by the whole team.
+std::shared_ptr<const PheromoneMap::Layout> layout_for(int width, int height) {
+  static std::mutex mu;
+  static std::map<std::pair<int, int>, std::shared_ptr<const PheromoneMap::Layout>> cache;
+  std::lock_guard<std::mutex> lock(mu);
+  auto& l = cache[{width, height}];
+  if (!l) l = make_layout(width, height);
+  return l;
+}
+
+}  // namespace
+
+PheromoneMap::PheromoneMap(int cells) : PheromoneMap(cells, cells > 0 ? 1 : 0) {}
+
+PheromoneMap::PheromoneMap(int width, int height)
+    : layout_(layout_for(width, height)), cells_(std::max(width, 0) * std::max(height, 0)),
+      values_(static_cast<size_t>(layout_->tiles) * kTile, 0.0f),
+      stamps_(static_cast<size_t>(layout_->tiles) * kTile, 0), tile_stamp_(layout_->tiles, 0) {}
+
+std::vector<float> PheromoneMap::values() const {
+  std::vector<float> out(cells_);
+  for (int c = 0; c < cells_; ++c) out[c] = values_[layout_->slot[c]];
+  return out;
 }
 
 void PheromoneMap::deposit(int cell, float tau, uint32_t stamp) {
-  const bool was_known = values_[cell] > 0.0f;
-  values_[cell] += tau;
-  if (was_known != (values_[cell] > 0.0f)) ++known_version_;
-  log(cell, stamp);
+  const uint32_t s = layout_->slot[cell];
+  const bool was_known = values_[s] > 0.0f;
+  values_[s] += tau;
+  if (was_known != (values_[s] > 0.0f)) ++known_version_;
+  touch(s, stamp);
 }
 
 void PheromoneMap::merge(std::span<const PheromoneEntry> entries, uint32_t stamp) {
@@ -57,44 +100,94 @@ void PheromoneMap::scale(float factor) {
     v *= factor;
     if (was_known && !(v > 0.0f)) ++known_version_;  // evaporated to nothing
   }
-  for (LogEntry& e : log_)
-    if (e.cell != kStale) e.value = values_[e.cell];
 }
 
 void PheromoneMap::changes_since(uint32_t since, std::vector<PheromoneEntry>& out) const {
-  for (size_t k = first_after(since); k < log_.size(); ++k) {
-    if (log_[k].cell != kStale) out.push_back({log_[k].cell, log_[k].value});
+  const int32_t* cell = layout_->cell.data();
+  for (size_t t = 0; t < tile_stamp_.size(); ++t) {
+    if (tile_stamp_[t] <= since) continue;
+    for (size_t s = t * kTile; s < (t + 1) * kTile; ++s)
+      if (stamps_[s] > since) out.push_back({static_cast<uint32_t>(cell[s]), values_[s]});
   }
 }
 
-void PheromoneMap::changes_since(uint32_t since, std::vector<PheromoneEntry>& out,
-                                 std::vector<uint32_t>& stamps) const {
-  for (size_t k = first_after(since); k < log_.size(); ++k) {
-    if (log_[k].cell == kStale) continue;
-    out.push_back({log_[k].cell, log_[k].value});
-    stamps.push_back(log_stamp_[k]);
+int PheromoneMap::count_since(uint32_t since) const {
+  int n = 0;
+  for (size_t t = 0; t < tile_stamp_.size(); ++t) {
+    if (tile_stamp_[t] <= since) continue;
+    const uint32_t* st = stamps_.data() + t * kTile;
+    int k = 0;
+    for (int i = 0; i < kTile; ++i) k += st[i] > since;  // vectorised
+    n += k;
   }
+  return n;
 }
 
-int PheromoneMap::gains_since(uint32_t since, const PheromoneMap& into, std::span<float> offered,
-                              std::vector<PheromoneEntry>& gains) const {
-  const uint32_t cells = static_cast<uint32_t>(std::min<size_t>(into.values_.size(), offered.size()));
-  const float* theirs = into.values_.data();
-  float* best = offered.data();
-  const LogEntry* e = log_.data();
-  const size_t end = log_.size();
+int PheromoneMap::offer_since(uint32_t since, PheromoneInbox& inbox) const {
   int changed = 0;
-  for (size_t k = first_after(since); k < end; ++k) {
-    const uint32_t c = e[k].cell;
-    if (c == kStale) continue;
-    ++changed;
-    const float v = e[k].value;
-    if (c < cells && v > theirs[c] && v > best[c]) {
-      best[c] = v;
-      gains.push_back({c, v});
+  float* best = inbox.best_.data();
+  const bool same = inbox.layout_ == layout_;
+  for (size_t t = 0; t < tile_stamp_.size(); ++t) {
+    if (tile_stamp_[t] <= since) continue;
+    const size_t first = t * kTile;
+    const uint32_t* st = stamps_.data() + first;
+    const float* mine = values_.data() + first;
+    int k = 0;
+    for (int i = 0; i < kTile; ++i) k += st[i] > since;
+    changed += k;
+    if (!same) {  // another grid: cell by cell
+      for (int i = 0; i < kTile; ++i)
+        if (st[i] > since) inbox.offer(layout_->cell[first + i], mine[i]);
+      continue;
     }
+    offer_tile(st, mine, best + first, since);
+    inbox.mark(t);
   }
   return changed;
+}
+
+int PheromoneMap::take(PheromoneInbox& inbox, uint32_t stamp) {
+  int grown = 0;
+  if (inbox.layout_ != layout_) return 0;
+  for (size_t w = 0; w < inbox.touched_.size(); ++w) {
+    uint64_t bits = inbox.touched_[w];
+    inbox.touched_[w] = 0;
+    while (bits) {
+      const size_t t = w * 64 + static_cast<size_t>(__builtin_ctzll(bits));
+      bits &= bits - 1;
+      const size_t first = t * kTile;
+      int g = 0, fresh = 0;
+      take_tile(inbox.best_.data() + first, values_.data() + first, stamps_.data() + first, stamp, g, fresh);
+      if (g) {
+        grown += g;
+        if (stamp > tile_stamp_[t]) tile_stamp_[t] = stamp;
+        if (fresh) ++known_version_;
+      }
+    }
+  }
+  // Single offers (deposits heard); those in a touched tile are done.
+  for (uint32_t s : inbox.sparse_) {
+    float& b = inbox.best_[s];
+    if (b > values_[s]) {
+      if (values_[s] == 0.0f) ++known_version_;
+      values_[s] = b;
+      touch(s, stamp);
+      ++grown;
+    }
+    b = 0.0f;
+  }
+  inbox.sparse_.clear();
+  return grown;
+}
+
+PheromoneInbox::PheromoneInbox(const PheromoneMap& like)
+    : layout_(like.layout_), cells_(like.cells_), best_(like.values_.size(), 0.0f),
+      touched_((like.tile_stamp_.size() + 63) / 64, 0) {}
+
+bool PheromoneInbox::empty() const {
+  for (uint64_t w : touched_)
+    if (w) return false;
+  return sparse_.empty();
 }
 
 int PheromoneMap::known_count() const {

@@ -1,13 +1,17 @@
 // An agent's pheromone map: one value per grid cell, merged with peers by
-// cell-wise maximum, with a change log that answers "every cell changed
-// since stamp s" for catch-up exchanges.
+// cell-wise maximum. There is no change log: every cell carries the stamp of
+// its latest change, and cells are stored in tiles of 8 x 8 that carry the
+// newest stamp of their cells, so "every cell changed since stamp s" (a
+// catch-up) visits only the tiles changed since s, reading two small
+// contiguous arrays. The cost of a catch-up does not grow with the map's
+// history.
 // Invariants: values are >= 0 and only open cells the agent has heard of are
-// non-zero; merge is idempotent, commutative and associative; the log holds
-// every changed cell with the stamp of its latest change and its current
-// value, in stamp order (superseded entries are marked, then compacted away).
+// non-zero; merge is idempotent, commutative and associative; a tile's stamp
+// is the largest stamp of its cells; stamps never decrease.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -19,71 +23,106 @@ struct PheromoneEntry {
   friend bool operator==(const PheromoneEntry&, const PheromoneEntry&) = default;
 };
 
+class PheromoneInbox;
+
 class PheromoneMap {
  public:
-  PheromoneMap() = default;
-  explicit PheromoneMap(int cells);
+  // Where each grid cell lives: tiles of 8 x 8 cells, row-major tiles,
+  // row-major cells inside a tile. Shared by every map of one grid size.
+  struct Layout {
+    int width = 0, height = 0, tiles = 0;
+    std::vector<uint32_t> slot;  // grid index -> slot
+    std::vector<int32_t> cell;   // slot -> grid index, -1 for padding
+  };
+  static constexpr int kTile = 64;
 
-  int size() const { return static_cast<int>(values_.size()); }
-  float value(int cell) const { return values_[cell]; }
-  bool known(int cell) const { return values_[cell] > 0.0f; }
-  const std::vector<float>& values() const { return values_; }
+  PheromoneMap() = default;
+  explicit PheromoneMap(int cells);  // a map of one row of `cells` cells
+  PheromoneMap(int width, int height);
+
+  int size() const { return cells_; }
+  float value(int cell) const { return values_[layout_->slot[cell]]; }
+  bool known(int cell) const { return value(cell) > 0.0f; }
+  uint32_t stamp(int cell) const { return stamps_[layout_->slot[cell]]; }
+  // Every value in grid order (a copy).
+  std::vector<float> values() const;
 
   // Adds tau at cell; the change is stamped `stamp` (stamps never decrease).
   void deposit(int cell, float tau, uint32_t stamp);
-  // values[cell] = max(values[cell], value); true (and logged) if it grew.
+  // values[cell] = max(values[cell], value); true (and stamped) if it grew.
   bool merge(int cell, float value, uint32_t stamp) {
-    if (!(value > values_[cell])) return false;  // the common case; also rejects NaN
-    if (values_[cell] == 0.0f) ++known_version_;
-    values_[cell] = value;
-    log(cell, stamp);
+    const uint32_t s = layout_->slot[cell];
+    if (!(value > values_[s])) return false;  // the common case; also rejects NaN
+    if (values_[s] == 0.0f) ++known_version_;
+    values_[s] = value;
+    touch(s, stamp);
     return true;
   }
   void merge(std::span<const PheromoneEntry> entries, uint32_t stamp);
-  // Multiplies every value by factor (not logged: it never adds knowledge).
+  // Multiplies every value by factor (stamps unchanged: it never adds knowledge).
   void scale(float factor);
 
   // Appends (cell, current value) for every cell whose latest change has a
-  // stamp > since, in order of change. since = 0 gives the whole non-zero map
-  // (stamps start at 1).
+  // stamp > since, in the map's tile order. since = 0 gives the whole
+  // non-zero map (stamps start at 1).
   void changes_since(uint32_t since, std::vector<PheromoneEntry>& out) const;
-  // The same, also appending each entry's stamp to `stamps` (non-decreasing).
-  void changes_since(uint32_t since, std::vector<PheromoneEntry>& out, std::vector<uint32_t>& stamps) const;
-  // What a catch-up since `since` would add to `into`: appends (cell, value)
-  // for every cell changed after `since` whose value exceeds into's, in
-  // order of change, and returns how many cells changed after `since` (the
-  // catch-up's size). Equal to changes_since() filtered by value >
-  // into.value(cell), without copying the payload out. Cells beyond into's
-  // size are counted but never gained.
-  // `offered` (one value per cell of into, -1 where nothing was offered)
-  // holds what earlier payloads of this tick already offered into; a cell is
-  // gained only above that too, and `offered` is raised to each gain.
-  int gains_since(uint32_t since, const PheromoneMap& into, std::span<float> offered,
-                  std::vector<PheromoneEntry>& gains) const;
+  // How many cells changed after `since` (the size of that catch-up).
+  int count_since(uint32_t since) const;
+  // The receiving side without payloads: raises `inbox` (made for a map of
+  // this grid) to the value of every cell changed after `since`, and
+  // returns the catch-up's size (count_since(since)). take() then merges
+  // the inbox as receiving every payload offered to it would.
+  int offer_since(uint32_t since, PheromoneInbox& inbox) const;
+  // Merges everything offered to `inbox` (cell-wise maximum, changes
+  // stamped `stamp`) and empties it. Returns how many cells grew.
+  int take(PheromoneInbox& inbox, uint32_t stamp);
   int known_count() const;
   // Changes whenever the set of known (non-zero) cells changes: a cache of
   // anything derived from that set (the way home) is valid while it holds.
   uint64_t known_version() const { return known_version_; }
 
  private:
-  // A catch-up reads only the log, front to back: each live entry carries
-  // the cell's current value, so it needs no lookup in the map.
-  struct LogEntry {
-    uint32_t cell;  // kStale once a later entry supersedes it
-    float value;    // the cell's value (kept current while the entry is live)
-  };
-  static constexpr uint32_t kStale = UINT32_MAX;
-  void log(int cell, uint32_t stamp);
-  void compact();
-  size_t first_after(uint32_t since) const;  // index of the first log entry stamped > since
+  void touch(uint32_t slot, uint32_t stamp) {
+    stamps_[slot] = stamp;
+    uint32_t& t = tile_stamp_[slot / kTile];
+    if (stamp > t) t = stamp;
+  }
 
-  std::vector<float> values_;
-  std::vector<uint32_t> stamp_;      // stamp of the latest change per cell, 0 = never
-  std::vector<uint32_t> entry_;      // index in log_ of each changed cell's live entry
-  std::vector<LogEntry> log_;        // stamp order; stale entries removed by compact()
-  std::vector<uint32_t> log_stamp_;  // the stamp of each log_ entry
-  size_t live_ = 0;              // cells with a change (= live log entries)
+  friend class PheromoneInbox;
+  std::shared_ptr<const Layout> layout_;
+  int cells_ = 0;
+  std::vector<float> values_;        // per slot
+  std::vector<uint32_t> stamps_;     // per slot: stamp of the latest change, 0 = never
+  std::vector<uint32_t> tile_stamp_; // per tile: the newest stamp of its cells
   uint64_t known_version_ = 0;
+};
+
+// What a receiver is offered during one tick, kept per tile in its map's
+// layout: the largest value offered for each cell (0: nothing). Offering is
+// a maximum, so the order of offers never matters.
+// Invariant: a slot holds a non-zero value only if its tile is marked
+// touched or the slot is listed as offered one by one.
+class PheromoneInbox {
+ public:
+  PheromoneInbox() = default;
+  explicit PheromoneInbox(const PheromoneMap& like);
+  // Offers `value` for grid cell `cell`; ignored unless 0 <= cell < size.
+  void offer(int cell, float value) {
+    if (cell < 0 || cell >= cells_ || !(value > 0.0f)) return;
+    const uint32_t s = layout_->slot[cell];
+    if (best_[s] == 0.0f) sparse_.push_back(s);  // merged one by one unless its tile is touched
+    if (value > best_[s]) best_[s] = value;
+  }
+  bool empty() const;
+
+ private:
+  friend class PheromoneMap;
+  void mark(size_t tile) { touched_[tile / 64] |= uint64_t{1} << (tile % 64); }
+  std::shared_ptr<const PheromoneMap::Layout> layout_;
+  int cells_ = 0;
+  std::vector<float> best_;         // per slot
+  std::vector<uint64_t> touched_;   // a bit per tile offered whole
+  std::vector<uint32_t> sparse_;    // slots offered one by one
 };
 
 }  // namespace antsar

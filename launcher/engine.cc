@@ -4,9 +4,6 @@
 #include <stdexcept>
 #include <string>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "agent/controller.h"
 #include "launcher/medium.h"
@@ -20,13 +17,6 @@
 namespace antsar {
 namespace {
 
-int thread_index() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
 
 // The two largest deposits of this tick in one cell, and whose the largest is.
 struct CellDeposits {
@@ -42,8 +32,9 @@ class Engine {
         team_(make_team(s, grid_, beacon_)), medium_(links_, s.agents),
         mission_(links_, grid_.base(), grid_.target(), s.agents, mission_limits(s), s.relay),
         reports_([this](int id) { return id >= 0 && id < n() ? &team_[id] : nullptr; }),
-        alive_(s.agents, true), participating_(s.agents, true), dirs_(s.agents), gains_(s.agents),
-        deposits_(grid_.size()), offered_(std::max(o.threads, 1), std::vector<float>(grid_.size(), -1.0f)) {
+        alive_(s.agents, true), participating_(s.agents, true), dirs_(s.agents), deposits_(grid_.size()) {
+    inbox_.reserve(team_.size());
+    for (const auto& a : team_) inbox_.emplace_back(a.map());
     medium_.update(world_.positions(), participating_);  // tick 0: everyone at S
   }
 
@@ -72,33 +63,44 @@ class Engine {
   ControllerReports reports_;
   std::vector<bool> alive_, participating_;
   std::vector<Dir> dirs_;
-  std::vector<std::vector<PheromoneEntry>> gains_;  // per receiver, this tick
-  std::vector<CellDeposits> deposits_;                // per grid cell, this tick
-  std::vector<int> deposit_cells_;                    // cells with a deposit this tick
-  std::vector<std::vector<float>> offered_;           // per thread, per cell: -1 between receivers
+  std::vector<PheromoneInbox> inbox_;     // per receiver: what it is offered this tick
+  std::vector<int64_t> sizes_;            // per receiver: bytes of the catch-ups it was sent
+  std::vector<CellDeposits> deposits_;    // per grid cell, this tick
+  std::vector<int> deposit_cells_;        // cells with a deposit this tick
   RunResult r_;
   double energy_at_discovery_ = 0, energy_at_close_ = 0;
   std::vector<double> energy_before_return_;
 };
 
+// fn(i) for every agent, on `threads` threads (each agent's work touches
+// only its own state). One thread calls no OpenMP at all: a serial parallel
+// region still costs a microsecond, several times a tick.
+template <class Fn>
+void for_each_agent(int n, int threads, Fn fn) {
+  if (threads <= 1) {
+    for (int i = 0; i < n; ++i) fn(i);
+    return;
+  }
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int i = 0; i < n; ++i) fn(i);
+}
+
 void Engine::move(uint32_t tick) {
-  const int threads = options_.threads;
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
-  for (int i = 0; i < n(); ++i) dirs_[i] = team_[i].decide(world_.sense(i));
+  for_each_agent(n(), options_.threads, [&](int i) { dirs_[i] = team_[i].decide(world_.sense(i)); });
   for (int i = 0; i < n(); ++i) {
     if (team_[i].state() != AgentState::Home) dirs_[i] = world_.apply(i, dirs_[i]);
   }
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
-  for (int i = 0; i < n(); ++i) team_[i].moved(dirs_[i], world_.position(i), tick);
+  for_each_agent(n(), options_.threads, [&](int i) { team_[i].moved(dirs_[i], world_.position(i), tick); });
 }
 
 // Own deposits to everyone in range; catch-ups to peers that just came into
 // range (SPEC section 3). Every payload is read from the post-deposit maps
 // before anyone merges, so the outcome does not depend on the order of
-// delivery. Only what would grow a receiver is gathered: the deposits heard
-// at one cell reduce to their maximum, and a catch-up is scanned in place
-// (catch_up_gains) instead of being copied out; the merged maps and the
-// message counts are those of sending every payload in full.
+// delivery. No payload is built: each receiver's inbox is raised, tile by
+// tile, to what its peers would send (the deposits heard at one cell reduce
+// to their maximum; a catch-up offers the sender's cells changed since the
+// pair's last exchange), then merged; the maps and the message counts are
+// those of sending every payload in full.
 void Engine::share(uint32_t tick) {
   for (int i = 0; i < n(); ++i) participating_[i] = alive_[i] && team_[i].state() == AgentState::Searching;
   medium_.update(world_.positions(), participating_);
@@ -115,42 +117,38 @@ void Engine::share(uint32_t tick) {
       d.second = e.value;
     }
   }
-  const int threads = options_.threads;
-  int64_t sent = 0, bytes = 0, dropped = 0;
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static) reduction(+ : sent, bytes)
-  for (int j = 0; j < n(); ++j) {
-    auto& gains = gains_[j];
-    gains.clear();
-    if (!participating_[j]) continue;
-    const PheromoneMap& mine = team_[j].map();
-    std::vector<float>& offered = offered_[thread_index()];
+  // Per receiver: what it hears (reads the others' maps, writes its inbox
+  // and, for each newcomer, that pair's exchange record in the sender).
+  sizes_.assign(n(), 0);
+  for_each_agent(n(), options_.threads, [&](int j) {
+    if (!participating_[j]) return;
+    PheromoneInbox& inbox = inbox_[j];
     for (const LinkTable::Link& l : links_.links(grid_.index(world_.position(j)))) {
       const CellDeposits& d = deposits_[l.cell];
-      const float v = d.agent == j ? d.second : d.first;  // never one's own deposit
-      if (v > mine.value(l.cell)) {
-        gains.push_back({static_cast<uint32_t>(l.cell), v});
-        offered[l.cell] = v;
-      }
+      inbox.offer(l.cell, d.agent == j ? d.second : d.first);  // never one's own deposit
     }
-    for (int i : medium_.newcomers(j)) {
-      const int size = team_[i].catch_up_gains(j, tick, mine, offered, gains);
-      ++sent;
-      bytes += message_bytes(size);
-    }
-    for (const PheromoneEntry& g : gains) offered[g.cell] = -1.0f;
+    int64_t b = 0;
+    for (int i : medium_.newcomers(j)) b += message_bytes(team_[i].catch_up_into(j, tick, inbox));
+    sizes_[j] = b;
+  });
+  int64_t sent = 0, bytes = 0;
+  for (int j = 0; j < n(); ++j) {
+    if (!participating_[j]) continue;
+    sent += static_cast<int64_t>(medium_.newcomers(j).size());
+    bytes += sizes_[j];
   }
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static) reduction(+ : dropped)
-  for (int j = 0; j < n(); ++j) dropped += team_[j].receive(gains_[j], tick);
+  for_each_agent(n(), options_.threads, [&](int j) {
+    if (participating_[j]) team_[j].take(inbox_[j], tick);
+  });
   for (int c : deposit_cells_) deposits_[c] = CellDeposits{};
   deposit_cells_.clear();
   for (int i = 0; i < n(); ++i) {
-    if (medium_.neighbours(i).empty()) continue;
+    if (!medium_.heard(i)) continue;
     ++sent;
     bytes += message_bytes(1);
   }
   r_.messages.sent += sent;
   r_.messages.bytes += bytes;
-  r_.messages.dropped += dropped;
 }
 
 void Engine::carry_out(const Orders& orders, int64_t tick) {

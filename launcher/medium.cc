@@ -5,37 +5,94 @@
 namespace antsar {
 
 Medium::Medium(const LinkTable& links, int agents)
-    : links_(&links), now_(agents), before_(agents), fresh_(agents),
-      head_(links.grid().size(), -1), next_(agents, -1) {}
+    : links_(&links), n_(agents), words_((static_cast<size_t>(std::max(agents, 0)) + 63) / 64),
+      cell_now_(agents, -1), cell_before_(agents, -1), slot_now_(links.grid().size(), -1),
+      slot_before_(links.grid().size(), -1), heard_(agents, 0), fresh_(agents), now_(agents) {}
+
+const Medium::Word* Medium::range_of(int agent, const std::vector<int>& cell_of,
+                                     const std::vector<int32_t>& slot_of, const std::vector<Word>& bits) const {
+  const int c = cell_of[agent];
+  if (c < 0) return nullptr;
+  return bits.data() + static_cast<size_t>(slot_of[c]) * words_;
+}
 
 void Medium::update(std::span<const Cell> positions, const std::vector<bool>& participating) {
   const Grid& grid = links_->grid();
-  const int n = static_cast<int>(positions.size());
-  std::swap(now_, before_);
-  // Bucket participants by cell, lowest id first in each bucket.
-  for (int i = n - 1; i >= 0; --i) {
+  std::swap(cell_now_, cell_before_);
+  std::swap(slot_now_, slot_before_);
+  std::swap(range_now_, range_before_);
+  std::swap(occupied_, occupied_before_);
+  for (int c : occupied_) slot_now_[c] = -1;  // both held the update before last
+  occupied_.clear();
+  // Occupied cells get slots in order of first occupant; occupants as bits.
+  for (int i = 0; i < n_; ++i) {
+    cell_now_[i] = -1;
     if (!participating[i]) continue;
     const int c = grid.index(positions[i]);
-    next_[i] = head_[c];
-    head_[c] = i;
-  }
-  for (auto& list : now_) list.clear();
-  // Visiting i in id order and appending i to each of its neighbours' lists
-  // leaves every list sorted without a sort.
-  for (int i = 0; i < n; ++i) {
-    if (!participating[i]) continue;
-    for (const LinkTable::Link& l : links_->links(grid.index(positions[i]))) {
-      for (int j = head_[l.cell]; j >= 0; j = next_[j])
-        if (j != i) now_[j].push_back(i);
+    cell_now_[i] = c;
+    if (slot_now_[c] < 0) {
+      slot_now_[c] = static_cast<int32_t>(occupied_.size());
+      occupied_.push_back(c);
     }
   }
-  for (int i = 0; i < n; ++i) {
-    if (participating[i]) head_[grid.index(positions[i])] = -1;
+  const size_t cells = occupied_.size();
+  occupants_.assign(cells * words_, 0);
+  for (int i = 0; i < n_; ++i)
+    if (cell_now_[i] >= 0)
+      occupants_[static_cast<size_t>(slot_now_[cell_now_[i]]) * words_ + i / 64] |= Word{1} << (i % 64);
+  // The agents in range of an occupied cell: the occupants of every cell it
+  // links to (itself included).
+  range_now_.assign(cells * words_, 0);
+  for (size_t k = 0; k < cells; ++k) {
+    Word* out = range_now_.data() + k * words_;
+    for (const LinkTable::Link& l : links_->links(occupied_[k])) {
+      const int32_t s = slot_now_[l.cell];
+      if (s < 0) continue;
+      const Word* in = occupants_.data() + static_cast<size_t>(s) * words_;
+      for (size_t w = 0; w < words_; ++w) out[w] |= in[w];
+    }
+  }
+  for (int i = 0; i < n_; ++i) {
     auto& f = fresh_[i];
     f.clear();
-    std::set_difference(now_[i].begin(), now_[i].end(), before_[i].begin(), before_[i].end(),
-                        std::back_inserter(f));
+    heard_[i] = 0;
+    const Word* now = range_of(i, cell_now_, slot_now_, range_now_);
+    if (!now) continue;
+    const Word* before = range_of(i, cell_before_, slot_before_, range_before_);
+    const Word self = Word{1} << (i % 64);
+    for (size_t w = 0; w < words_; ++w) {
+      Word bits = now[w] & ~(before ? before[w] : 0);
+      if (w == static_cast<size_t>(i / 64)) bits &= ~self;
+      const Word others = w == static_cast<size_t>(i / 64) ? now[w] & ~self : now[w];
+      heard_[i] |= others != 0;
+      while (bits) {
+        f.push_back(static_cast<int>(w * 64) + __builtin_ctzll(bits));
+        bits &= bits - 1;
+      }
+    }
   }
+  lists_built_ = false;
+}
+
+std::span<const int> Medium::neighbours(int agent) const {
+  if (!lists_built_) {
+    for (int i = 0; i < n_; ++i) {
+      auto& list = now_[i];
+      list.clear();
+      const Word* now = range_of(i, cell_now_, slot_now_, range_now_);
+      if (!now) continue;
+      for (size_t w = 0; w < words_; ++w) {
+        Word bits = now[w];
+        if (w == static_cast<size_t>(i / 64)) bits &= ~(Word{1} << (i % 64));
+        while (bits) {
+          list.push_back(static_cast<int>(w * 64) + __builtin_ctzll(bits));
+          bits &= bits - 1;
+        }
+      }
+    }
+    lists_built_ = true;
+  }
+  return now_[agent];
 }
 
 }  // namespace antsar

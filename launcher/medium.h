@@ -2,9 +2,15 @@
 // who has just come into range (not in range at the previous update).
 // Swappable and separate from the agents' logic; links come from the
 // LinkTable (SPEC section 2, either wall model).
-// Invariant: neighbour lists are sorted by agent id and symmetric.
+// Kept as bitsets of agents: one per occupied cell (the agents in range of
+// that cell, found by ORing the occupants of every cell it links to), so a
+// dense swarm costs words, not pairs. Newcomers are "in range now and not
+// before", a word-wise and-not.
+// Invariant: neighbour and newcomer lists are sorted by agent id; in range
+// is symmetric; an agent is never its own neighbour.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -17,16 +23,33 @@ class Medium {
  public:
   Medium(const LinkTable& links, int agents);
 
-  // Recomputes the neighbour lists among agents with participating[i] true.
+  // Recomputes who is in range among agents with participating[i] true.
   void update(std::span<const Cell> positions, const std::vector<bool>& participating);
 
-  std::span<const int> neighbours(int agent) const { return now_[agent]; }
+  // Whether anyone is in range of the agent.
+  bool heard(int agent) const { return heard_[agent]; }
+  std::span<const int> neighbours(int agent) const;  // built on first use after an update
   std::span<const int> newcomers(int agent) const { return fresh_[agent]; }
 
  private:
+  using Word = uint64_t;
+  const Word* range_of(int agent, const std::vector<int>& cell_of, const std::vector<int32_t>& slot_of,
+                       const std::vector<Word>& bits) const;
+
   const LinkTable* links_;
-  std::vector<std::vector<int>> now_, before_, fresh_;
-  std::vector<int> head_, next_;
+  int n_;
+  size_t words_;
+  // This update's and the previous one's: per agent its cell (-1 when not
+  // participating), per occupied cell its slot in `range` (-1 otherwise),
+  // and per slot the agents in range of that cell.
+  std::vector<int> cell_now_, cell_before_;
+  std::vector<int32_t> slot_now_, slot_before_;
+  std::vector<Word> occupants_, range_now_, range_before_;
+  std::vector<int> occupied_, occupied_before_;  // cells occupied, in slot order
+  std::vector<char> heard_;
+  std::vector<std::vector<int>> fresh_;
+  mutable std::vector<std::vector<int>> now_;
+  mutable bool lists_built_ = false;
 };
 
 }  // namespace antsar

@@ -254,7 +254,7 @@ void AgentNode::send_pheromones(int64_t tick) {
     snapshot.clear();
     h.ctrl.catch_up(h.newcomers, static_cast<uint32_t>(tick), snapshot, starts);
     for (size_t k = 0; k < h.newcomers.size(); ++k)
-      send(h, h.newcomers[k], dds::kPheromoneCatchUp, snapshot.data() + starts[k], snapshot.size() - starts[k]);
+      send(h, h.newcomers[k], dds::kPheromoneCatchUp, snapshot.data() + starts[k], starts[k + 1] - starts[k]);
   }
 }
 

@@ -459,15 +459,16 @@ TEST(Controller, BatchedCatchUpEqualsPerPeerCatchUps) {
   const std::vector<int> peers = {4, 0, 1, 7, 5};
   std::vector<PheromoneEntry> snapshot = {{3, 1.0f}, {4, 2.0f}};
   batched.catch_up(peers, 13, snapshot, starts);
-  ASSERT_EQ(starts.size(), peers.size());
+  ASSERT_EQ(starts.size(), peers.size() + 1);
+  EXPECT_EQ(starts.back(), snapshot.size());
   EXPECT_EQ(snapshot[0], (PheromoneEntry{3, 1.0f}));
   EXPECT_EQ(snapshot[1], (PheromoneEntry{4, 2.0f}));
   for (size_t k = 0; k < peers.size(); ++k) {
     std::vector<PheromoneEntry> expected;
     single.catch_up(peers[k], 13, expected);
     ASSERT_GE(starts[k], 2u);
-    ASSERT_LE(starts[k], snapshot.size());
-    const std::vector<PheromoneEntry> got(snapshot.begin() + starts[k], snapshot.end());
+    ASSERT_LE(starts[k], starts[k + 1]);
+    const std::vector<PheromoneEntry> got(snapshot.begin() + starts[k], snapshot.begin() + starts[k + 1]);
     EXPECT_EQ(got, expected) << "peer " << peers[k];
   }
   // Both recorded the exchanges alike: the next catch-ups agree too.
@@ -482,55 +483,55 @@ TEST(Controller, BatchedCatchUpEqualsPerPeerCatchUps) {
   snapshot.clear();
   batched.catch_up(std::span<const int>{}, 17, snapshot, starts);
   EXPECT_TRUE(snapshot.empty());
-  EXPECT_TRUE(starts.empty());
+  EXPECT_EQ(starts, std::vector<uint32_t>{0});
 }
 
-// The engine's form of an exchange: the receiver's gains instead of the
-// payload. Receiving them must leave the receiver as receiving the payload,
-// the size must be the payload's, and the exchange must be recorded alike.
-TEST(Controller, CatchUpGainsEqualReceivingTheCatchUp) {
+// The engine's form of an exchange: the receiver's inbox instead of the
+// payload. Taking it must leave the receiver as receiving the payload, the
+// size must be the payload's, and the exchange must be recorded alike.
+TEST(Controller, CatchUpIntoAnInboxEqualsReceivingTheCatchUp) {
   AgentConfig cfg = config(Model::IAA);
   cfg.agents = 4;
   AgentController sender_a(cfg), sender_b(cfg);
   cfg.id = 2;
   AgentController receiver_a(cfg), receiver_b(cfg);
-  std::vector<float> offered(static_cast<size_t>(cfg.width * cfg.height), -1.0f);
+  PheromoneInbox inbox(receiver_b.map());
   for (uint32_t t : {3u, 8u, 9u, 15u}) {
     history(sender_a, t > 3 ? t - 4 : 1, t);
     history(sender_b, t > 3 ? t - 4 : 1, t);
     const Cell c{1 + static_cast<int>(t % 5), 2};
     receiver_a.moved(Dir::Stay, c, t);
     receiver_b.moved(Dir::Stay, c, t);
-    std::vector<PheromoneEntry> payload, gains;
+    std::vector<PheromoneEntry> payload;
     sender_a.catch_up(2, t, payload);
-    const int size = sender_b.catch_up_gains(2, t, receiver_b.map(), offered, gains);
+    const int size = sender_b.catch_up_into(2, t, inbox);
     EXPECT_EQ(size, static_cast<int>(payload.size())) << "tick " << t;
-    EXPECT_LE(gains.size(), payload.size());
     receiver_a.receive(payload, t);
-    receiver_b.receive(gains, t);
-    for (const auto& g : gains) offered[g.cell] = -1.0f;
+    receiver_b.take(inbox, t);
+    EXPECT_TRUE(inbox.empty());
     ASSERT_EQ(receiver_a.map().values(), receiver_b.map().values()) << "tick " << t;
     std::vector<PheromoneEntry> la, lb;
     receiver_a.map().changes_since(0, la);
     receiver_b.map().changes_since(0, lb);
     EXPECT_EQ(as_map(la), as_map(lb)) << "tick " << t;
+    for (int cell = 0; cell < receiver_a.map().size(); ++cell)
+      ASSERT_EQ(receiver_a.map().stamp(cell), receiver_b.map().stamp(cell)) << "tick " << t << " cell " << cell;
+    EXPECT_EQ(receiver_a.map().known_count(), receiver_b.map().known_count());
   }
   // Recorded alike: the merge of tick 15 came after the exchange's deposit
   // stamp, so both send it at the next exchange, and then nothing.
-  std::vector<PheromoneEntry> payload, gains;
+  std::vector<PheromoneEntry> payload;
   sender_a.catch_up(2, 16, payload);
-  EXPECT_EQ(sender_b.catch_up_gains(2, 16, receiver_b.map(), offered, gains), static_cast<int>(payload.size()));
+  EXPECT_EQ(sender_b.catch_up_into(2, 16, inbox), static_cast<int>(payload.size()));
   EXPECT_EQ(payload.size(), 1u);
+  receiver_b.take(inbox, 16);
   payload.clear();
-  gains.clear();
   sender_a.catch_up(2, 17, payload);
   EXPECT_TRUE(payload.empty());
-  EXPECT_EQ(sender_b.catch_up_gains(2, 17, receiver_b.map(), offered, gains), 0);
-  EXPECT_TRUE(gains.empty());
+  EXPECT_EQ(sender_b.catch_up_into(2, 17, inbox), 0);
   // Peers outside the team: nothing, and no crash.
-  EXPECT_EQ(sender_b.catch_up_gains(-1, 16, receiver_b.map(), offered, gains), 0);
-  EXPECT_EQ(sender_b.catch_up_gains(4, 16, receiver_b.map(), offered, gains), 0);
-  EXPECT_TRUE(gains.empty());
+  EXPECT_EQ(sender_b.catch_up_into(-1, 16, inbox), 0);
+  EXPECT_EQ(sender_b.catch_up_into(4, 16, inbox), 0);
 }
 
 TEST(Controller, ReceiveMergesByMaxAndCountsIgnored) {

@@ -166,20 +166,19 @@ TEST(PheromoneMap, CatchUpAfterKChanges) {
   m.deposit(4, 1.0f, 6);
   const auto since = all_changes(m, checkpoint);
   ASSERT_EQ(since.size(), 3u);
-  // In order of (latest) change, with the current values.
+  // With the current values (a one-row map: in cell order).
   EXPECT_EQ(since[0], (PheromoneEntry{1, 2.0f}));
-  EXPECT_EQ(since[1], (PheromoneEntry{9, 2.5f}));
-  EXPECT_EQ(since[2], (PheromoneEntry{4, 2.0f}));
+  EXPECT_EQ(since[1], (PheromoneEntry{4, 2.0f}));
+  EXPECT_EQ(since[2], (PheromoneEntry{9, 2.5f}));
   EXPECT_TRUE(all_changes(m, 6).empty());
   const auto at5 = all_changes(m, 5);
   ASSERT_EQ(at5.size(), 1u);
   EXPECT_EQ(at5[0], (PheromoneEntry{4, 2.0f}));
 }
 
-// Many changes on a small map force the log to compact many times; after
-// every batch, changes_since(s) must still equal a reference model for
-// several s: exactly the cells whose latest change has a stamp > s, once
-// each, with the current value, in order of change.
+// After every batch of many changes, changes_since(s) must equal a
+// reference model for several s: exactly the cells whose latest change has
+// a stamp > s, once each, with the current value.
 TEST(PheromoneMap, ChangesSinceMatchesReferenceThroughCompaction) {
   for (int cells : {1, 3, 8, 50}) {
     PheromoneMap m(cells);
@@ -207,23 +206,15 @@ TEST(PheromoneMap, ChangesSinceMatchesReferenceThroughCompaction) {
       for (uint32_t since : sinces) {
         const auto got = all_changes(m, since);
         std::set<uint32_t> seen;
-        uint32_t prev_stamp = 0;
         for (const auto& e : got) {
           ASSERT_LT(e.cell, static_cast<uint32_t>(cells));
           ASSERT_TRUE(seen.insert(e.cell).second) << "duplicate cell " << e.cell << " since " << since;
           ASSERT_EQ(e.value, m.value(static_cast<int>(e.cell)));
           const uint32_t s = latest[e.cell];
           ASSERT_GT(s, since) << "cell " << e.cell << " unchanged since " << since;
-          ASSERT_GE(s, prev_stamp) << "not in order of change";
-          prev_stamp = s;
+          ASSERT_EQ(m.stamp(static_cast<int>(e.cell)), s);
         }
-        // The variant with stamps gives the same entries and their stamps.
-        std::vector<PheromoneEntry> with;
-        std::vector<uint32_t> stamps = {7};
-        m.changes_since(since, with, stamps);
-        ASSERT_EQ(with, got);
-        ASSERT_EQ(stamps.size(), got.size() + 1);
-        for (size_t i = 0; i < got.size(); ++i) ASSERT_EQ(stamps[i + 1], latest[got[i].cell]);
+        ASSERT_EQ(m.count_since(since), static_cast<int>(got.size()));
         size_t expected = 0;
         for (int c = 0; c < cells; ++c) expected += latest[static_cast<size_t>(c)] > since;
         ASSERT_EQ(got.size(), expected) << "cells " << cells << " change " << k << " since " << since;
@@ -232,56 +223,7 @@ TEST(PheromoneMap, ChangesSinceMatchesReferenceThroughCompaction) {
   }
 }
 
-// gains_since is a catch-up filtered on the receiving side: for any since,
-// the entries of changes_since(since) that exceed the receiver's value and
-// what was offered before, and the size of the whole catch-up.
-TEST(PheromoneMap, GainsSinceIsTheCatchUpFilteredByTheReceiver) {
-  Rng rng(77);
-  for (int round = 0; round < 40; ++round) {
-    const int cells = 1 + static_cast<int>(rng.below(120));
-    const PheromoneMap from = random_map(rng, cells, 1 + static_cast<uint32_t>(rng.below(3)));
-    const PheromoneMap into = random_map(rng, cells, 1);
-    std::vector<float> offered(static_cast<size_t>(cells), -1.0f);
-    for (int c = 0; c < cells; c += 3) offered[static_cast<size_t>(c)] = static_cast<float>(rng.uniform() * 12.0);
-    const std::vector<float> offered_before = offered;
-    const uint32_t since = static_cast<uint32_t>(rng.below(static_cast<uint64_t>(cells) / 4 + 3));
-    const auto payload = all_changes(from, since);
-    std::vector<PheromoneEntry> expected;
-    for (const auto& e : payload)
-      if (e.value > into.value(static_cast<int>(e.cell)) && e.value > offered_before[e.cell]) expected.push_back(e);
-    std::vector<PheromoneEntry> gains = {{0, 42.0f}};  // appended to, never cleared
-    const int size = from.gains_since(since, into, offered, gains);
-    EXPECT_EQ(size, static_cast<int>(payload.size())) << "round " << round;
-    ASSERT_FALSE(gains.empty());
-    EXPECT_EQ(gains.front(), (PheromoneEntry{0, 42.0f}));
-    EXPECT_EQ(std::vector<PheromoneEntry>(gains.begin() + 1, gains.end()), expected) << "round " << round;
-    for (const auto& g : expected) EXPECT_EQ(offered[g.cell], g.value);
-    // Merging the gains leaves the receiver as merging the whole payload.
-    PheromoneMap a = into, b = into;
-    a.merge(payload, 99);
-    b.merge(std::span<const PheromoneEntry>(gains).subspan(1), 99);
-    std::vector<float> offered_all(static_cast<size_t>(cells), -1.0f);
-    std::vector<PheromoneEntry> all;
-    from.gains_since(since, into, offered_all, all);
-    PheromoneMap c = into;
-    c.merge(all, 99);
-    EXPECT_EQ(c.values(), a.values()) << "round " << round;
-    EXPECT_EQ(all_changes(c, 98), all_changes(a, 98)) << "round " << round;
-  }
-}
-
-TEST(PheromoneMap, GainsSinceAgainstASmallerMapCountsButNeverGainsOutside) {
-  PheromoneMap from(10), into(4);
-  from.deposit(2, 1.0f, 1);
-  from.deposit(8, 1.0f, 1);
-  std::vector<float> offered(4, -1.0f);
-  std::vector<PheromoneEntry> gains;
-  EXPECT_EQ(from.gains_since(0, into, offered, gains), 2);
-  EXPECT_EQ(gains, (std::vector<PheromoneEntry>{{2, 1.0f}}));
-}
-
-// The log carries each cell's value for catch-ups; scaling must keep it
-// current, or a catch-up after evaporation would send stale values.
+// A catch-up sends current values: after evaporation, the scaled ones.
 TEST(PheromoneMap, CatchUpValuesFollowScaling) {
   PheromoneMap m(6);
   m.deposit(1, 4.0f, 1);
@@ -289,10 +231,10 @@ TEST(PheromoneMap, CatchUpValuesFollowScaling) {
   m.scale(0.5f);
   EXPECT_EQ(all_changes(m), (std::vector<PheromoneEntry>{{1, 2.0f}, {3, 1.0f}}));
   PheromoneMap empty(6);
-  std::vector<float> offered(6, -1.0f);
-  std::vector<PheromoneEntry> gains;
-  m.gains_since(0, empty, offered, gains);
-  EXPECT_EQ(gains, (std::vector<PheromoneEntry>{{1, 2.0f}, {3, 1.0f}}));
+  PheromoneInbox inbox(empty);
+  EXPECT_EQ(m.offer_since(0, inbox), 2);
+  EXPECT_EQ(empty.take(inbox, 9), 2);
+  EXPECT_EQ(empty.values(), m.values());
 }
 
 }  // namespace

@@ -1,0 +1,170 @@
+// The log-free, tiled pheromone map against the change-log map of the first
+// engine (the oracle, tests/agent/log_pheromone_map.h): on random sequences
+// of deposits, merges, evaporation and catch-ups, on grids of every shape
+// (tile edges, one row, the largest maze), with stamps near their top.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <vector>
+
+#include "agent/pheromone_map.h"
+#include "tests/agent/log_pheromone_map.h"
+#include "world/rng.h"
+
+namespace antsar {
+namespace {
+
+using oracle::LogPheromoneMap;
+
+std::map<uint32_t, float> as_map(const std::vector<PheromoneEntry>& v) {
+  std::map<uint32_t, float> m;
+  for (const auto& e : v) {
+    EXPECT_EQ(m.count(e.cell), 0u) << "cell " << e.cell << " twice";
+    m[e.cell] = e.value;
+  }
+  return m;
+}
+
+template <class A, class B>
+void expect_same(const A& fast, const B& slow, int cells, const char* what) {
+  for (int c = 0; c < cells; ++c) {
+    ASSERT_EQ(fast.value(c), slow.value(c)) << what << ": value of cell " << c;
+    ASSERT_EQ(fast.stamp(c), slow.stamp(c)) << what << ": stamp of cell " << c;
+  }
+  ASSERT_EQ(fast.known_count(), slow.known_count()) << what;
+}
+
+void expect_same_catch_ups(const PheromoneMap& fast, const LogPheromoneMap& slow, uint32_t since) {
+  std::vector<PheromoneEntry> a, b;
+  fast.changes_since(since, a);
+  slow.changes_since(since, b);
+  ASSERT_EQ(as_map(a), as_map(b)) << "since " << since;
+  ASSERT_EQ(fast.count_since(since), static_cast<int>(b.size())) << "since " << since;
+}
+
+// One random history on a w x h grid, the two maps side by side; every few
+// steps a team of senders offers catch-ups to a receiver through an inbox,
+// which must equal receiving their payloads one by one.
+void run_history(uint64_t seed, int w, int h, uint32_t first_stamp, bool evaporate) {
+  Rng rng(seed);
+  const int cells = w * h;
+  PheromoneMap fast(w, h);
+  LogPheromoneMap slow(cells);
+  std::vector<PheromoneMap> senders(3, PheromoneMap(w, h));
+  std::vector<LogPheromoneMap> senders_slow(3, LogPheromoneMap(cells));
+  uint32_t stamp = first_stamp;
+  std::vector<uint32_t> cursors(3, 0);
+  for (int step = 0; step < 400; ++step) {
+    // Each map changes a little: deposits and merges at random cells.
+    auto touch = [&](PheromoneMap& f, LogPheromoneMap& s) {
+      const int c = static_cast<int>(rng.below(static_cast<uint64_t>(cells)));
+      if (rng.below(3) == 0) {
+        f.deposit(c, 1.0f, stamp);
+        s.deposit(c, 1.0f, stamp);
+      } else {
+        const float v = static_cast<float>(rng.below(8)) * 0.5f;
+        ASSERT_EQ(f.merge(c, v, stamp), s.merge(c, v, stamp));
+      }
+    };
+    touch(fast, slow);
+    for (int k = 0; k < 3; ++k) {
+      touch(senders[k], senders_slow[k]);
+      touch(senders[k], senders_slow[k]);
+    }
+    if (evaporate && step % 9 == 0) {
+      fast.scale(0.75f);
+      slow.scale(0.75f);
+      for (int k = 0; k < 3; ++k) {
+        senders[k].scale(0.75f);
+        senders_slow[k].scale(0.75f);
+      }
+    }
+    if (step % 5 == 4) {
+      // Catch-ups from some senders (since their last exchange), plus a few
+      // single offers (deposits heard), into the receiver.
+      const uint64_t before = fast.known_version();
+      const int known_before = fast.known_count();
+      PheromoneInbox inbox(fast);
+      std::vector<PheromoneEntry> all;
+      for (int k = 0; k < 3; ++k) {
+        if (rng.below(2) == 0) continue;
+        std::vector<PheromoneEntry> payload;
+        senders_slow[k].changes_since(cursors[k], payload);
+        ASSERT_EQ(senders[k].offer_since(cursors[k], inbox), static_cast<int>(payload.size()));
+        all.insert(all.end(), payload.begin(), payload.end());
+        cursors[k] = stamp;
+      }
+      for (int k = 0; k < 4; ++k) {
+        const PheromoneEntry e{static_cast<uint32_t>(rng.below(static_cast<uint64_t>(cells))),
+                               static_cast<float>(rng.below(6))};
+        inbox.offer(static_cast<int>(e.cell), e.value);
+        all.push_back(e);
+      }
+      const int grown = fast.take(inbox, stamp + 1);
+      int grown_slow = 0;
+      for (const auto& e : all) grown_slow += slow.merge(static_cast<int>(e.cell), e.value, stamp + 1);
+      EXPECT_TRUE(inbox.empty());
+      // The same cells grew (a cell offered twice grows once in the inbox).
+      EXPECT_LE(grown, grown_slow);
+      ASSERT_NO_FATAL_FAILURE(expect_same(fast, slow, cells, "after take"));
+      if (fast.known_count() != known_before) EXPECT_NE(fast.known_version(), before);
+      stamp += 2;
+    }
+    if (rng.below(3) == 0) ++stamp;
+    ASSERT_NO_FATAL_FAILURE(expect_same(fast, slow, cells, "step"));
+    for (int k = 0; k < 3; ++k) ASSERT_NO_FATAL_FAILURE(expect_same(senders[k], senders_slow[k], cells, "sender"));
+    if (step % 13 == 0) {
+      for (uint32_t since : {0u, stamp, stamp - 1, stamp - 7, first_stamp + static_cast<uint32_t>(rng.below(stamp - first_stamp + 1))})
+        ASSERT_NO_FATAL_FAILURE(expect_same_catch_ups(fast, slow, since));
+    }
+  }
+}
+
+// Grid shapes around the 8 x 8 tile: smaller than a tile, exact tiles,
+// one past, one row, one column.
+TEST(PheromoneMapOracle, RandomHistoriesOnEveryShape) {
+  uint64_t seed = 1;
+  for (auto [w, h] : std::vector<std::pair<int, int>>{
+           {1, 1}, {3, 5}, {8, 8}, {9, 8}, {8, 9}, {17, 3}, {64, 1}, {1, 40}, {27, 27}, {51, 51}})
+    ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 1, false)) << w << " x " << h;
+}
+
+TEST(PheromoneMapOracle, RandomHistoriesWithEvaporation) {
+  uint64_t seed = 100;
+  for (auto [w, h] : std::vector<std::pair<int, int>>{{9, 9}, {27, 27}, {5, 13}})
+    ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 1, true)) << w << " x " << h;
+}
+
+// Stamps are 32 bits: runs of up to 2^31 ticks (stamp 2t + 1) are exact;
+// here a history whose stamps end a few thousand below 2^32.
+TEST(PheromoneMapOracle, StampsNearTheTopOfTheirRange) {
+  ASSERT_NO_FATAL_FAILURE(run_history(7, 19, 11, 4294960000u, false));
+  ASSERT_NO_FATAL_FAILURE(run_history(8, 19, 11, 4294960000u, true));
+}
+
+// The largest maze SPEC allows, 4097 x 4097: a few changes far apart are
+// found, and only they.
+TEST(PheromoneMapOracle, TheLargestMaze) {
+  const int w = 4097, h = 4097;
+  PheromoneMap m(w, h);
+  EXPECT_EQ(m.size(), w * h);
+  const std::vector<int> cells = {0, w - 1, w * (h - 1), w * h - 1, w * 2048 + 2048};
+  uint32_t stamp = 10;
+  for (int c : cells) m.deposit(c, 1.0f, stamp++);
+  std::vector<PheromoneEntry> all;
+  m.changes_since(0, all);
+  ASSERT_EQ(all.size(), cells.size());
+  for (const auto& e : all) EXPECT_NE(std::find(cells.begin(), cells.end(), static_cast<int>(e.cell)), cells.end());
+  EXPECT_EQ(m.count_since(12), 2);
+  PheromoneMap other(w, h);
+  PheromoneInbox inbox(other);
+  EXPECT_EQ(m.offer_since(11, inbox), 3);
+  EXPECT_EQ(other.take(inbox, 99), 3);
+  EXPECT_EQ(other.known_count(), 3);
+  EXPECT_TRUE(other.known(w * h - 1));
+  EXPECT_FALSE(other.known(0));
+}
+
+}  // namespace
+}  // namespace antsar
