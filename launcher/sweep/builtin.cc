@@ -266,10 +266,10 @@ include = ["relay-rules-M1", "relay-rules-M2", "relay-rules-M3"]
 
 constexpr const char* kPaper = R"TOML(name = "paper"
 title = "The paper's study at full scale"
-description = "Every figure of the paper, 10 layouts per preset and 50 repetitions per setting."
+description = "Every figure of the paper with its 50 runs per setting: 10 layouts per preset x 5 repetitions."
 include = ["table1", "models", "size", "agents", "benchmark", "coverage", "relay"]
 layouts = 10
-repetitions = 50
+repetitions = 5
 )TOML";
 
 }  // namespace
@@ -291,7 +291,7 @@ const std::vector<Builtin>& builtins() {
       {"relay-rules-M1", "relay-rules on M1 only", kRelayRulesM1},
       {"relay-rules-M2", "relay-rules on M2 only", kRelayRulesM2},
       {"relay-rules-M3", "relay-rules on M3 only", kRelayRulesM3},
-      {"paper", "table1 to relay at the paper's scale (10 layouts, 50 reps)", kPaper},
+      {"paper", "table1 to relay at the paper's scale (50 runs per setting: 10 layouts x 5 reps)", kPaper},
   };
   return list;
 }

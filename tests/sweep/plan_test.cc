@@ -113,11 +113,12 @@ TEST(Plan, IdenticalScenariosAreSharedBetweenParts) {
     in_size += size;
     shared += size && agents;
   }
-  EXPECT_EQ(in_size, 5u * 10 * 50);
+  EXPECT_EQ(in_size, 5u * 10 * 5);
   EXPECT_EQ(shared, in_size);
-  // Whole study: table1 50 mazes + models 7500 + size 2500 + agents 15000 +
-  // benchmark 6000 + coverage 1500 + relay 12000, less what is shared.
-  EXPECT_EQ(listed, 50u + 7500 + 2500 + 15000 + 6000 + 1500 + 12000);
+  // Whole study (50 runs per setting): table1 50 mazes + models 750 + size
+  // 250 + agents 1500 + benchmark 600 + coverage 150 + relay 1200, less
+  // what is shared.
+  EXPECT_EQ(listed, 50u + 750 + 250 + 1500 + 600 + 150 + 1200);
 }
 
 TEST(Plan, MazePartsHaveOneRepetition) {
