@@ -2,9 +2,13 @@
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
+
+#include "agent/pheromone_map.h"
+#include "world/cell.h"
 
 namespace antsar::agent_test {
 
@@ -35,6 +39,29 @@ inline std::vector<double> normalise(std::vector<double> w) {
   for (double x : w) s += x;
   for (double& x : w) x /= s;
   return w;
+}
+
+// Reference: BFS hop count from `from` to `base` over known cells (plus the
+// two end points), -1 if unreachable.
+inline int reference_hops(const PheromoneMap& m, int w, int h, Cell from, Cell base) {
+  auto id = [w](Cell c) { return c.y * w + c.x; };
+  std::vector<int> dist(static_cast<size_t>(w * h), -1);
+  std::deque<Cell> q{from};
+  dist[static_cast<size_t>(id(from))] = 0;
+  while (!q.empty()) {
+    const Cell c = q.front();
+    q.pop_front();
+    if (c == base) return dist[static_cast<size_t>(id(c))];
+    for (Dir d : kSteps) {
+      const Cell n = step(c, d);
+      if (n.x < 0 || n.y < 0 || n.x >= w || n.y >= h) continue;
+      if (dist[static_cast<size_t>(id(n))] >= 0) continue;
+      if (!m.known(id(n)) && !(n == base)) continue;
+      dist[static_cast<size_t>(id(n))] = dist[static_cast<size_t>(id(c))] + 1;
+      q.push_back(n);
+    }
+  }
+  return -1;
 }
 
 }  // namespace antsar::agent_test

@@ -10,32 +10,16 @@
 #include "agent/controller.h"
 #include "agent/home_path.h"
 #include "agent/relay_point.h"
+#include "tests/agent/agent_test_util.h"
 #include "world/rng.h"
 
 namespace antsar {
 namespace {
 
-// Reference: BFS hop count from `from` to `base` over known cells (plus the
-// two end points), kNoWayHome if unreachable.
+// The agent tests' BFS reference, with "no way" as the field says it.
 int reference_hops(const PheromoneMap& m, int w, int h, Cell from, Cell base) {
-  auto id = [w](Cell c) { return c.y * w + c.x; };
-  std::vector<int> dist(static_cast<size_t>(w * h), -1);
-  std::deque<Cell> q{from};
-  dist[static_cast<size_t>(id(from))] = 0;
-  while (!q.empty()) {
-    const Cell c = q.front();
-    q.pop_front();
-    if (c == base) return dist[static_cast<size_t>(id(c))];
-    for (Dir d : kSteps) {
-      const Cell n = step(c, d);
-      if (n.x < 0 || n.y < 0 || n.x >= w || n.y >= h) continue;
-      if (dist[static_cast<size_t>(id(n))] >= 0) continue;
-      if (!m.known(id(n)) && !(n == base)) continue;
-      dist[static_cast<size_t>(id(n))] = dist[static_cast<size_t>(id(c))] + 1;
-      q.push_back(n);
-    }
-  }
-  return kNoWayHome;
+  const int hops = agent_test::reference_hops(m, w, h, from, base);
+  return hops < 0 ? kNoWayHome : hops;
 }
 
 void know(PheromoneMap& m, int w, std::initializer_list<Cell> cells) {

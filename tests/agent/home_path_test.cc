@@ -5,33 +5,13 @@
 #include <deque>
 #include <vector>
 
+#include "tests/agent/agent_test_util.h"
 #include "world/rng.h"
 
 namespace antsar {
 namespace {
 
-// Reference: BFS hop count from `from` to `base` over known cells (plus the
-// two end points), -1 if unreachable.
-int reference_hops(const PheromoneMap& m, int w, int h, Cell from, Cell base) {
-  auto id = [w](Cell c) { return c.y * w + c.x; };
-  std::vector<int> dist(static_cast<size_t>(w * h), -1);
-  std::deque<Cell> q{from};
-  dist[static_cast<size_t>(id(from))] = 0;
-  while (!q.empty()) {
-    const Cell c = q.front();
-    q.pop_front();
-    if (c == base) return dist[static_cast<size_t>(id(c))];
-    for (Dir d : kSteps) {
-      const Cell n = step(c, d);
-      if (n.x < 0 || n.y < 0 || n.x >= w || n.y >= h) continue;
-      if (dist[static_cast<size_t>(id(n))] >= 0) continue;
-      if (!m.known(id(n)) && !(n == base)) continue;
-      dist[static_cast<size_t>(id(n))] = dist[static_cast<size_t>(id(c))] + 1;
-      q.push_back(n);
-    }
-  }
-  return -1;
-}
+using agent_test::reference_hops;
 
 PheromoneMap map_of(int w, int h, const std::vector<Cell>& known) {
   PheromoneMap m(w * h);

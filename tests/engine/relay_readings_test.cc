@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "launcher/engine.h"
+#include "tests/engine/engine_test_util.h"
 #include "tests/test_mazes.h"
 #include "world/link_table.h"
 
@@ -57,17 +58,7 @@ TEST(RelayReadings, NotEnoughAgentsEndsTheRunAtOnce) {
   EXPECT_LT(strict.phase2.stopped, 3);
 }
 
-void expect_valid_route(const Scenario& s, const RunResult& r) {
-  ASSERT_TRUE(r.phase2.closed);
-  const Grid g = scenario_grid(s);
-  LinkTable links(g, s.radio);
-  ASSERT_EQ(r.phase2.route.size(), r.phase2.route_cells.size());
-  EXPECT_EQ(r.phase2.route_cells.front(), g.target());
-  for (size_t k = 0; k < r.phase2.route_cells.size(); ++k) {
-    const Cell b = k + 1 < r.phase2.route_cells.size() ? r.phase2.route_cells[k + 1] : g.base();
-    ASSERT_GE(links.cost(g.index(r.phase2.route_cells[k]), g.index(b)), 0.0) << "hop " << k;
-  }
-}
+using engine_test::expect_valid_route;
 
 // M1, 50 agents, impenetrable walls: with the defaults (home rule,
 // recruiting motion) the chain closes for every model, over a real route of
