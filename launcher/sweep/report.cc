@@ -255,7 +255,8 @@ std::vector<ChartFile> write_outputs(const std::string& dir_name, const Experime
           if (!f.combine && f.y.size() > 1) title += ": " + metric_label(f, ys[0]);
           if (!f.panel.empty()) title += " (" + f.panel + "=" + label_for(f, pv) + ")";
           c.title = title;
-          c.note = "mean of successful runs; error bars: 95% CI";
+          c.note = ys.size() == 1 && ys[0] == kSuccessShare ? "share of all runs; error bars: 95% CI"
+                                                              : "mean of successful runs; error bars: 95% CI";
           bool numeric = true;
           for (auto& x : xs) {
             c.x.push_back(label_for(f, x));

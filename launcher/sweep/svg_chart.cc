@@ -29,7 +29,10 @@ std::string tick_label(double v, double step) {
   } else if (step >= 1 || v == 0) {
     std::snprintf(buf, sizeof buf, "%.0f", v);
   } else {
-    int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 6);
+    // Enough decimals to show the step itself (0.25 needs two, not one).
+    int decimals = 0;
+    for (double scaled = step; decimals < 6; ++decimals, scaled *= 10)
+      if (std::fabs(scaled - std::round(scaled)) < 1e-6 * std::max(1.0, scaled)) break;
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   }
   return buf;
