@@ -1,6 +1,7 @@
 #include "launcher/mission.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "relay/agent_graph.h"
 
@@ -131,47 +132,33 @@ Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const 
   return orders;
 }
 
+void Mission::end(int64_t tick, std::string reason) {
+  phase_ = Phase::Done;
+  done_tick_ = tick;
+  reason_ = std::move(reason);
+}
+
 void Mission::settle(int64_t tick, const std::vector<bool>& alive) {
   if (discovery_tick_ >= 0 &&
-      (limits_.last == Phase::Search || (limits_.last == Phase::Relay && closed_tick_ >= 0))) {
-    phase_ = Phase::Done;  // the last phase asked for is reached
-    done_tick_ = tick;
-    reason_ = "ok";
-    return;
-  }
+      (limits_.last == Phase::Search || (limits_.last == Phase::Relay && closed_tick_ >= 0)))
+    return end(tick, "ok");  // the last phase asked for is reached
   if (phase_ == Phase::Return) {
     bool all_home = true;
     for (int a = 0; a < agents_; ++a)
       if (alive[a] && states_[a] == AgentState::Returning) all_home = false;
-    if (all_home) {
-      phase_ = Phase::Done;
-      done_tick_ = tick;
-      reason_ = "ok";
-      return;
-    }
+    if (all_home) return end(tick, "ok");
   }
   if (phase_ == Phase::Relay) {
     bool moving = false;
     for (int a = 0; a < agents_ && !moving; ++a) moving = alive[a] && states_[a] == AgentState::Searching;
-    if (!moving) {
-      reason_ = "not enough agents to close the chain";
-      phase_ = Phase::Done;
-      done_tick_ = tick;
-      return;
-    }
-    if (limits_.max_relay_ticks > 0 && tick - discovery_tick_ >= limits_.max_relay_ticks) {
-      reason_ = "max_relay_ticks reached before the chain closed";
-      phase_ = Phase::Done;
-      done_tick_ = tick;
-      return;
-    }
+    if (!moving) return end(tick, "not enough agents to close the chain");
+    if (limits_.max_relay_ticks > 0 && tick - discovery_tick_ >= limits_.max_relay_ticks)
+      return end(tick, "max_relay_ticks reached before the chain closed");
   }
   if (tick >= limits_.max_ticks) {
-    if (phase_ == Phase::Search) reason_ = "max_ticks reached before discovery";
-    else if (phase_ == Phase::Relay) reason_ = "max_ticks reached before the chain closed";
-    else reason_ = "max_ticks reached before every agent returned";
-    phase_ = Phase::Done;
-    done_tick_ = tick;
+    if (phase_ == Phase::Search) return end(tick, "max_ticks reached before discovery");
+    if (phase_ == Phase::Relay) return end(tick, "max_ticks reached before the chain closed");
+    return end(tick, "max_ticks reached before every agent returned");
   }
 }
 

@@ -77,6 +77,7 @@ class Mission {
   void note_deaths(const std::vector<bool>& alive, Orders& orders);
   void close(int64_t tick, Orders& orders);
   void settle(int64_t tick, const std::vector<bool>& alive);
+  void end(int64_t tick, std::string reason);
 
   const LinkTable* links_;
   Cell base_, target_;
