@@ -19,15 +19,8 @@ void ChainBuilder::stop(int agent, const AgentReports& reports) {
 
 void ChainBuilder::start(int target_agent, const AgentGraph& g, const AgentReports& reports) {
   target_agent_ = target_agent;
-  Route all = cheapest_path(g, target_agent, g.base());
-  if (!all.nodes.empty()) {
-    stopped_[target_agent] = true;
-    order_.push_back(target_agent);
-    last_ = target_agent;
-    close(g, /*any_agent=*/true);
-    return;
-  }
   stop(target_agent, reports);
+  if (!cheapest_path(g, target_agent, g.base()).nodes.empty()) close(g, /*any_agent=*/true);
 }
 
 std::optional<Cell> ChainBuilder::relay_point() const {
@@ -50,15 +43,13 @@ std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>
   const std::vector<int> depth = depths(g);
   const bool by_home = rules_.rule == RelayRule::Home;
   while (!g.linked(last_, g.base())) {
-    // The home distance a candidate must not exceed, from L's report.
-    int limit = kUnreachable;
-    if (by_home) limit = home_[last_] == kUnreachable ? -1 : home_[last_] - 1;  // strictly below L's
-    if (rules_.motion == RelayMotion::Recruit && point_[last_]) limit = std::min(limit, point_[last_]->home_distance);
-    const bool limited = by_home || (rules_.motion == RelayMotion::Recruit && point_[last_]);
-    // An agent standing on L's point is where the point wants it, whatever
-    // its own map says of the way home from there (the Home limit stays).
-    const bool point_limit = rules_.motion == RelayMotion::Recruit && point_[last_];
-    const int home_limit = by_home ? (home_[last_] == kUnreachable ? -1 : home_[last_] - 1) : kUnreachable;
+    // The home distance a candidate must not exceed, from L's report:
+    // Home, strictly below L's; Recruit, at most its point's, unless the
+    // candidate stands on the point (the Home limit stays).
+    const bool has_point = rules_.motion == RelayMotion::Recruit && point_[last_];
+    const int home_limit = !by_home ? kUnreachable : home_[last_] == kUnreachable ? -1 : home_[last_] - 1;
+    const int limit = has_point ? std::min(home_limit, point_[last_]->home_distance) : home_limit;
+    const bool limited = by_home || has_point;
     int best = -1, best_home = 0;
     double best_cost = 0.0;
     for (const Edge& e : g.edges(last_)) {
@@ -67,7 +58,7 @@ std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>
       if (depth[a] == kInfiniteDepth && rules_.rule == RelayRule::Strict) continue;
       const int h = limited ? reports.home_distance(a) : 0;
       if (limited && (h == kUnreachable || h > limit)) {
-        const bool on_point = point_limit && static_cast<size_t>(a) < positions.size() &&
+        const bool on_point = has_point && static_cast<size_t>(a) < positions.size() &&
                               positions[a] == point_[last_]->cell;
         if (!on_point || h == kUnreachable || h > home_limit) continue;
       }
