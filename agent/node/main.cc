@@ -345,7 +345,7 @@ void AgentNode::apply(const OrdersMsg& o) {
 }
 
 bool AgentNode::await_orders(int64_t tick) {
-  const auto deadline = after_ms(std::max(opt_.timeout_ms * 4, 20000));
+  const auto deadline = after_ms(opt_.orders_wait_ms());
   while (true) {
     orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
       if (m.run != opt_.run || m.states._length != static_cast<uint32_t>(s_.agents)) {

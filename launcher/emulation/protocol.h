@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -39,6 +40,10 @@ struct ProcessOptions {
   int heartbeat_ms = 0;        // Cyclone heartbeat interval (0: the shipped config's)
 
   void add_to(CLI::App& app);
+  // Lockstep: how long to wait for a tick's orders, or for what precedes
+  // them (the agents' reports), when a message is missing: the exchange
+  // before them may itself wait timeout_ms.
+  int orders_wait_ms() const { return std::max(timeout_ms * 4, 20000); }
   Scenario scenario() const;   // loads scenario_file (throws ScenarioError)
 };
 

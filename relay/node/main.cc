@@ -64,7 +64,7 @@ int await_reports(dds::Reader<antsar_HomeReports>& in, ReportTable& table, const
   const bool lockstep = opt.clock == Clock::Lockstep;
   // Agents report after the tick's pheromone exchange, which may itself wait
   // timeout_ms: give them as long as the world gives the relay.
-  const auto deadline = after_ms(lockstep ? std::max(opt.timeout_ms * 4, 20000) : 0);
+  const auto deadline = after_ms(lockstep ? opt.orders_wait_ms() : 0);
   auto missing = [&] {
     int m = 0;
     for (int a = 0; a < s.agents; ++a) {

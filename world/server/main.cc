@@ -283,7 +283,7 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
 // those of this tick are in.
 bool WorldServer::await_orders(int64_t tick) {
   const bool lockstep = opt_.clock == Clock::Lockstep;
-  const auto deadline = after_ms(lockstep ? std::max(opt_.timeout_ms * 4, 20000) : 0);
+  const auto deadline = after_ms(lockstep ? opt_.orders_wait_ms() : 0);
   bool got = false;
   while (true) {
     orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
