@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <thread>
 
 #include "tests/dds/dds_test_util.h"
 
@@ -60,6 +61,11 @@ TEST(DdsLiveliness, KilledWriterProcessBecomesNotAliveNoWriters) {
   EXPECT_TRUE(dead) << "no NOT_ALIVE_NO_WRITERS within 2 s of SIGKILL";
   EXPECT_LT(took, 2s);
   std::printf("dead writer noticed after %.3f s\n", std::chrono::duration<double>(took).count());
+  // The instance state and the liveliness-changed status are updated one after
+  // the other by Cyclone's lease thread: give the status a moment to follow.
+  const auto deadline = std::chrono::steady_clock::now() + 1s;
+  while (r.liveliness().alive != 0u && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(5ms);
   EXPECT_EQ(r.liveliness().alive, 0u);
 }
 
