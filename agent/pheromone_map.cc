@@ -8,20 +8,41 @@
 namespace antsar {
 namespace {
 
-// Masked maximum over one tile, written so that the compiler vectorises it:
-// only cells changed since `since` are offered.
-void offer_tile(const uint32_t* __restrict st, const float* __restrict mine, float* __restrict best,
-                uint32_t since) {
+// The tile kernels are plain loops the compiler vectorises; on x86-64 each
+// is built for AVX-512, AVX2 and the baseline, and the loader picks the
+// widest the CPU has (GCC function multiversioning: no -march=native).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define ANTSAR_TILE_KERNEL __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define ANTSAR_TILE_KERNEL
+#endif
+
+// Masked maximum over one tile: only cells changed since `since` are
+// offered. Returns how many were.
+ANTSAR_TILE_KERNEL
+int offer_tile(const uint32_t* __restrict st, const float* __restrict mine, float* __restrict best,
+               uint32_t since) {
+  int k = 0;
   for (int i = 0; i < PheromoneMap::kTile; ++i) {
-    const float m = mine[i];
+    const bool changed = st[i] > since;
+    k += changed;
+    const float v = changed ? mine[i] : 0.0f;
     const float b = best[i];
-    const float v = st[i] > since ? m : 0.0f;
     best[i] = v > b ? v : b;
   }
+  return k;
+}
+
+ANTSAR_TILE_KERNEL
+int count_tile(const uint32_t* __restrict st, uint32_t since) {
+  int k = 0;
+  for (int i = 0; i < PheromoneMap::kTile; ++i) k += st[i] > since;
+  return k;
 }
 
 // Merges one tile of an inbox into a map's tile; returns grown and fresh
 // (grown from zero) cell counts. Empties the inbox tile.
+ANTSAR_TILE_KERNEL
 void take_tile(float* __restrict b, float* __restrict v, uint32_t* __restrict st, uint32_t stamp, int& grown,
                int& fresh) {
   uint32_t g = 0, f = 0;
@@ -74,7 +95,29 @@ PheromoneMap::PheromoneMap(int cells) : PheromoneMap(cells, cells > 0 ? 1 : 0) {
 PheromoneMap::PheromoneMap(int width, int height)
     : layout_(layout_for(width, height)), cells_(std::max(width, 0) * std::max(height, 0)),
       values_(static_cast<size_t>(layout_->tiles) * kTile, 0.0f),
-      stamps_(static_cast<size_t>(layout_->tiles) * kTile, 0), tile_stamp_(layout_->tiles, 0) {}
+      stamps_(static_cast<size_t>(layout_->tiles) * kTile, 0), tile_stamp_(layout_->tiles, 0),
+      newer_(layout_->tiles, -1), older_(layout_->tiles, -1) {}
+
+void PheromoneMap::raise(uint32_t tile, uint32_t stamp) {
+  const auto t = static_cast<int32_t>(tile);
+  const bool listed = tile_stamp_[t] > 0;
+  tile_stamp_[t] = stamp;
+  if (listed) {  // unlink
+    if (newer_[t] >= 0) older_[newer_[t]] = older_[t]; else newest_ = older_[t];
+    if (older_[t] >= 0) newer_[older_[t]] = newer_[t];
+  }
+  // Its place: in front of the first tile not newer than it (the head, unless
+  // a caller broke the "stamps never decrease" contract).
+  int32_t before = -1, at = newest_;
+  while (at >= 0 && tile_stamp_[at] > stamp) {
+    before = at;
+    at = older_[at];
+  }
+  newer_[t] = before;
+  older_[t] = at;
+  if (before >= 0) older_[before] = t; else newest_ = t;
+  if (at >= 0) newer_[at] = t;
+}
 
 std::vector<float> PheromoneMap::values() const {
   std::vector<float> out(cells_);
@@ -104,8 +147,10 @@ void PheromoneMap::scale(float factor) {
 
 void PheromoneMap::changes_since(uint32_t since, std::vector<PheromoneEntry>& out) const {
   const int32_t* cell = layout_->cell.data();
-  for (size_t t = 0; t < tile_stamp_.size(); ++t) {
-    if (tile_stamp_[t] <= since) continue;
+  std::vector<size_t> tiles;
+  for_each_tile_since(since, [&](size_t t) { tiles.push_back(t); });
+  std::sort(tiles.begin(), tiles.end());  // the payload lists cells in tile order
+  for (size_t t : tiles) {
     for (size_t s = t * kTile; s < (t + 1) * kTile; ++s)
       if (stamps_[s] > since) out.push_back({static_cast<uint32_t>(cell[s]), values_[s]});
   }
@@ -113,13 +158,7 @@ void PheromoneMap::changes_since(uint32_t since, std::vector<PheromoneEntry>& ou
 
 int PheromoneMap::count_since(uint32_t since) const {
   int n = 0;
-  for (size_t t = 0; t < tile_stamp_.size(); ++t) {
-    if (tile_stamp_[t] <= since) continue;
-    const uint32_t* st = stamps_.data() + t * kTile;
-    int k = 0;
-    for (int i = 0; i < kTile; ++i) k += st[i] > since;  // vectorised
-    n += k;
-  }
+  for_each_tile_since(since, [&](size_t t) { n += count_tile(stamps_.data() + t * kTile, since); });
   return n;
 }
 
@@ -127,22 +166,19 @@ int PheromoneMap::offer_since(uint32_t since, PheromoneInbox& inbox) const {
   int changed = 0;
   float* best = inbox.best_.data();
   const bool same = inbox.layout_ == layout_;
-  for (size_t t = 0; t < tile_stamp_.size(); ++t) {
-    if (tile_stamp_[t] <= since) continue;
+  for_each_tile_since(since, [&](size_t t) {
     const size_t first = t * kTile;
     const uint32_t* st = stamps_.data() + first;
     const float* mine = values_.data() + first;
-    int k = 0;
-    for (int i = 0; i < kTile; ++i) k += st[i] > since;
-    changed += k;
     if (!same) {  // another grid: cell by cell
+      changed += count_tile(st, since);
       for (int i = 0; i < kTile; ++i)
         if (st[i] > since) inbox.offer(layout_->cell[first + i], mine[i]);
-      continue;
+      return;
     }
-    offer_tile(st, mine, best + first, since);
+    changed += offer_tile(st, mine, best + first, since);
     inbox.mark(t);
-  }
+  });
   return changed;
 }
 
@@ -160,7 +196,7 @@ int PheromoneMap::take(PheromoneInbox& inbox, uint32_t stamp) {
       take_tile(inbox.best_.data() + first, values_.data() + first, stamps_.data() + first, stamp, g, fresh);
       if (g) {
         grown += g;
-        if (stamp > tile_stamp_[t]) tile_stamp_[t] = stamp;
+        if (stamp > tile_stamp_[t]) raise(static_cast<uint32_t>(t), stamp);
         if (fresh) ++known_version_;
       }
     }

@@ -3,11 +3,13 @@
 // its latest change, and cells are stored in tiles of 8 x 8 that carry the
 // newest stamp of their cells, so "every cell changed since stamp s" (a
 // catch-up) visits only the tiles changed since s, reading two small
-// contiguous arrays. The cost of a catch-up does not grow with the map's
-// history.
+// contiguous arrays; the changed tiles are found on a list ordered by
+// stamp, so the tiles not sent are not even looked at. The cost of a
+// catch-up does not grow with the map's history or size.
 // Invariants: values are >= 0 and only open cells the agent has heard of are
 // non-zero; merge is idempotent, commutative and associative; a tile's stamp
-// is the largest stamp of its cells; stamps never decrease.
+// is the largest stamp of its cells; stamps never decrease; the recency list
+// holds exactly the tiles with a stamp > 0, by non-increasing stamp.
 #pragma once
 
 #include <cstdint>
@@ -84,8 +86,17 @@ class PheromoneMap {
  private:
   void touch(uint32_t slot, uint32_t stamp) {
     stamps_[slot] = stamp;
-    uint32_t& t = tile_stamp_[slot / kTile];
-    if (stamp > t) t = stamp;
+    const uint32_t t = slot / kTile;
+    if (stamp > tile_stamp_[t]) raise(t, stamp);
+  }
+  // Sets tile t's stamp to `stamp` (larger than its own) and moves it to
+  // its place in the recency list: the front, since stamps never decrease.
+  void raise(uint32_t t, uint32_t stamp);
+
+  // fn(tile) for every tile with a stamp > since, newest first.
+  template <class Fn>
+  void for_each_tile_since(uint32_t since, Fn fn) const {
+    for (int32_t t = newest_; t >= 0 && tile_stamp_[t] > since; t = older_[t]) fn(static_cast<size_t>(t));
   }
 
   friend class PheromoneInbox;
@@ -94,6 +105,10 @@ class PheromoneMap {
   std::vector<float> values_;        // per slot
   std::vector<uint32_t> stamps_;     // per slot: stamp of the latest change, 0 = never
   std::vector<uint32_t> tile_stamp_; // per tile: the newest stamp of its cells
+  // The tiles ever changed as a list by stamp, newest first, so a catch-up
+  // visits only the tiles it sends: -1 ends the list.
+  std::vector<int32_t> newer_, older_;
+  int32_t newest_ = -1;
   uint64_t known_version_ = 0;
 };
 

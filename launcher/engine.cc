@@ -67,10 +67,25 @@ class Engine {
   std::vector<int64_t> sizes_;            // per receiver: bytes of the catch-ups it was sent
   std::vector<CellDeposits> deposits_;    // per grid cell, this tick
   std::vector<int> deposit_cells_;        // cells with a deposit this tick
+  std::vector<std::pair<uint32_t, int>> order_;  // (Morton code of the cell, id) of this tick's sharers
   RunResult r_;
   double energy_at_discovery_ = 0, energy_at_close_ = 0;
   std::vector<double> energy_before_return_;
 };
+
+// The cell's Morton code: x and y bits interleaved, so cells close in the
+// maze are close in this order.
+uint32_t morton(Cell c) {
+  auto spread = [](uint32_t v) {
+    v &= 0xffff;
+    v = (v | (v << 8)) & 0x00ff00ff;
+    v = (v | (v << 4)) & 0x0f0f0f0f;
+    v = (v | (v << 2)) & 0x33333333;
+    v = (v | (v << 1)) & 0x55555555;
+    return v;
+  };
+  return spread(static_cast<uint32_t>(c.x)) | (spread(static_cast<uint32_t>(c.y)) << 1);
+}
 
 // fn(i) for every agent, on `threads` threads (each agent's work touches
 // only its own state). One thread calls no OpenMP at all: a serial parallel
@@ -120,8 +135,16 @@ void Engine::share(uint32_t tick) {
   // Per receiver: what it hears (reads the others' maps, writes its inbox
   // and, for each newcomer, that pair's exchange record in the sender).
   sizes_.assign(n(), 0);
-  for_each_agent(n(), options_.threads, [&](int j) {
-    if (!participating_[j]) return;
+  // Receivers in the Morton order of their cells: neighbours' catch-ups come
+  // from the same few senders, whose maps then stay in cache. Every
+  // receiver's outcome is independent of the order.
+  order_.clear();
+  for (int j = 0; j < n(); ++j) {
+    if (participating_[j]) order_.push_back({morton(world_.position(j)), j});
+  }
+  std::sort(order_.begin(), order_.end());
+  for_each_agent(static_cast<int>(order_.size()), options_.threads, [&](int k) {
+    const int j = order_[k].second;
     PheromoneInbox& inbox = inbox_[j];
     for (const LinkTable::Link& l : links_.links(grid_.index(world_.position(j)))) {
       const CellDeposits& d = deposits_[l.cell];
@@ -137,8 +160,9 @@ void Engine::share(uint32_t tick) {
     sent += static_cast<int64_t>(medium_.newcomers(j).size());
     bytes += sizes_[j];
   }
-  for_each_agent(n(), options_.threads, [&](int j) {
-    if (participating_[j]) team_[j].take(inbox_[j], tick);
+  for_each_agent(static_cast<int>(order_.size()), options_.threads, [&](int k) {
+    const int j = order_[k].second;
+    team_[j].take(inbox_[j], tick);
   });
   for (int c : deposit_cells_) deposits_[c] = CellDeposits{};
   deposit_cells_.clear();
