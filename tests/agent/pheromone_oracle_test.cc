@@ -166,5 +166,33 @@ TEST(PheromoneMapOracle, TheLargestMaze) {
   EXPECT_FALSE(other.known(0));
 }
 
+// The recency list keeps catch-ups exact even for a caller that breaks the
+// "stamps never decrease" contract, and payloads list cells in tile order
+// whatever order the tiles changed in.
+TEST(PheromoneMapOracle, CatchUpsStayExactWhenStampsGoBack) {
+  const int w = 24, h = 24;  // 9 tiles
+  PheromoneMap m(w, h);
+  const std::vector<std::pair<int, uint32_t>> changes = {
+      {23 * w + 23, 9}, {0, 5}, {12 * w + 12, 3}, {23 * w + 23, 4}, {1, 7}, {12 * w + 13, 9}};
+  std::map<int, std::pair<float, uint32_t>> latest;  // cell -> (value, stamp of its latest change)
+  for (auto [c, st] : changes) {
+    m.deposit(c, 1.0f, st);
+    latest[c] = {latest[c].first + 1.0f, st};
+  }
+  auto tile = [&](uint32_t c) { return (c / w / 8) * 3 + (c % w) / 8; };
+  for (uint32_t since = 0; since <= 10; ++since) {
+    std::vector<PheromoneEntry> want;
+    for (auto [c, vs] : latest)
+      if (vs.second > since) want.push_back({static_cast<uint32_t>(c), vs.first});
+    std::sort(want.begin(), want.end(), [&](const PheromoneEntry& x, const PheromoneEntry& y) {
+      return tile(x.cell) != tile(y.cell) ? tile(x.cell) < tile(y.cell) : x.cell < y.cell;
+    });
+    std::vector<PheromoneEntry> got;
+    m.changes_since(since, got);
+    EXPECT_EQ(got, want) << "since " << since;
+    EXPECT_EQ(m.count_since(since), static_cast<int>(want.size())) << "since " << since;
+  }
+}
+
 }  // namespace
 }  // namespace antsar
