@@ -22,7 +22,7 @@ const char* state_name(AgentState s) {
 AgentController::AgentController(const AgentConfig& config)
     : config_(config),
       rng_(Rng::stream(config.run_seed, static_cast<uint64_t>(config.id))),
-      map_(config.width, config.height),
+      map_(config.width, config.height, config.wide_map),
       last_exchange_(static_cast<size_t>(std::max(config.agents, 0)), 0),
       pos_(config.base) {}
 
@@ -153,7 +153,7 @@ void AgentController::moved(Dir done, Cell now, uint32_t tick) {
   }
   if (state_ != AgentState::Searching) return;
   const ModelParams& m = config_.model;
-  if (m.evaporation > 0.0) map_.scale(static_cast<float>(1.0 - m.evaporation));
+  if (m.evaporation > 0.0) map_.scale(static_cast<float>(1.0 - m.evaporation), deposit_stamp(tick));
   const int idx = now.y * config_.width + now.x;
   map_.deposit(idx, static_cast<float>(m.tau), deposit_stamp(tick));
   last_deposit_ = {static_cast<uint32_t>(idx), map_.value(idx)};

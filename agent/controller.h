@@ -47,6 +47,9 @@ struct AgentConfig {
   RadioParams radio;  // its own radio: judges which cells of its way home it links to
   // iAA-B: the beacon prior n0 per grid cell (shared, never merged).
   std::shared_ptr<const std::vector<float>> prior;
+  // Start the map in its 32-bit form (it starts 16-bit and widens by itself
+  // when it must; the values are the same either way). For comparisons.
+  bool wide_map = false;
 };
 
 class AgentController {

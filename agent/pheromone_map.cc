@@ -18,46 +18,73 @@ namespace {
 #endif
 
 // Masked maximum over one tile: only cells changed since `since` are
-// offered. Returns how many were.
-ANTSAR_TILE_KERNEL
-int offer_tile(const uint32_t* __restrict st, const float* __restrict mine, float* __restrict best,
-               uint32_t since) {
+// offered. Returns how many were. S: stamps, V: values, B: the inbox.
+template <class S, class V, class B>
+inline int offer_kernel(const S* __restrict st, const V* __restrict mine, B* __restrict best, S since) {
   int k = 0;
   for (int i = 0; i < PheromoneMap::kTile; ++i) {
     const bool changed = st[i] > since;
     k += changed;
-    const float v = changed ? mine[i] : 0.0f;
-    const float b = best[i];
+    const B v = changed ? static_cast<B>(mine[i]) : B{0};
+    const B b = best[i];
     best[i] = v > b ? v : b;
   }
   return k;
 }
 
-ANTSAR_TILE_KERNEL
-int count_tile(const uint32_t* __restrict st, uint32_t since) {
+template <class S>
+inline int count_kernel(const S* __restrict st, S since) {
   int k = 0;
   for (int i = 0; i < PheromoneMap::kTile; ++i) k += st[i] > since;
   return k;
 }
 
-// Merges one tile of an inbox into a map's tile; returns grown and fresh
-// (grown from zero) cell counts. Empties the inbox tile.
-ANTSAR_TILE_KERNEL
-void take_tile(float* __restrict b, float* __restrict v, uint32_t* __restrict st, uint32_t stamp, int& grown,
-               int& fresh) {
+// Merges one tile of an inbox into a map's tile, empties the inbox tile
+// and returns grown + 65536 x fresh (grown from zero) cell counts.
+template <class B, class V, class S>
+inline uint32_t take_kernel(B* __restrict b, V* __restrict v, S* __restrict st, S stamp) {
   uint32_t g = 0, f = 0;
   for (int i = 0; i < PheromoneMap::kTile; ++i) {
-    const float bi = b[i], vi = v[i];
-    const uint32_t grows = bi > vi ? ~0u : 0u;
-    const uint32_t zero = vi == 0.0f ? 1u : 0u;
-    g += grows & 1u;
+    const V bi = static_cast<V>(b[i]), vi = v[i];
+    const S grows = bi > vi ? static_cast<S>(~S{0}) : S{0};
+    const S zero = vi == V{0} ? S{1} : S{0};
+    g += grows & S{1};
     f += grows & zero;
     v[i] = bi > vi ? bi : vi;
-    st[i] = (st[i] & ~grows) | (stamp & grows);
-    b[i] = 0.0f;
+    st[i] = static_cast<S>((st[i] & static_cast<S>(~grows)) | (stamp & grows));
+    b[i] = B{0};
   }
-  grown = static_cast<int>(g);
-  fresh = static_cast<int>(f);
+  return g | (f << 16);
+}
+
+ANTSAR_TILE_KERNEL int offer16(const uint16_t* st, const uint16_t* mine, uint16_t* best, uint16_t since) {
+  return offer_kernel(st, mine, best, since);
+}
+ANTSAR_TILE_KERNEL int offer16_to32(const uint16_t* st, const uint16_t* mine, float* best, uint16_t since) {
+  return offer_kernel(st, mine, best, since);
+}
+ANTSAR_TILE_KERNEL int offer32(const uint32_t* st, const float* mine, float* best, uint32_t since) {
+  return offer_kernel(st, mine, best, since);
+}
+ANTSAR_TILE_KERNEL int count16(const uint16_t* st, uint16_t since) { return count_kernel(st, since); }
+ANTSAR_TILE_KERNEL int count32(const uint32_t* st, uint32_t since) { return count_kernel(st, since); }
+ANTSAR_TILE_KERNEL uint32_t take16(uint16_t* b, uint16_t* v, uint16_t* st, uint16_t stamp) {
+  return take_kernel(b, v, st, stamp);
+}
+ANTSAR_TILE_KERNEL uint32_t take16_to32(uint16_t* b, float* v, uint32_t* st, uint32_t stamp) {
+  return take_kernel(b, v, st, stamp);
+}
+ANTSAR_TILE_KERNEL uint32_t take32(float* b, float* v, uint32_t* st, uint32_t stamp) {
+  return take_kernel(b, v, st, stamp);
+}
+
+// A 32-bit `since` for 16-bit stamps: every narrow stamp is <= 65535.
+uint16_t narrow_since(uint32_t since) { return static_cast<uint16_t>(std::min<uint32_t>(since, PheromoneMap::kNarrowMax)); }
+
+const char* widening_reason(float value, uint32_t stamp) {
+  if (stamp > PheromoneMap::kNarrowMax) return "stamp above 65535";
+  if (value > static_cast<float>(PheromoneMap::kNarrowMax)) return "value above 65535";
+  return "fractional value";
 }
 
 std::shared_ptr<const PheromoneMap::Layout> make_layout(int width, int height) {
@@ -92,11 +119,19 @@ std::shared_ptr<const PheromoneMap::Layout> layout_for(int width, int height) {
 
 PheromoneMap::PheromoneMap(int cells) : PheromoneMap(cells, cells > 0 ? 1 : 0) {}
 
-PheromoneMap::PheromoneMap(int width, int height)
-    : layout_(layout_for(width, height)), cells_(std::max(width, 0) * std::max(height, 0)),
-      values_(static_cast<size_t>(layout_->tiles) * kTile, 0.0f),
-      stamps_(static_cast<size_t>(layout_->tiles) * kTile, 0), tile_stamp_(layout_->tiles, 0),
-      newer_(layout_->tiles, -1), older_(layout_->tiles, -1) {}
+PheromoneMap::PheromoneMap(int width, int height, bool wide)
+    : layout_(layout_for(width, height)), cells_(std::max(width, 0) * std::max(height, 0)), wide_(wide),
+      tile_stamp_(layout_->tiles, 0), newer_(layout_->tiles, -1), older_(layout_->tiles, -1) {
+  const size_t slots = static_cast<size_t>(layout_->tiles) * kTile;
+  if (wide_) {
+    v32_.assign(slots, 0.0f);
+    s32_.assign(slots, 0);
+    widening_ = {0, "started wide"};
+  } else {
+    v16_.assign(slots, 0);
+    s16_.assign(slots, 0);
+  }
+}
 
 void PheromoneMap::raise(uint32_t tile, uint32_t stamp) {
   const auto t = static_cast<int32_t>(tile);
@@ -119,17 +154,46 @@ void PheromoneMap::raise(uint32_t tile, uint32_t stamp) {
   if (at >= 0) newer_[at] = t;
 }
 
+void PheromoneMap::widen(uint32_t stamp, const char* reason) {
+  if (wide_) return;
+  v32_.assign(v16_.begin(), v16_.end());
+  s32_.assign(s16_.begin(), s16_.end());
+  std::vector<uint16_t>().swap(v16_);
+  std::vector<uint16_t>().swap(s16_);
+  wide_ = true;
+  widening_ = {stamp, reason};
+}
+
+bool PheromoneMap::merge_widened(uint32_t slot, float value, uint32_t stamp) {
+  widen(stamp, widening_reason(value, stamp));
+  if (v32_[slot] == 0.0f) ++known_version_;
+  v32_[slot] = value;
+  touch(slot, stamp);
+  return true;
+}
+
 std::vector<float> PheromoneMap::values() const {
   std::vector<float> out(cells_);
-  for (int c = 0; c < cells_; ++c) out[c] = values_[layout_->slot[c]];
+  for (int c = 0; c < cells_; ++c) out[c] = value(c);
   return out;
 }
 
 void PheromoneMap::deposit(int cell, float tau, uint32_t stamp) {
   const uint32_t s = layout_->slot[cell];
-  const bool was_known = values_[s] > 0.0f;
-  values_[s] += tau;
-  if (was_known != (values_[s] > 0.0f)) ++known_version_;
+  if (!wide_) {
+    const float was = static_cast<float>(v16_[s]);
+    const float now = was + tau;
+    if (narrow_holds(now, stamp)) {
+      v16_[s] = static_cast<uint16_t>(now);
+      if ((was > 0.0f) != (now > 0.0f)) ++known_version_;
+      touch(s, stamp);
+      return;
+    }
+    widen(stamp, widening_reason(now, stamp));
+  }
+  const bool was_known = v32_[s] > 0.0f;
+  v32_[s] += tau;
+  if (was_known != (v32_[s] > 0.0f)) ++known_version_;
   touch(s, stamp);
 }
 
@@ -137,8 +201,10 @@ void PheromoneMap::merge(std::span<const PheromoneEntry> entries, uint32_t stamp
   for (const auto& e : entries) merge(static_cast<int>(e.cell), e.value, stamp);
 }
 
-void PheromoneMap::scale(float factor) {
-  for (float& v : values_) {
+void PheromoneMap::scale(float factor, uint32_t stamp) {
+  if (factor == 1.0f) return;  // x 1 changes nothing
+  widen(std::max(stamp, newest_ >= 0 ? tile_stamp_[newest_] : 0), "evaporation");
+  for (float& v : v32_) {
     const bool was_known = v > 0.0f;
     v *= factor;
     if (was_known && !(v > 0.0f)) ++known_version_;  // evaporated to nothing
@@ -151,40 +217,56 @@ void PheromoneMap::changes_since(uint32_t since, std::vector<PheromoneEntry>& ou
   for_each_tile_since(since, [&](size_t t) { tiles.push_back(t); });
   std::sort(tiles.begin(), tiles.end());  // the payload lists cells in tile order
   for (size_t t : tiles) {
-    for (size_t s = t * kTile; s < (t + 1) * kTile; ++s)
-      if (stamps_[s] > since) out.push_back({static_cast<uint32_t>(cell[s]), values_[s]});
+    for (size_t s = t * kTile; s < (t + 1) * kTile; ++s) {
+      if (wide_ ? s32_[s] > since : s16_[s] > since)
+        out.push_back({static_cast<uint32_t>(cell[s]), wide_ ? v32_[s] : static_cast<float>(v16_[s])});
+    }
   }
 }
 
 int PheromoneMap::count_since(uint32_t since) const {
   int n = 0;
-  for_each_tile_since(since, [&](size_t t) { n += count_tile(stamps_.data() + t * kTile, since); });
+  for_each_tile_since(since, [&](size_t t) {
+    n += wide_ ? count32(s32_.data() + t * kTile, since) : count16(s16_.data() + t * kTile, narrow_since(since));
+  });
   return n;
 }
 
 int PheromoneMap::offer_since(uint32_t since, PheromoneInbox& inbox) const {
   int changed = 0;
-  float* best = inbox.best_.data();
-  const bool same = inbox.layout_ == layout_;
+  if (inbox.layout_ != layout_) {  // another grid: cell by cell
+    for_each_tile_since(since, [&](size_t t) {
+      for (size_t s = t * kTile; s < (t + 1) * kTile; ++s) {
+        if (wide_ ? s32_[s] > since : s16_[s] > since) {
+          ++changed;
+          inbox.offer(layout_->cell[s], wide_ ? v32_[s] : static_cast<float>(v16_[s]));
+        }
+      }
+    });
+    return changed;
+  }
+  if (wide_ && !inbox.wide_) inbox.widen();
+  const uint16_t since16 = narrow_since(since);
   for_each_tile_since(since, [&](size_t t) {
     const size_t first = t * kTile;
-    const uint32_t* st = stamps_.data() + first;
-    const float* mine = values_.data() + first;
-    if (!same) {  // another grid: cell by cell
-      changed += count_tile(st, since);
-      for (int i = 0; i < kTile; ++i)
-        if (st[i] > since) inbox.offer(layout_->cell[first + i], mine[i]);
-      return;
-    }
-    changed += offer_tile(st, mine, best + first, since);
+    if (wide_)
+      changed += offer32(s32_.data() + first, v32_.data() + first, inbox.b32_.data() + first, since);
+    else if (inbox.wide_)
+      changed += offer16_to32(s16_.data() + first, v16_.data() + first, inbox.b32_.data() + first, since16);
+    else
+      changed += offer16(s16_.data() + first, v16_.data() + first, inbox.b16_.data() + first, since16);
     inbox.mark(t);
   });
   return changed;
 }
 
 int PheromoneMap::take(PheromoneInbox& inbox, uint32_t stamp) {
-  int grown = 0;
   if (inbox.layout_ != layout_) return 0;
+  if (!wide_ && stamp > kNarrowMax && !inbox.empty()) widen(stamp, "stamp above 65535");
+  int grown = 0;
+  // A narrow map offered values it may not hold: cell by cell, each merge
+  // widening the map if it must.
+  const bool one_by_one = !wide_ && inbox.wide_;
   for (size_t w = 0; w < inbox.touched_.size(); ++w) {
     uint64_t bits = inbox.touched_[w];
     inbox.touched_[w] = 0;
@@ -192,33 +274,57 @@ int PheromoneMap::take(PheromoneInbox& inbox, uint32_t stamp) {
       const size_t t = w * 64 + static_cast<size_t>(__builtin_ctzll(bits));
       bits &= bits - 1;
       const size_t first = t * kTile;
-      int g = 0, fresh = 0;
-      take_tile(inbox.best_.data() + first, values_.data() + first, stamps_.data() + first, stamp, g, fresh);
-      if (g) {
-        grown += g;
+      if (one_by_one) {
+        for (size_t s = first; s < first + kTile; ++s) {
+          const float b = inbox.b32_[s];
+          if (b > 0.0f) grown += merge(layout_->cell[s], b, stamp);
+          inbox.b32_[s] = 0.0f;
+        }
+        continue;
+      }
+      uint32_t gf;
+      if (!wide_)
+        gf = take16(inbox.b16_.data() + first, v16_.data() + first, s16_.data() + first, static_cast<uint16_t>(stamp));
+      else if (inbox.wide_)
+        gf = take32(inbox.b32_.data() + first, v32_.data() + first, s32_.data() + first, stamp);
+      else
+        gf = take16_to32(inbox.b16_.data() + first, v32_.data() + first, s32_.data() + first, stamp);
+      if (const uint32_t g = gf & 0xffff) {
+        grown += static_cast<int>(g);
         if (stamp > tile_stamp_[t]) raise(static_cast<uint32_t>(t), stamp);
-        if (fresh) ++known_version_;
+        if (gf >> 16) ++known_version_;
       }
     }
   }
   // Single offers (deposits heard); those in a touched tile are done.
   for (uint32_t s : inbox.sparse_) {
-    float& b = inbox.best_[s];
-    if (b > values_[s]) {
-      if (values_[s] == 0.0f) ++known_version_;
-      values_[s] = b;
-      touch(s, stamp);
-      ++grown;
-    }
-    b = 0.0f;
+    const float b = inbox.best(s);
+    if (b > 0.0f) grown += merge(layout_->cell[s], b, stamp);
+    if (inbox.wide_) inbox.b32_[s] = 0.0f; else inbox.b16_[s] = 0;
   }
   inbox.sparse_.clear();
+  // An inbox widened by one tick's offers goes back to its map's width.
+  if (inbox.wide_ && !wide_) {
+    std::vector<float>().swap(inbox.b32_);
+    inbox.b16_.assign(v16_.size(), 0);
+    inbox.wide_ = false;
+  }
   return grown;
 }
 
 PheromoneInbox::PheromoneInbox(const PheromoneMap& like)
-    : layout_(like.layout_), cells_(like.cells_), best_(like.values_.size(), 0.0f),
-      touched_((like.tile_stamp_.size() + 63) / 64, 0) {}
+    : layout_(like.layout_), cells_(like.cells_), wide_(like.wide_),
+      touched_((like.tile_stamp_.size() + 63) / 64, 0) {
+  const size_t slots = static_cast<size_t>(layout_->tiles) * PheromoneMap::kTile;
+  if (wide_) b32_.assign(slots, 0.0f); else b16_.assign(slots, 0);
+}
+
+void PheromoneInbox::widen() {
+  if (wide_) return;
+  b32_.assign(b16_.begin(), b16_.end());
+  std::vector<uint16_t>().swap(b16_);
+  wide_ = true;
+}
 
 bool PheromoneInbox::empty() const {
   for (uint64_t w : touched_)
@@ -227,7 +333,8 @@ bool PheromoneInbox::empty() const {
 }
 
 int PheromoneMap::known_count() const {
-  return static_cast<int>(std::count_if(values_.begin(), values_.end(), [](float v) { return v > 0.0f; }));
+  if (wide_) return static_cast<int>(std::count_if(v32_.begin(), v32_.end(), [](float v) { return v > 0.0f; }));
+  return static_cast<int>(std::count_if(v16_.begin(), v16_.end(), [](uint16_t v) { return v > 0; }));
 }
 
 }  // namespace antsar

@@ -6,15 +6,26 @@
 // contiguous arrays; the changed tiles are found on a list ordered by
 // stamp, so the tiles not sent are not even looked at. The cost of a
 // catch-up does not grow with the map's history or size.
+//
+// Storage width: a map starts narrow, values and stamps in 16 bits, which
+// holds exactly what SPEC's defaults produce (values are whole numbers of
+// deposits, tau = 1, no evaporation) for the first 32,767 ticks (stamps are
+// 2 x tick + 1). The first change the narrow form cannot hold exactly (a
+// fractional or larger value, a stamp above 65,535, evaporation) widens the
+// map to 32-bit floats and stamps, for good, before the change is made; the
+// values seen through this interface are the same either way.
+//
 // Invariants: values are >= 0 and only open cells the agent has heard of are
 // non-zero; merge is idempotent, commutative and associative; a tile's stamp
 // is the largest stamp of its cells; stamps never decrease; the recency list
-// holds exactly the tiles with a stamp > 0, by non-increasing stamp.
+// holds exactly the tiles with a stamp > 0, by non-increasing stamp; a
+// narrow map holds only whole values and stamps <= 65,535.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace antsar {
@@ -27,6 +38,12 @@ struct PheromoneEntry {
 
 class PheromoneInbox;
 
+// Why a map left its 16-bit form, and at which stamp.
+struct MapWidening {
+  uint32_t stamp = 0;  // 0: never widened
+  std::string reason;  // "fractional value", "value above 65535", "stamp above 65535", "evaporation"
+};
+
 class PheromoneMap {
  public:
   // Where each grid cell lives: tiles of 8 x 8 cells, row-major tiles,
@@ -37,32 +54,53 @@ class PheromoneMap {
     std::vector<int32_t> cell;   // slot -> grid index, -1 for padding
   };
   static constexpr int kTile = 64;
+  static constexpr uint32_t kNarrowMax = 65535;  // the largest narrow value or stamp
 
   PheromoneMap() = default;
   explicit PheromoneMap(int cells);  // a map of one row of `cells` cells
-  PheromoneMap(int width, int height);
+  // wide = true starts in the 32-bit form (for tests and comparisons).
+  PheromoneMap(int width, int height, bool wide = false);
 
   int size() const { return cells_; }
-  float value(int cell) const { return values_[layout_->slot[cell]]; }
+  float value(int cell) const {
+    const uint32_t s = layout_->slot[cell];
+    return wide_ ? v32_[s] : static_cast<float>(v16_[s]);
+  }
   bool known(int cell) const { return value(cell) > 0.0f; }
-  uint32_t stamp(int cell) const { return stamps_[layout_->slot[cell]]; }
+  uint32_t stamp(int cell) const {
+    const uint32_t s = layout_->slot[cell];
+    return wide_ ? s32_[s] : s16_[s];
+  }
   // Every value in grid order (a copy).
   std::vector<float> values() const;
+  bool wide() const { return wide_; }
+  const MapWidening& widening() const { return widening_; }
 
   // Adds tau at cell; the change is stamped `stamp` (stamps never decrease).
   void deposit(int cell, float tau, uint32_t stamp);
   // values[cell] = max(values[cell], value); true (and stamped) if it grew.
   bool merge(int cell, float value, uint32_t stamp) {
     const uint32_t s = layout_->slot[cell];
-    if (!(value > values_[s])) return false;  // the common case; also rejects NaN
-    if (values_[s] == 0.0f) ++known_version_;
-    values_[s] = value;
+    if (!wide_) {
+      const float v = static_cast<float>(v16_[s]);
+      if (!(value > v)) return false;  // the common case; also rejects NaN
+      if (!narrow_holds(value, stamp)) return merge_widened(s, value, stamp);
+      if (v == 0.0f) ++known_version_;
+      v16_[s] = static_cast<uint16_t>(value);
+      touch(s, stamp);
+      return true;
+    }
+    if (!(value > v32_[s])) return false;
+    if (v32_[s] == 0.0f) ++known_version_;
+    v32_[s] = value;
     touch(s, stamp);
     return true;
   }
   void merge(std::span<const PheromoneEntry> entries, uint32_t stamp);
-  // Multiplies every value by factor (stamps unchanged: it never adds knowledge).
-  void scale(float factor);
+  // Multiplies every value by factor (stamps unchanged: it never adds
+  // knowledge). Any factor but 1 widens the map (recorded at `stamp`, the
+  // stamp of the tick's own changes).
+  void scale(float factor, uint32_t stamp = 0);
 
   // Appends (cell, current value) for every cell whose latest change has a
   // stamp > since, in the map's tile order. since = 0 gives the whole
@@ -83,15 +121,26 @@ class PheromoneMap {
   // anything derived from that set (the way home) is valid while it holds.
   uint64_t known_version() const { return known_version_; }
 
+  // True if `value` (a whole number <= 65535) and `stamp` fit the narrow form.
+  static bool narrow_holds(float value, uint32_t stamp) {
+    return stamp <= kNarrowMax && value >= 0.0f && value <= static_cast<float>(kNarrowMax) &&
+           value == static_cast<float>(static_cast<uint32_t>(value));
+  }
+
  private:
   void touch(uint32_t slot, uint32_t stamp) {
-    stamps_[slot] = stamp;
+    if (wide_) s32_[slot] = stamp; else s16_[slot] = static_cast<uint16_t>(stamp);
     const uint32_t t = slot / kTile;
     if (stamp > tile_stamp_[t]) raise(t, stamp);
   }
   // Sets tile t's stamp to `stamp` (larger than its own) and moves it to
   // its place in the recency list: the front, since stamps never decrease.
   void raise(uint32_t t, uint32_t stamp);
+  // Converts to the 32-bit form (exact), recording why at `stamp`.
+  void widen(uint32_t stamp, const char* reason);
+  bool merge_widened(uint32_t slot, float value, uint32_t stamp);
+  template <class V, class S>
+  int take_from(PheromoneInbox& inbox, uint32_t stamp, V* values, S* stamps, bool same_width);
 
   // fn(tile) for every tile with a stamp > since, newest first.
   template <class Fn>
@@ -102,19 +151,25 @@ class PheromoneMap {
   friend class PheromoneInbox;
   std::shared_ptr<const Layout> layout_;
   int cells_ = 0;
-  std::vector<float> values_;        // per slot
-  std::vector<uint32_t> stamps_;     // per slot: stamp of the latest change, 0 = never
+  bool wide_ = false;
+  // Per slot, in one of the two forms (the other is empty): the value and
+  // the stamp of the latest change (0 = never).
+  std::vector<uint16_t> v16_, s16_;
+  std::vector<float> v32_;
+  std::vector<uint32_t> s32_;
   std::vector<uint32_t> tile_stamp_; // per tile: the newest stamp of its cells
   // The tiles ever changed as a list by stamp, newest first, so a catch-up
   // visits only the tiles it sends: -1 ends the list.
   std::vector<int32_t> newer_, older_;
   int32_t newest_ = -1;
   uint64_t known_version_ = 0;
+  MapWidening widening_;
 };
 
 // What a receiver is offered during one tick, kept per tile in its map's
 // layout: the largest value offered for each cell (0: nothing). Offering is
-// a maximum, so the order of offers never matters.
+// a maximum, so the order of offers never matters. Narrow (16-bit) until a
+// value it cannot hold is offered.
 // Invariant: a slot holds a non-zero value only if its tile is marked
 // touched or the slot is listed as offered one by one.
 class PheromoneInbox {
@@ -125,17 +180,29 @@ class PheromoneInbox {
   void offer(int cell, float value) {
     if (cell < 0 || cell >= cells_ || !(value > 0.0f)) return;
     const uint32_t s = layout_->slot[cell];
-    if (best_[s] == 0.0f) sparse_.push_back(s);  // merged one by one unless its tile is touched
-    if (value > best_[s]) best_[s] = value;
+    if (!wide_ && !PheromoneMap::narrow_holds(value, 0)) widen();
+    if (wide_) {
+      if (b32_[s] == 0.0f) sparse_.push_back(s);  // merged one by one unless its tile is touched
+      if (value > b32_[s]) b32_[s] = value;
+    } else {
+      if (b16_[s] == 0) sparse_.push_back(s);
+      const auto v = static_cast<uint16_t>(value);
+      if (v > b16_[s]) b16_[s] = v;
+    }
   }
   bool empty() const;
+  bool wide() const { return wide_; }
 
  private:
   friend class PheromoneMap;
   void mark(size_t tile) { touched_[tile / 64] |= uint64_t{1} << (tile % 64); }
+  float best(uint32_t slot) const { return wide_ ? b32_[slot] : static_cast<float>(b16_[slot]); }
+  void widen();  // to 32-bit floats, keeping what was offered
   std::shared_ptr<const PheromoneMap::Layout> layout_;
   int cells_ = 0;
-  std::vector<float> best_;         // per slot
+  bool wide_ = false;
+  std::vector<uint16_t> b16_;       // per slot, narrow
+  std::vector<float> b32_;          // per slot, wide
   std::vector<uint64_t> touched_;   // a bit per tile offered whole
   std::vector<uint32_t> sparse_;    // slots offered one by one
 };

@@ -29,7 +29,7 @@ class Engine {
   Engine(const Scenario& s, const RunOptions& o)
       : scenario_(s), options_(o), grid_(scenario_grid(s)), links_(grid_, s.radio),
         beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents),
-        team_(make_team(s, grid_, beacon_)), medium_(links_, s.agents),
+        team_(make_team(s, grid_, beacon_, o.wide_maps)), medium_(links_, s.agents),
         mission_(links_, grid_.base(), grid_.target(), s.agents, mission_limits(s), s.relay),
         reports_([this](int id) { return id >= 0 && id < n() ? &team_[id] : nullptr; }),
         alive_(s.agents, true), participating_(s.agents, true), dirs_(s.agents), deposits_(grid_.size()) {
@@ -45,6 +45,7 @@ class Engine {
   void move(uint32_t tick);
   void share(uint32_t tick);
   void carry_out(const Orders& orders, int64_t tick);
+  void record_map_storage();
   double team_energy() const {
     double e = 0;
     for (const auto& a : team_) e += a.energy();
@@ -213,6 +214,20 @@ void Engine::carry_out(const Orders& orders, int64_t tick) {
   for (int a : chain.route()) r_.phase2.route_cells.push_back(world_.position(a));
 }
 
+// The first map to leave the 16-bit form names the run's storage.
+void Engine::record_map_storage() {
+  const MapWidening* first = nullptr;
+  for (const auto& a : team_) {
+    const PheromoneMap& m = a.map();
+    if (m.wide() && (!first || m.widening().stamp < first->stamp)) first = &m.widening();
+  }
+  r_.engine.map_storage = first ? "32-bit" : "16-bit";
+  if (first) {
+    r_.engine.widened_at_tick = first->stamp / 2;  // stamps are 2 x tick (+ 1 for merges)
+    r_.engine.widened_because = first->reason;
+  }
+}
+
 RunResult Engine::run() {
   int64_t tick = 0;
   while (mission_.phase() != Phase::Done) {
@@ -244,6 +259,7 @@ RunResult Engine::run() {
   }
   r_.phase2.stopped = mission_.stopped_count();
   r_.total_energy = team_energy();
+  record_map_storage();
   finish_result(r_, scenario_, grid_, world_.positions(), world_.visits(), mission_.states());
   return r_;
 }

@@ -22,6 +22,9 @@ struct RunOptions {
   int threads = 1;
   int64_t progress_every = 0;  // ticks between progress callbacks; 0 = never
   std::function<void(const Progress&)> progress;
+  // Every map in its 32-bit form from the start (the exact slower path the
+  // engine otherwise takes only when the 16-bit form cannot hold a value).
+  bool wide_maps = false;
 };
 
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});

@@ -126,6 +126,14 @@ std::string result_json(const RunResult& r, int indent) {
   j["agents"] = agents;
   j["scenario"] = scenario_json(r.scenario);
   j["scenario"]["max_relay_ticks"] = r.scenario.max_relay_ticks;
+  if (!r.engine.map_storage.empty()) {
+    nlohmann::json e = {{"map_storage", r.engine.map_storage}};
+    if (r.engine.widened_at_tick >= 0) {
+      e["widened_at_tick"] = r.engine.widened_at_tick;
+      e["widened_because"] = r.engine.widened_because;
+    }
+    j["engine"] = e;
+  }
   if (!r.extra_json.empty()) j["emulation"] = nlohmann::json::parse(r.extra_json);
   return j.dump(indent);
 }

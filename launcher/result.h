@@ -63,6 +63,17 @@ struct RunResult {
   int path_length = -1;      // steps of the shortest maze path from S to T
   Scenario scenario;
 
+  // How the in-process engine stored the pheromone maps (SPEC's values are
+  // the same either way; the 16-bit form is the fast one): "16-bit" for the
+  // whole run, or "32-bit" from the tick the first map had to widen, and
+  // why. In the JSON as "engine" (in-process runs only: empty storage is
+  // not written).
+  struct Engine {
+    std::string map_storage;
+    int64_t widened_at_tick = -1;
+    std::string widened_because;
+  } engine;
+
   // Extra JSON object text (e.g. the emulation's own figures), written
   // under "emulation" when not empty.
   std::string extra_json;

@@ -38,13 +38,18 @@ AgentConfig agent_config(const Scenario& s, int width, int height, Cell base, in
   return c;
 }
 
-std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, const Eigen::ArrayXXd& beacon) {
+std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, const Eigen::ArrayXXd& beacon,
+                                       bool wide_maps) {
   std::shared_ptr<const std::vector<float>> prior;
   if (s.model.model == Model::IAAB)
     prior = std::make_shared<const std::vector<float>>(beacon_prior(grid, beacon, s.model.beacon_b));
   std::vector<AgentController> team;
   team.reserve(s.agents);
-  for (int i = 0; i < s.agents; ++i) team.emplace_back(agent_config(s, grid.width(), grid.height(), grid.base(), i, prior));
+  for (int i = 0; i < s.agents; ++i) {
+    AgentConfig c = agent_config(s, grid.width(), grid.height(), grid.base(), i, prior);
+    c.wide_map = wide_maps;
+    team.emplace_back(c);
+  }
   return team;
 }
 

@@ -23,7 +23,8 @@ std::vector<float> beacon_prior(const Grid& grid, const Eigen::ArrayXXd& beacon,
 AgentConfig agent_config(const Scenario& s, int width, int height, Cell base, int id,
                          std::shared_ptr<const std::vector<float>> prior);
 
-std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, const Eigen::ArrayXXd& beacon);
+std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, const Eigen::ArrayXXd& beacon,
+                                       bool wide_maps = false);
 
 // The relay's questions answered by the controllers themselves (each from
 // its own map): how both engines' agents compute what they report.

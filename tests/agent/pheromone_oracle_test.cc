@@ -45,8 +45,10 @@ void expect_same_catch_ups(const PheromoneMap& fast, const LogPheromoneMap& slow
 
 // One random history on a w x h grid, the two maps side by side; every few
 // steps a team of senders offers catch-ups to a receiver through an inbox,
-// which must equal receiving their payloads one by one.
-void run_history(uint64_t seed, int w, int h, uint32_t first_stamp, bool evaporate) {
+// which must equal receiving their payloads one by one. `whole` keeps every
+// value a whole number (what the 16-bit form holds); otherwise merges offer
+// halves, which widen the maps at once.
+void run_history(uint64_t seed, int w, int h, uint32_t first_stamp, bool evaporate, bool whole = false) {
   Rng rng(seed);
   const int cells = w * h;
   PheromoneMap fast(w, h);
@@ -63,7 +65,7 @@ void run_history(uint64_t seed, int w, int h, uint32_t first_stamp, bool evapora
         f.deposit(c, 1.0f, stamp);
         s.deposit(c, 1.0f, stamp);
       } else {
-        const float v = static_cast<float>(rng.below(8)) * 0.5f;
+        const float v = static_cast<float>(rng.below(8)) * (whole ? 1.0f : 0.5f);
         ASSERT_EQ(f.merge(c, v, stamp), s.merge(c, v, stamp));
       }
     };
@@ -119,6 +121,17 @@ void run_history(uint64_t seed, int w, int h, uint32_t first_stamp, bool evapora
         ASSERT_NO_FATAL_FAILURE(expect_same_catch_ups(fast, slow, since));
     }
   }
+  // The width the maps ended in: narrow exactly while the narrow form held.
+  if (whole && !evaporate && stamp <= PheromoneMap::kNarrowMax) {
+    EXPECT_FALSE(fast.wide());
+    for (const auto& m : senders) EXPECT_FALSE(m.wide());
+  }
+  if (first_stamp <= PheromoneMap::kNarrowMax && stamp > PheromoneMap::kNarrowMax + 2 && !evaporate) {
+    EXPECT_TRUE(fast.wide());
+    if (whole) EXPECT_EQ(fast.widening().reason, "stamp above 65535");
+    EXPECT_GT(fast.widening().stamp, 0u);
+  }
+  if (evaporate) EXPECT_TRUE(fast.wide());
 }
 
 // Grid shapes around the 8 x 8 tile: smaller than a tile, exact tiles,
@@ -128,6 +141,21 @@ TEST(PheromoneMapOracle, RandomHistoriesOnEveryShape) {
   for (auto [w, h] : std::vector<std::pair<int, int>>{
            {1, 1}, {3, 5}, {8, 8}, {9, 8}, {8, 9}, {17, 3}, {64, 1}, {1, 40}, {27, 27}, {51, 51}})
     ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 1, false)) << w << " x " << h;
+}
+
+// Whole values only: the maps stay in their 16-bit form, and are exact.
+TEST(PheromoneMapOracle, RandomHistoriesInTheNarrowForm) {
+  uint64_t seed = 50;
+  for (auto [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {8, 8}, {9, 8}, {17, 3}, {27, 27}, {51, 51}})
+    ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 1, false, true)) << w << " x " << h;
+}
+
+// Stamps cross 65,535 in the middle of the history (tick 32,768 of a run):
+// the maps widen there and stay exact on both sides of it.
+TEST(PheromoneMapOracle, StampsCrossingTheNarrowLimitWiden) {
+  uint64_t seed = 60;
+  for (auto [w, h] : std::vector<std::pair<int, int>>{{9, 8}, {27, 27}})
+    ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 65535 - 500, false, true)) << w << " x " << h;
 }
 
 TEST(PheromoneMapOracle, RandomHistoriesWithEvaporation) {
@@ -164,6 +192,58 @@ TEST(PheromoneMapOracle, TheLargestMaze) {
   EXPECT_EQ(other.known_count(), 3);
   EXPECT_TRUE(other.known(w * h - 1));
   EXPECT_FALSE(other.known(0));
+}
+
+// Values past 65,535: the deposit that would overflow widens the map, which
+// then holds the exact value; a peer's fractional value widens on merge.
+TEST(PheromoneMapOracle, ValuesBeyondTheNarrowFormWiden) {
+  PheromoneMap m(10, 10);
+  LogPheromoneMap slow(100);
+  uint32_t stamp = 2;
+  for (int i = 0; i < 65535; ++i) {
+    m.deposit(5, 1.0f, stamp);
+    slow.deposit(5, 1.0f, stamp);
+  }
+  EXPECT_FALSE(m.wide());
+  EXPECT_EQ(m.value(5), 65535.0f);
+  m.deposit(5, 1.0f, stamp + 2);
+  slow.deposit(5, 1.0f, stamp + 2);
+  EXPECT_TRUE(m.wide());
+  EXPECT_EQ(m.widening().reason, "value above 65535");
+  EXPECT_EQ(m.widening().stamp, stamp + 2);
+  ASSERT_NO_FATAL_FAILURE(expect_same(m, slow, 100, "past 65535"));
+
+  PheromoneMap e(10, 10);
+  e.deposit(2, 1.0f, 3);
+  e.scale(1.0f);
+  EXPECT_FALSE(e.wide());
+  e.scale(0.5f);
+  EXPECT_TRUE(e.wide());
+  EXPECT_EQ(e.widening().reason, "evaporation");
+  EXPECT_EQ(e.value(2), 0.5f);
+
+  PheromoneMap a(10, 10), b(10, 10);
+  b.merge(7, 2.5f, 9);
+  EXPECT_TRUE(b.wide());
+  EXPECT_EQ(b.widening().reason, "fractional value");
+  // A narrow receiver offered a wide sender's catch-up widens at take().
+  a.deposit(3, 1.0f, 4);
+  PheromoneInbox inbox(a);
+  EXPECT_EQ(b.offer_since(0, inbox), 1);
+  EXPECT_EQ(a.take(inbox, 11), 1);
+  EXPECT_TRUE(a.wide());
+  EXPECT_EQ(a.value(7), 2.5f);
+  EXPECT_EQ(a.stamp(7), 11u);
+  EXPECT_EQ(a.value(3), 1.0f);
+  EXPECT_TRUE(inbox.empty());
+  // A wide receiver takes a narrow sender's catch-up exactly.
+  PheromoneMap c(10, 10);
+  c.deposit(1, 3.0f, 5);
+  PheromoneInbox to_a(a);
+  EXPECT_EQ(c.offer_since(0, to_a), 1);
+  EXPECT_EQ(a.take(to_a, 13), 1);
+  EXPECT_EQ(a.value(1), 3.0f);
+  EXPECT_FALSE(c.wide());
 }
 
 // The recency list keeps catch-ups exact even for a caller that breaks the

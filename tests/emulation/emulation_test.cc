@@ -59,6 +59,7 @@ json run_sim(const std::vector<std::string>& flags) {
 void expect_same(json sim, json run) {
   ASSERT_TRUE(run.contains("emulation"));
   run.erase("emulation");  // timings and counters of the emulation only
+  sim.erase("engine");      // how the in-process engine stored its maps
   EXPECT_EQ(sim.dump(1), run.dump(1));
 }
 

@@ -143,7 +143,9 @@ TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
   sargs.insert(sargs.end(), flags.begin(), flags.end());
   test::Proc sim = test::start(sargs, testing::TempDir() + "hostile_sim.log");
   test::wait_for(sim, std::chrono::seconds(60));
-  EXPECT_EQ(json::parse(test::slurp(sim_path)).dump(1), run.dump(1));
+  json expected = json::parse(test::slurp(sim_path));
+  expected.erase("engine");  // how the in-process engine stored its maps
+  EXPECT_EQ(expected.dump(1), run.dump(1));
 }
 
 }  // namespace

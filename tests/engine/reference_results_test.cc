@@ -5,6 +5,8 @@
 // mapped coverage), whatever it does to go faster.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <sstream>
 
 #include "launcher/engine.h"
@@ -76,6 +78,60 @@ TEST_P(ReferenceResults, AreKeptToTheLastBit) {
   EXPECT_EQ(r.phase2.hops, ref.hops);
   EXPECT_EQ(r.total_energy, ref.total_energy);
   EXPECT_EQ(r.phase1.mapped_coverage, ref.mapped_coverage);
+}
+
+// The 16-bit maps (the fast path) and the 32-bit ones (the exact fallback)
+// give the same result to the last bit; only the "engine" block says which.
+TEST_P(ReferenceResults, BothMapFormsGiveTheSameResult) {
+  const Scenario s = scenario_of(GetParam().flags);
+  RunOptions wide;
+  wide.wide_maps = true;
+  auto narrow_json = nlohmann::json::parse(result_json(run_scenario(s)));
+  auto wide_json = nlohmann::json::parse(result_json(run_scenario(s, wide)));
+  EXPECT_EQ(wide_json["engine"]["map_storage"], "32-bit");
+  EXPECT_EQ(wide_json["engine"]["widened_because"], "started wide");
+  const bool whole = s.model.evaporation == 0.0;
+  EXPECT_EQ(narrow_json["engine"]["map_storage"], whole ? "16-bit" : "32-bit");
+  narrow_json.erase("engine");
+  wide_json.erase("engine");
+  EXPECT_EQ(narrow_json.dump(1), wide_json.dump(1));
+}
+
+// The engine leaves the 16-bit form exactly when it must, and says so.
+TEST(MapStorage, TheResultNamesWhenAndWhyTheMapsWidened) {
+  struct Want {
+    const char* flags;
+    const char* because;  // nullptr: 16-bit throughout
+    int64_t tick;
+  };
+  for (const Want& w : std::vector<Want>{
+           {"--preset M1 --agents 20 --seed 2", nullptr, -1},
+           {"--preset M1 --agents 20 --evaporation 0.01 --max-ticks 300 --seed 2", "evaporation", 1},
+           {"--preset M1 --agents 20 --tau 0.5 --max-ticks 300 --seed 2", "fractional value", 1},
+           // A run past tick 32,767: stamps (2 x tick + 1) leave 16 bits.
+           {"--preset M5 --agents 2 --model random --stop-after search --max-ticks 33000 --seed 2",
+            "stamp above 65535", 32768},
+       }) {
+    const Scenario s = scenario_of(w.flags);
+    const RunResult r = run_scenario(s);
+    SCOPED_TRACE(w.flags);
+    if (!w.because) {
+      EXPECT_EQ(r.engine.map_storage, "16-bit");
+      EXPECT_EQ(r.engine.widened_at_tick, -1);
+      continue;
+    }
+    ASSERT_GT(r.ticks, w.tick);
+    EXPECT_EQ(r.engine.map_storage, "32-bit");
+    EXPECT_EQ(r.engine.widened_because, w.because);
+    EXPECT_EQ(r.engine.widened_at_tick, w.tick);
+    RunOptions wide;
+    wide.wide_maps = true;
+    auto a = nlohmann::json::parse(result_json(r));
+    auto b = nlohmann::json::parse(result_json(run_scenario(s, wide)));
+    a.erase("engine");
+    b.erase("engine");
+    EXPECT_EQ(a.dump(1), b.dump(1));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(FirstEngine, ReferenceResults, testing::ValuesIn(kReferences), [](const auto& info) {
