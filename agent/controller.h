@@ -30,10 +30,15 @@ enum class AgentState : uint8_t {
 };
 const char* state_name(AgentState s);
 
-// Stamps order map changes: the deposit of tick t is stamp 2t, merges during
-// tick t are stamp 2t + 1 (tick 0 is the start, before any change).
-constexpr uint32_t deposit_stamp(uint32_t tick) { return 2 * tick; }
-constexpr uint32_t merge_stamp(uint32_t tick) { return 2 * tick + 1; }
+// Stamps order map changes: the deposit of tick t is stamp t, merges during
+// tick t are stamp t + 1, and a catch-up during tick t sets the pair's
+// cursor to t. A catch-up reads the post-deposit map, so it sends the
+// deposit of its own tick; the merges of that tick come after it and carry
+// t + 1 > t, as does every later deposit: "changed since the last exchange"
+// is exactly stamp > cursor, although a merge of tick t and the deposit of
+// tick t + 1 share a stamp (tick 0 is the start, before any change).
+constexpr uint32_t deposit_stamp(uint32_t tick) { return tick; }
+constexpr uint32_t merge_stamp(uint32_t tick) { return tick + 1; }
 
 struct AgentConfig {
   int id = 0;

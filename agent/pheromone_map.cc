@@ -117,6 +117,17 @@ std::shared_ptr<const PheromoneMap::Layout> layout_for(int width, int height) {
 
 }  // namespace
 
+const char* tile_kernel_isa() {
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("x86-64-v4")) return "x86-64-v4 (AVX-512)";
+  if (__builtin_cpu_supports("x86-64-v3")) return "x86-64-v3 (AVX2)";
+  return "x86-64 (SSE2)";
+#else
+  return "portable C++";
+#endif
+}
+
 PheromoneMap::PheromoneMap(int cells) : PheromoneMap(cells, cells > 0 ? 1 : 0) {}
 
 PheromoneMap::PheromoneMap(int width, int height, bool wide)

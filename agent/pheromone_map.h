@@ -9,8 +9,8 @@
 //
 // Storage width: a map starts narrow, values and stamps in 16 bits, which
 // holds exactly what SPEC's defaults produce (values are whole numbers of
-// deposits, tau = 1, no evaporation) for the first 32,767 ticks (stamps are
-// 2 x tick + 1). The first change the narrow form cannot hold exactly (a
+// deposits, tau = 1, no evaporation) for the first 65,534 ticks (stamps are
+// at most tick + 1). The first change the narrow form cannot hold exactly (a
 // fractional or larger value, a stamp above 65,535, evaporation) widens the
 // map to 32-bit floats and stamps, for good, before the change is made; the
 // values seen through this interface are the same either way.
@@ -37,6 +37,11 @@ struct PheromoneEntry {
 };
 
 class PheromoneInbox;
+
+// The instruction set the map's tile kernels run on here, picked at load
+// time: "x86-64-v4 (AVX-512)", "x86-64-v3 (AVX2)", "x86-64 (SSE2)" or
+// "portable C++" on other architectures.
+const char* tile_kernel_isa();
 
 // Why a map left its 16-bit form, and at which stamp.
 struct MapWidening {

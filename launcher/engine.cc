@@ -45,7 +45,7 @@ class Engine {
   void move(uint32_t tick);
   void share(uint32_t tick);
   void carry_out(const Orders& orders, int64_t tick);
-  void record_map_storage();
+  void note_map_storage(int64_t tick);
   double team_energy() const {
     double e = 0;
     for (const auto& a : team_) e += a.energy();
@@ -214,17 +214,15 @@ void Engine::carry_out(const Orders& orders, int64_t tick) {
   for (int a : chain.route()) r_.phase2.route_cells.push_back(world_.position(a));
 }
 
-// The first map to leave the 16-bit form names the run's storage.
-void Engine::record_map_storage() {
-  const MapWidening* first = nullptr;
+// The first map to leave the 16-bit form names the run's storage: checked
+// after every tick until one has.
+void Engine::note_map_storage(int64_t tick) {
+  if (r_.engine.widened_at_tick >= 0) return;
   for (const auto& a : team_) {
-    const PheromoneMap& m = a.map();
-    if (m.wide() && (!first || m.widening().stamp < first->stamp)) first = &m.widening();
-  }
-  r_.engine.map_storage = first ? "32-bit" : "16-bit";
-  if (first) {
-    r_.engine.widened_at_tick = first->stamp / 2;  // stamps are 2 x tick (+ 1 for merges)
-    r_.engine.widened_because = first->reason;
+    if (!a.map().wide()) continue;
+    r_.engine.widened_at_tick = a.map().widening().stamp == 0 ? 0 : tick;  // stamp 0: wide from the start
+    r_.engine.widened_because = a.map().widening().reason;
+    return;
   }
 }
 
@@ -236,6 +234,7 @@ RunResult Engine::run() {
     move(t);
     if (scenario_.sharing) share(t);
     carry_out(mission_.after_tick(tick, world_.positions(), alive_, reports_), tick);
+    note_map_storage(tick);
     if (options_.progress && options_.progress_every > 0 && tick % options_.progress_every == 0) {
       Progress p;
       p.tick = tick;
@@ -259,7 +258,7 @@ RunResult Engine::run() {
   }
   r_.phase2.stopped = mission_.stopped_count();
   r_.total_energy = team_energy();
-  record_map_storage();
+  r_.engine.map_storage = r_.engine.widened_at_tick >= 0 ? "32-bit" : "16-bit";
   finish_result(r_, scenario_, grid_, world_.positions(), world_.visits(), mission_.states());
   return r_;
 }

@@ -239,7 +239,9 @@ const std::vector<Key>& keys() {
       t.push_back(k);
     }
     t.push_back(integer<uint64_t>("seed", "run seed (default 1)", 0, INT64_MAX, REF(seed)));
-    t.push_back(integer<int64_t>("max_ticks", "ticks before a run fails (default 100000)", 1, INT64_MAX, REF(max_ticks)));
+    // Map stamps are 32 bits and at most tick + 1: 2^31 - 1 ticks is well inside.
+    t.push_back(integer<int64_t>("max_ticks", "ticks before a run fails (default 100000; at most 2147483647)", 1,
+                                 INT32_MAX, REF(max_ticks)));
     t.push_back(integer<int64_t>("max_relay_ticks",
                                  "ticks from discovery before an open chain fails; 0 = no limit but max_ticks "
                                  "(default 0)",

@@ -108,9 +108,9 @@ TEST(MapStorage, TheResultNamesWhenAndWhyTheMapsWidened) {
            {"--preset M1 --agents 20 --seed 2", nullptr, -1},
            {"--preset M1 --agents 20 --evaporation 0.01 --max-ticks 300 --seed 2", "evaporation", 1},
            {"--preset M1 --agents 20 --tau 0.5 --max-ticks 300 --seed 2", "fractional value", 1},
-           // A run past tick 32,767: stamps (2 x tick + 1) leave 16 bits.
-           {"--preset M5 --agents 2 --model random --stop-after search --max-ticks 33000 --seed 2",
-            "stamp above 65535", 32768},
+           // A run past tick 65,534: stamps (up to tick + 1) leave 16 bits.
+           {"--preset M5 --agents 2 --model random --stop-after search --max-ticks 66000 --seed 2",
+            "stamp above 65535", 65535},
        }) {
     const Scenario s = scenario_of(w.flags);
     const RunResult r = run_scenario(s);
@@ -123,7 +123,13 @@ TEST(MapStorage, TheResultNamesWhenAndWhyTheMapsWidened) {
     ASSERT_GT(r.ticks, w.tick);
     EXPECT_EQ(r.engine.map_storage, "32-bit");
     EXPECT_EQ(r.engine.widened_because, w.because);
-    EXPECT_EQ(r.engine.widened_at_tick, w.tick);
+    // The stamp 65,536 is a merge of tick 65,535 or the deposit of 65,536.
+    if (w.tick == 65535) {
+      EXPECT_GE(r.engine.widened_at_tick, 65535);
+      EXPECT_LE(r.engine.widened_at_tick, 65536);
+    } else {
+      EXPECT_EQ(r.engine.widened_at_tick, w.tick);
+    }
     RunOptions wide;
     wide.wide_maps = true;
     auto a = nlohmann::json::parse(result_json(r));

@@ -52,6 +52,9 @@ TEST(Scenario, UnknownKeyNamesFileLineAndColumn) {
 TEST(Scenario, OutOfRangeValueNamesTheLine) {
   EXPECT_EQ(error_of("\nagents = 0\n"), "exp.toml:2:10: agents must be in [1, 100000], got 0");
   EXPECT_EQ(error_of("layout = 10\n"), "exp.toml:1:10: layout must be in [0, 9], got 10");
+  // The maps' 32-bit stamps (2 x tick + 1) bound a run's length.
+  EXPECT_EQ(error_of("max_ticks = 2147483648\n"),
+            "exp.toml:1:13: max_ticks must be in [1, 2147483647], got 2147483648");
   EXPECT_EQ(error_of("evaporation = 1.5\n"), "exp.toml:1:15: evaporation must be in [0, 1], got 1.5");
 }
 
