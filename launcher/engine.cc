@@ -147,9 +147,11 @@ void Engine::share(uint32_t tick) {
   for_each_agent(static_cast<int>(order_.size()), options_.threads, [&](int k) {
     const int j = order_[k].second;
     PheromoneInbox& inbox = inbox_[j];
-    for (const LinkTable::Link& l : links_.links(grid_.index(world_.position(j)))) {
-      const CellDeposits& d = deposits_[l.cell];
-      inbox.offer(l.cell, d.agent == j ? d.second : d.first);  // never one's own deposit
+    // Deposits are made where the depositors stand: only occupied cells in
+    // range can have one.
+    for (int c : medium_.occupied_in_range(j)) {
+      const CellDeposits& d = deposits_[c];
+      inbox.offer(c, d.agent == j ? d.second : d.first);  // never one's own deposit
     }
     int64_t b = 0;
     for (int i : medium_.newcomers(j)) b += message_bytes(team_[i].catch_up_into(j, tick, inbox));

@@ -43,15 +43,20 @@ void Medium::update(std::span<const Cell> positions, const std::vector<bool>& pa
   // The agents in range of an occupied cell: the occupants of every cell it
   // links to (itself included).
   range_now_.assign(cells * words_, 0);
+  linked_.clear();
+  linked_begin_.assign(cells + 1, 0);
   for (size_t k = 0; k < cells; ++k) {
     Word* out = range_now_.data() + k * words_;
+    linked_begin_[k] = linked_.size();
     for (const LinkTable::Link& l : links_->links(occupied_[k])) {
       const int32_t s = slot_now_[l.cell];
       if (s < 0) continue;
+      linked_.push_back(l.cell);
       const Word* in = occupants_.data() + static_cast<size_t>(s) * words_;
       for (size_t w = 0; w < words_; ++w) out[w] |= in[w];
     }
   }
+  linked_begin_[cells] = linked_.size();
   for (int i = 0; i < n_; ++i) {
     auto& f = fresh_[i];
     f.clear();

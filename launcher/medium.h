@@ -30,6 +30,15 @@ class Medium {
   bool heard(int agent) const { return heard_[agent]; }
   std::span<const int> neighbours(int agent) const;  // built on first use after an update
   std::span<const int> newcomers(int agent) const { return fresh_[agent]; }
+  // The occupied cells the agent's cell links to (its own included), in no
+  // particular order: where everything it hears this tick comes from.
+  // Empty for an agent not participating.
+  std::span<const int> occupied_in_range(int agent) const {
+    const int c = cell_now_[agent];
+    if (c < 0) return {};
+    const auto k = static_cast<size_t>(slot_now_[c]);
+    return std::span<const int>(linked_.data() + linked_begin_[k], linked_begin_[k + 1] - linked_begin_[k]);
+  }
 
  private:
   using Word = uint64_t;
@@ -46,6 +55,10 @@ class Medium {
   std::vector<int32_t> slot_now_, slot_before_;
   std::vector<Word> occupants_, range_now_, range_before_;
   std::vector<int> occupied_, occupied_before_;  // cells occupied, in slot order
+  // Per slot of this update: the occupied cells it links to, as
+  // linked_[linked_begin_[k] .. linked_begin_[k + 1]).
+  std::vector<int> linked_;
+  std::vector<size_t> linked_begin_;
   std::vector<char> heard_;
   std::vector<std::vector<int>> fresh_;
   mutable std::vector<std::vector<int>> now_;
