@@ -1,6 +1,8 @@
 // The radio medium: who hears whom (SPEC section 2), and who is new.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "launcher/medium.h"
 #include "world/maze_io.h"
 
@@ -63,6 +65,27 @@ TEST(Medium, NewcomersAreThoseNotInRangeAtThePreviousUpdate) {
   m.update(std::vector<Cell>{{1, 1}, {2, 1}, {4, 1}}, {true, false, true});
   EXPECT_EQ(heard(m, 0), (std::vector<int>{2}));
   EXPECT_TRUE(heard(m, 1).empty());
+}
+
+// Where an agent's deposits-heard come from: the occupied cells it links
+// to, its own included; two agents on one cell list it once; a cell out of
+// range or an agent not taking part is not listed.
+TEST(Medium, OccupiedCellsInRangeAreTheOccupiedCellsLinked) {
+  const Grid g = parse_maze(kHall, "hall");
+  LinkTable links(g, RadioParams{});
+  Medium m(links, 5);
+  const std::vector<Cell> pos = {{1, 1}, {6, 1}, {6, 1}, {7, 1}, {3, 3}};
+  m.update(pos, {true, true, true, true, false});
+  auto sorted = [&](int agent) {
+    auto s = m.occupied_in_range(agent);
+    std::vector<int> v(s.begin(), s.end());
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  EXPECT_EQ(sorted(0), (std::vector<int>{g.index({1, 1}), g.index({6, 1})}));  // (7,1) is 6 m away
+  EXPECT_EQ(sorted(1), (std::vector<int>{g.index({1, 1}), g.index({6, 1}), g.index({7, 1})}));
+  EXPECT_EQ(sorted(2), sorted(1));
+  EXPECT_TRUE(m.occupied_in_range(4).empty());
 }
 
 }  // namespace
