@@ -32,7 +32,8 @@ class Engine {
         team_(make_team(s, grid_, beacon_, o.wide_maps)), medium_(links_, s.agents),
         mission_(links_, grid_.base(), grid_.target(), s.agents, mission_limits(s), s.relay),
         reports_([this](int id) { return id >= 0 && id < n() ? &team_[id] : nullptr; }),
-        alive_(s.agents, true), participating_(s.agents, true), dirs_(s.agents), deposits_(grid_.size()) {
+        alive_(s.agents, true), participating_(s.agents, true), dirs_(s.agents), deposits_(grid_.size()),
+        placed_(s.agents, 0) {
     inbox_.reserve(team_.size());
     for (const auto& a : team_) inbox_.emplace_back(a.map());
     medium_.update(world_.positions(), participating_);  // tick 0: everyone at S
@@ -69,6 +70,7 @@ class Engine {
   std::vector<CellDeposits> deposits_;    // per grid cell, this tick
   std::vector<int> deposit_cells_;        // cells with a deposit this tick
   std::vector<std::pair<uint32_t, int>> order_;  // (Morton code of the cell, id) of this tick's sharers
+  std::vector<uint32_t> placed_;  // per agent: the last tick it was in order_ (0: never)
   RunResult r_;
   double energy_at_discovery_ = 0, energy_at_close_ = 0;
   std::vector<double> energy_before_return_;
@@ -139,11 +141,27 @@ void Engine::share(uint32_t tick) {
   // Receivers in the Morton order of their cells: neighbours' catch-ups come
   // from the same few senders, whose maps then stay in cache. Every
   // receiver's outcome is independent of the order.
-  order_.clear();
-  for (int j = 0; j < n(); ++j) {
-    if (participating_[j]) order_.push_back({morton(world_.position(j)), j});
+  // Agents move a cell a tick, so last tick's order is nearly sorted: it is
+  // kept (minus those no longer sharing, plus new ones) and insertion-sorted.
+  size_t kept = 0;
+  for (auto& [code, j] : order_) {
+    if (!participating_[j] || placed_[j] != tick - 1) continue;
+    placed_[j] = tick;
+    order_[kept++] = {morton(world_.position(j)), j};
   }
-  std::sort(order_.begin(), order_.end());
+  order_.resize(kept);
+  for (int j = 0; j < n(); ++j) {
+    if (participating_[j] && placed_[j] != tick) {
+      placed_[j] = tick;
+      order_.push_back({morton(world_.position(j)), j});
+    }
+  }
+  for (size_t k = 1; k < order_.size(); ++k) {
+    const auto x = order_[k];
+    size_t m = k;
+    for (; m > 0 && x < order_[m - 1]; --m) order_[m] = order_[m - 1];
+    order_[m] = x;
+  }
   for_each_agent(static_cast<int>(order_.size()), options_.threads, [&](int k) {
     const int j = order_[k].second;
     PheromoneInbox& inbox = inbox_[j];
