@@ -144,8 +144,6 @@ class PheromoneMap {
   // Converts to the 32-bit form (exact), recording why at `stamp`.
   void widen(uint32_t stamp, const char* reason);
   bool merge_widened(uint32_t slot, float value, uint32_t stamp);
-  template <class V, class S>
-  int take_from(PheromoneInbox& inbox, uint32_t stamp, V* values, S* stamps, bool same_width);
 
   // fn(tile) for every tile with a stamp > since, newest first.
   template <class Fn>

@@ -158,8 +158,12 @@ std::string render_svg(const ChartData& c) {
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
     << "\" viewBox=\"0 0 " << W << ' ' << H << "\" font-family=\"Helvetica, Arial, sans-serif\">\n"
     << "<rect x=\"0\" y=\"0\" width=\"" << W << "\" height=\"" << H << "\" fill=\"white\"/>\n";
-  o << "<text x=\"" << num(ml + pw / 2) << "\" y=\"26\" text-anchor=\"middle\" font-size=\"16\" font-weight=\"bold\">"
-    << xml_escape(c.title) << "</text>\n";
+  // The title is centred on the canvas and shrinks to fit its width (a bold
+  // sans-serif letter is about 0.6 em wide).
+  const double title_size =
+      std::clamp((W - 20.0) / (0.6 * std::max<size_t>(c.title.size(), 1)), 9.0, 16.0);
+  o << "<text x=\"" << num(W / 2.0) << "\" y=\"26\" text-anchor=\"middle\" font-size=\"" << num(title_size)
+    << "\" font-weight=\"bold\">" << xml_escape(c.title) << "</text>\n";
 
   // Grid lines and y ticks.
   o << "<g font-size=\"11\" fill=\"#333\">\n";
