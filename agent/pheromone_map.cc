@@ -229,8 +229,7 @@ void PheromoneMap::changes_since(uint32_t since, std::vector<PheromoneEntry>& ou
   std::sort(tiles.begin(), tiles.end());  // the payload lists cells in tile order
   for (size_t t : tiles) {
     for (size_t s = t * kTile; s < (t + 1) * kTile; ++s) {
-      if (wide_ ? s32_[s] > since : s16_[s] > since)
-        out.push_back({static_cast<uint32_t>(cell[s]), wide_ ? v32_[s] : static_cast<float>(v16_[s])});
+      if (slot_stamp(s) > since) out.push_back({static_cast<uint32_t>(cell[s]), slot_value(s)});
     }
   }
 }
@@ -248,9 +247,9 @@ int PheromoneMap::offer_since(uint32_t since, PheromoneInbox& inbox) const {
   if (inbox.layout_ != layout_) {  // another grid: cell by cell
     for_each_tile_since(since, [&](size_t t) {
       for (size_t s = t * kTile; s < (t + 1) * kTile; ++s) {
-        if (wide_ ? s32_[s] > since : s16_[s] > since) {
+        if (slot_stamp(s) > since) {
           ++changed;
-          inbox.offer(layout_->cell[s], wide_ ? v32_[s] : static_cast<float>(v16_[s]));
+          inbox.offer(layout_->cell[s], slot_value(s));
         }
       }
     });

@@ -67,15 +67,9 @@ class PheromoneMap {
   PheromoneMap(int width, int height, bool wide = false);
 
   int size() const { return cells_; }
-  float value(int cell) const {
-    const uint32_t s = layout_->slot[cell];
-    return wide_ ? v32_[s] : static_cast<float>(v16_[s]);
-  }
+  float value(int cell) const { return slot_value(layout_->slot[cell]); }
   bool known(int cell) const { return value(cell) > 0.0f; }
-  uint32_t stamp(int cell) const {
-    const uint32_t s = layout_->slot[cell];
-    return wide_ ? s32_[s] : s16_[s];
-  }
+  uint32_t stamp(int cell) const { return slot_stamp(layout_->slot[cell]); }
   // Every value in grid order (a copy).
   std::vector<float> values() const;
   bool wide() const { return wide_; }
@@ -133,6 +127,9 @@ class PheromoneMap {
   }
 
  private:
+  // A slot's value and stamp in either form.
+  float slot_value(size_t s) const { return wide_ ? v32_[s] : static_cast<float>(v16_[s]); }
+  uint32_t slot_stamp(size_t s) const { return wide_ ? s32_[s] : s16_[s]; }
   void touch(uint32_t slot, uint32_t stamp) {
     if (wide_) s32_[slot] = stamp; else s16_[slot] = static_cast<uint16_t>(stamp);
     const uint32_t t = slot / kTile;
@@ -194,7 +191,6 @@ class PheromoneInbox {
     }
   }
   bool empty() const;
-  bool wide() const { return wide_; }
 
  private:
   friend class PheromoneMap;
