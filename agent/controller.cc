@@ -22,7 +22,7 @@ const char* state_name(AgentState s) {
 AgentController::AgentController(const AgentConfig& config)
     : config_(config),
       rng_(Rng::stream(config.run_seed, static_cast<uint64_t>(config.id))),
-      map_(config.width, config.height, config.wide_map),
+      map_(config.width, config.height, config.wide_map, config.map_layout),
       last_exchange_(static_cast<size_t>(std::max(config.agents, 0)), 0),
       pos_(config.base) {}
 
@@ -177,8 +177,12 @@ void AgentController::catch_up(std::span<const int> peers, uint32_t tick, std::v
 
 int AgentController::catch_up_into(int peer, uint32_t tick, PheromoneInbox& inbox) {
   if (peer < 0 || peer >= static_cast<int>(last_exchange_.size())) return 0;
-  const int size = map_.offer_since(last_exchange_[peer], inbox);
-  last_exchange_[peer] = deposit_stamp(tick);
+  return catch_up_kept(last_exchange_[peer], tick, inbox);
+}
+
+int AgentController::catch_up_kept(uint32_t& cursor, uint32_t tick, PheromoneInbox& inbox) const {
+  const int size = map_.offer_since(cursor, inbox);
+  cursor = deposit_stamp(tick);
   return size;
 }
 

@@ -55,6 +55,10 @@ struct AgentConfig {
   // Start the map in its 32-bit form (it starts 16-bit and widens by itself
   // when it must; the values are the same either way). For comparisons.
   bool wide_map = false;
+  // Where the map stores its cells (null: plain 8 x 8 tiles). Storage only:
+  // no decision depends on it. The in-process engine, which knows the maze,
+  // gives the team one compact layout of the open cells.
+  std::shared_ptr<const PheromoneMap::Layout> map_layout;
 };
 
 class AgentController {
@@ -94,6 +98,11 @@ class AgentController {
   // the peer's `inbox` (PheromoneMap::offer_since), returns its size in
   // entries and records this tick as that exchange.
   int catch_up_into(int peer, uint32_t tick, PheromoneInbox& inbox);
+  // The same for a pair whose exchange record the caller keeps (the
+  // in-process engine keeps them by receiver, where its loop reads them):
+  // `cursor` is the stamp of the pair's last catch-up (0: never) and is set
+  // to this tick's. The agent's own records are neither read nor written.
+  int catch_up_kept(uint32_t& cursor, uint32_t tick, PheromoneInbox& inbox) const;
   // Merges everything offered to `inbox` during tick `tick` and empties it.
   void take(PheromoneInbox& inbox, uint32_t tick) { map_.take(inbox, merge_stamp(tick)); }
   // Merges entries received during tick `tick`. Entries naming cells outside

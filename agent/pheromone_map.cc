@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <utility>
+
+#include "world/cell.h"
 
 namespace antsar {
 namespace {
@@ -87,7 +90,7 @@ const char* widening_reason(float value, uint32_t stamp) {
   return "fractional value";
 }
 
-std::shared_ptr<const PheromoneMap::Layout> make_layout(int width, int height) {
+std::shared_ptr<const PheromoneMap::Layout> make_tile_layout(int width, int height) {
   auto l = std::make_shared<PheromoneMap::Layout>();
   l->width = std::max(width, 0);
   l->height = std::max(height, 0);
@@ -105,17 +108,43 @@ std::shared_ptr<const PheromoneMap::Layout> make_layout(int width, int height) {
   return l;
 }
 
-// One layout per grid size, shared by the whole team.
-std::shared_ptr<const PheromoneMap::Layout> layout_for(int width, int height) {
+}  // namespace
+
+std::shared_ptr<const PheromoneMap::Layout> PheromoneMap::tile_layout(int width, int height) {
   static std::mutex mu;
-  static std::map<std::pair<int, int>, std::shared_ptr<const PheromoneMap::Layout>> cache;
+  static std::map<std::pair<int, int>, std::shared_ptr<const Layout>> cache;
   std::lock_guard<std::mutex> lock(mu);
   auto& l = cache[{width, height}];
-  if (!l) l = make_layout(width, height);
+  if (!l) l = make_tile_layout(width, height);
   return l;
 }
 
-}  // namespace
+std::shared_ptr<const PheromoneMap::Layout> PheromoneMap::compact_layout(int width, int height,
+                                                                         std::span<const int> first) {
+  auto l = std::make_shared<Layout>();
+  l->width = std::max(width, 0);
+  l->height = std::max(height, 0);
+  const int cells = l->width * l->height;
+  std::vector<uint8_t> is_first(cells, 0);
+  for (int c : first)
+    if (c >= 0 && c < cells) is_first[c] = 1;
+  l->slot.resize(cells);
+  // Each group in Morton order from the next tile boundary on.
+  for (const uint8_t group : {uint8_t{1}, uint8_t{0}}) {
+    std::vector<std::pair<uint32_t, int>> order;
+    for (int c = 0; c < cells; ++c)
+      if (is_first[c] == group) order.push_back({morton_code({c % l->width, c / l->width}), c});
+    std::sort(order.begin(), order.end());
+    size_t s = l->cell.size();
+    l->cell.resize(s + (order.size() + kTile - 1) / kTile * kTile, -1);
+    for (const auto& [code, c] : order) {
+      l->slot[c] = static_cast<uint32_t>(s);
+      l->cell[s++] = c;
+    }
+  }
+  l->tiles = static_cast<int>(l->cell.size() / kTile);
+  return l;
+}
 
 const char* tile_kernel_isa() {
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
@@ -130,9 +159,13 @@ const char* tile_kernel_isa() {
 
 PheromoneMap::PheromoneMap(int cells) : PheromoneMap(cells, cells > 0 ? 1 : 0) {}
 
-PheromoneMap::PheromoneMap(int width, int height, bool wide)
-    : layout_(layout_for(width, height)), cells_(std::max(width, 0) * std::max(height, 0)), wide_(wide),
+PheromoneMap::PheromoneMap(int width, int height, bool wide, std::shared_ptr<const Layout> layout)
+    : layout_(layout ? std::move(layout) : tile_layout(width, height)),
+      cells_(std::max(width, 0) * std::max(height, 0)), wide_(wide),
       tile_stamp_(layout_->tiles, 0), newer_(layout_->tiles, -1), older_(layout_->tiles, -1) {
+  if (layout_->slot.size() != static_cast<size_t>(cells_))
+    throw std::invalid_argument("pheromone map: a layout of " + std::to_string(layout_->slot.size()) +
+                                " cells for a grid of " + std::to_string(cells_));
   const size_t slots = static_cast<size_t>(layout_->tiles) * kTile;
   if (wide_) {
     v32_.assign(slots, 0.0f);

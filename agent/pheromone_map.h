@@ -1,11 +1,14 @@
 // An agent's pheromone map: one value per grid cell, merged with peers by
 // cell-wise maximum. There is no change log: every cell carries the stamp of
-// its latest change, and cells are stored in tiles of 8 x 8 that carry the
+// its latest change, and cells are stored in tiles of 64 that carry the
 // newest stamp of their cells, so "every cell changed since stamp s" (a
 // catch-up) visits only the tiles changed since s, reading two small
 // contiguous arrays; the changed tiles are found on a list ordered by
 // stamp, so the tiles not sent are not even looked at. The cost of a
 // catch-up does not grow with the map's history or size.
+//
+// The placement of cells in tiles is the map's Layout: plain 8 x 8 tiles, or
+// a compact one given by whoever knows which cells will be used.
 //
 // Storage width: a map starts narrow, values and stamps in 16 bits, which
 // holds exactly what SPEC's defaults produce (values are whole numbers of
@@ -51,8 +54,12 @@ struct MapWidening {
 
 class PheromoneMap {
  public:
-  // Where each grid cell lives: tiles of 8 x 8 cells, row-major tiles,
-  // row-major cells inside a tile. Shared by every map of one grid size.
+  // Where each grid cell lives: slots in tiles of kTile, a tile's stamp the
+  // newest of its cells. Every placement is exact (no value read through a
+  // map depends on it); a compact one, with the cells that get values close
+  // together, makes a catch-up visit fewer tiles and the maps smaller.
+  // Invariant: slot and cell are inverse on the grid's cells; the other
+  // slots (padding) hold -1 and never a value.
   struct Layout {
     int width = 0, height = 0, tiles = 0;
     std::vector<uint32_t> slot;  // grid index -> slot
@@ -61,10 +68,22 @@ class PheromoneMap {
   static constexpr int kTile = 64;
   static constexpr uint32_t kNarrowMax = 65535;  // the largest narrow value or stamp
 
+  // The plain layout, which needs nothing but the grid size: tiles of 8 x 8
+  // cells, row-major tiles, row-major cells inside a tile. One per grid
+  // size, shared.
+  static std::shared_ptr<const Layout> tile_layout(int width, int height);
+  // A compact layout: the cells `first` names (grid indices; say, the maze's
+  // open cells, the only ones agents stand on) in Morton order, 64 to a
+  // tile, then every other cell likewise in tiles of its own. Indices out of
+  // the grid or repeated are ignored.
+  static std::shared_ptr<const Layout> compact_layout(int width, int height, std::span<const int> first);
+
   PheromoneMap() = default;
   explicit PheromoneMap(int cells);  // a map of one row of `cells` cells
   // wide = true starts in the 32-bit form (for tests and comparisons).
-  PheromoneMap(int width, int height, bool wide = false);
+  // layout: null for tile_layout(width, height); else one of that size.
+  PheromoneMap(int width, int height, bool wide = false, std::shared_ptr<const Layout> layout = nullptr);
+  const std::shared_ptr<const Layout>& layout() const { return layout_; }
 
   int size() const { return cells_; }
   float value(int cell) const { return slot_value(layout_->slot[cell]); }

@@ -29,11 +29,11 @@ class Engine {
   Engine(const Scenario& s, const RunOptions& o)
       : scenario_(s), options_(o), grid_(scenario_grid(s)), links_(grid_, s.radio),
         beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents),
-        team_(make_team(s, grid_, beacon_, o.wide_maps)), medium_(links_, s.agents),
+        team_(make_team(s, grid_, beacon_, o.wide_maps, o.plain_map_layout)), medium_(links_, s.agents),
         mission_(links_, grid_.base(), grid_.target(), s.agents, mission_limits(s), s.relay),
         reports_([this](int id) { return id >= 0 && id < n() ? &team_[id] : nullptr; }),
         alive_(s.agents, true), participating_(s.agents, true), dirs_(s.agents), deposits_(grid_.size()),
-        placed_(s.agents, 0) {
+        placed_(s.agents, 0), cursors_(static_cast<size_t>(s.agents) * s.agents, 0) {
     inbox_.reserve(team_.size());
     for (const auto& a : team_) inbox_.emplace_back(a.map());
     medium_.update(world_.positions(), participating_);  // tick 0: everyone at S
@@ -71,24 +71,13 @@ class Engine {
   std::vector<int> deposit_cells_;        // cells with a deposit this tick
   std::vector<std::pair<uint32_t, int>> order_;  // (Morton code of the cell, id) of this tick's sharers
   std::vector<uint32_t> placed_;  // per agent: the last tick it was in order_ (0: never)
+  // Every pair's exchange record (the stamp of its last catch-up), row j
+  // holding what j's senders keep of j: a receiver's loop reads one row.
+  std::vector<uint32_t> cursors_;
   RunResult r_;
   double energy_at_discovery_ = 0, energy_at_close_ = 0;
   std::vector<double> energy_before_return_;
 };
-
-// The cell's Morton code: x and y bits interleaved, so cells close in the
-// maze are close in this order.
-uint32_t morton(Cell c) {
-  auto spread = [](uint32_t v) {
-    v &= 0xffff;
-    v = (v | (v << 8)) & 0x00ff00ff;
-    v = (v | (v << 4)) & 0x0f0f0f0f;
-    v = (v | (v << 2)) & 0x33333333;
-    v = (v | (v << 1)) & 0x55555555;
-    return v;
-  };
-  return spread(static_cast<uint32_t>(c.x)) | (spread(static_cast<uint32_t>(c.y)) << 1);
-}
 
 // fn(i) for every agent, on `threads` threads (each agent's work touches
 // only its own state). One thread calls no OpenMP at all: a serial parallel
@@ -147,13 +136,13 @@ void Engine::share(uint32_t tick) {
   for (auto& [code, j] : order_) {
     if (!participating_[j] || placed_[j] != tick - 1) continue;
     placed_[j] = tick;
-    order_[kept++] = {morton(world_.position(j)), j};
+    order_[kept++] = {morton_code(world_.position(j)), j};
   }
   order_.resize(kept);
   for (int j = 0; j < n(); ++j) {
     if (participating_[j] && placed_[j] != tick) {
       placed_[j] = tick;
-      order_.push_back({morton(world_.position(j)), j});
+      order_.push_back({morton_code(world_.position(j)), j});
     }
   }
   for (size_t k = 1; k < order_.size(); ++k) {
@@ -172,7 +161,8 @@ void Engine::share(uint32_t tick) {
       inbox.offer(c, d.agent == j ? d.second : d.first);  // never one's own deposit
     }
     int64_t b = 0;
-    for (int i : medium_.newcomers(j)) b += message_bytes(team_[i].catch_up_into(j, tick, inbox));
+    uint32_t* row = cursors_.data() + static_cast<size_t>(j) * n();
+    for (int i : medium_.newcomers(j)) b += message_bytes(team_[i].catch_up_kept(row[i], tick, inbox));
     sizes_[j] = b;
   });
   int64_t sent = 0, bytes = 0;

@@ -25,6 +25,10 @@ struct RunOptions {
   // Every map in its 32-bit form from the start (the exact slower path the
   // engine otherwise takes only when the 16-bit form cannot hold a value).
   bool wide_maps = false;
+  // The maps in plain 8 x 8 tiles, as the agent processes keep them, instead
+  // of the compact layout of the maze's open cells (storage only: the
+  // results are the same).
+  bool plain_map_layout = false;
 };
 
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});

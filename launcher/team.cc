@@ -39,15 +39,21 @@ AgentConfig agent_config(const Scenario& s, int width, int height, Cell base, in
 }
 
 std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, const Eigen::ArrayXXd& beacon,
-                                       bool wide_maps) {
+                                       bool wide_maps, bool plain_layout) {
   std::shared_ptr<const std::vector<float>> prior;
   if (s.model.model == Model::IAAB)
     prior = std::make_shared<const std::vector<float>>(beacon_prior(grid, beacon, s.model.beacon_b));
+  std::vector<int> open;
+  for (int c = 0; c < grid.size(); ++c)
+    if (grid.open(grid.cell(c))) open.push_back(c);
+  const auto layout = plain_layout ? PheromoneMap::tile_layout(grid.width(), grid.height())
+                                   : PheromoneMap::compact_layout(grid.width(), grid.height(), open);
   std::vector<AgentController> team;
   team.reserve(s.agents);
   for (int i = 0; i < s.agents; ++i) {
     AgentConfig c = agent_config(s, grid.width(), grid.height(), grid.base(), i, prior);
     c.wide_map = wide_maps;
+    c.map_layout = layout;
     team.emplace_back(c);
   }
   return team;

@@ -23,8 +23,11 @@ std::vector<float> beacon_prior(const Grid& grid, const Eigen::ArrayXXd& beacon,
 AgentConfig agent_config(const Scenario& s, int width, int height, Cell base, int id,
                          std::shared_ptr<const std::vector<float>> prior);
 
+// The in-process team. Its maps share one compact layout of the grid's
+// open cells (plain_layout: 8 x 8 tiles instead) and start 16-bit (wide_maps:
+// 32-bit).
 std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, const Eigen::ArrayXXd& beacon,
-                                       bool wide_maps = false);
+                                       bool wide_maps = false, bool plain_layout = false);
 
 // The relay's questions answered by the controllers themselves (each from
 // its own map): how both engines' agents compute what they report.

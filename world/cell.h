@@ -54,4 +54,18 @@ constexpr Dir opposite(Dir d) {
 
 const char* dir_name(Dir d);
 
+// The cell's Morton (Z-order) code: the bits of x and y interleaved, so
+// cells close in the maze are mostly close in this order. x, y in 0..65535.
+constexpr uint32_t morton_code(Cell c) {
+  auto spread = [](uint32_t v) {
+    v &= 0xffff;
+    v = (v | (v << 8)) & 0x00ff00ff;
+    v = (v | (v << 4)) & 0x0f0f0f0f;
+    v = (v | (v << 2)) & 0x33333333;
+    v = (v | (v << 1)) & 0x55555555;
+    return v;
+  };
+  return spread(static_cast<uint32_t>(c.x)) | (spread(static_cast<uint32_t>(c.y)) << 1);
+}
+
 }  // namespace antsar

@@ -10,6 +10,7 @@
 
 #include "agent/pheromone_map.h"
 #include "tests/agent/log_pheromone_map.h"
+#include "world/cell.h"
 #include "world/rng.h"
 
 namespace antsar {
@@ -48,12 +49,16 @@ void expect_same_catch_ups(const PheromoneMap& fast, const LogPheromoneMap& slow
 // which must equal receiving their payloads one by one. `whole` keeps every
 // value a whole number (what the 16-bit form holds); otherwise merges offer
 // halves, which widen the maps at once.
-void run_history(uint64_t seed, int w, int h, uint32_t first_stamp, bool evaporate, bool whole = false) {
+// `layout`: the maps' layout (null: plain tiles); `sender_layout`: the
+// senders' own, if it differs (catch-ups then go cell by cell).
+void run_history(uint64_t seed, int w, int h, uint32_t first_stamp, bool evaporate, bool whole = false,
+                 std::shared_ptr<const PheromoneMap::Layout> layout = nullptr,
+                 std::shared_ptr<const PheromoneMap::Layout> sender_layout = nullptr) {
   Rng rng(seed);
   const int cells = w * h;
-  PheromoneMap fast(w, h);
+  PheromoneMap fast(w, h, false, layout);
   LogPheromoneMap slow(cells);
-  std::vector<PheromoneMap> senders(3, PheromoneMap(w, h));
+  std::vector<PheromoneMap> senders(3, PheromoneMap(w, h, false, sender_layout ? sender_layout : layout));
   std::vector<LogPheromoneMap> senders_slow(3, LogPheromoneMap(cells));
   uint32_t stamp = first_stamp;
   std::vector<uint32_t> cursors(3, 0);
@@ -110,7 +115,9 @@ void run_history(uint64_t seed, int w, int h, uint32_t first_stamp, bool evapora
       // The same cells grew (a cell offered twice grows once in the inbox).
       EXPECT_LE(grown, grown_slow);
       ASSERT_NO_FATAL_FAILURE(expect_same(fast, slow, cells, "after take"));
-      if (fast.known_count() != known_before) EXPECT_NE(fast.known_version(), before);
+      if (fast.known_count() != known_before) {
+        EXPECT_NE(fast.known_version(), before);
+      }
       stamp += 2;
     }
     if (rng.below(3) == 0) ++stamp;
@@ -128,10 +135,72 @@ void run_history(uint64_t seed, int w, int h, uint32_t first_stamp, bool evapora
   }
   if (first_stamp <= PheromoneMap::kNarrowMax && stamp > PheromoneMap::kNarrowMax + 2 && !evaporate) {
     EXPECT_TRUE(fast.wide());
-    if (whole) EXPECT_EQ(fast.widening().reason, "stamp above 65535");
+    if (whole) {
+      EXPECT_EQ(fast.widening().reason, "stamp above 65535");
+    }
     EXPECT_GT(fast.widening().stamp, 0u);
   }
-  if (evaporate) EXPECT_TRUE(fast.wide());
+  if (evaporate) {
+    EXPECT_TRUE(fast.wide());
+  }
+}
+
+// A random share of a grid's cells, as a maze's open cells would be.
+std::vector<int> some_cells(uint64_t seed, int cells) {
+  Rng rng(seed);
+  std::vector<int> out;
+  for (int c = 0; c < cells; ++c)
+    if (rng.below(2) == 0) out.push_back(c);
+  return out;
+}
+
+// Compact layouts (a random half of the cells first, then the rest): the
+// histories touch cells of both groups and stay exact, narrow and wide,
+// also between maps of different layouts (exchanged cell by cell).
+TEST(PheromoneMapOracle, RandomHistoriesOnCompactLayouts) {
+  uint64_t seed = 200;
+  for (auto [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {9, 8}, {17, 3}, {51, 51}}) {
+    const auto compact = PheromoneMap::compact_layout(w, h, some_cells(seed, w * h));
+    ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 1, false, false, compact)) << w << " x " << h;
+    ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 1, false, true, compact)) << w << " x " << h;
+    ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 65535 - 500, false, true, compact)) << w << " x " << h;
+    ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 1, true, false, compact)) << w << " x " << h;
+    ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 1, false, true, compact, PheromoneMap::tile_layout(w, h)))
+        << w << " x " << h;
+  }
+}
+
+// A compact layout places the named cells first, in Morton order, 64 to a
+// tile, then the rest from the next tile on; slot and cell are inverse.
+TEST(PheromoneMapLayout, CompactLayoutPlacesTheNamedCellsFirst) {
+  const int w = 20, h = 15;
+  std::vector<int> first = some_cells(9, w * h);
+  const size_t named = first.size();
+  first.push_back(first.front());  // repeated: ignored
+  first.push_back(-3);             // outside: ignored
+  first.push_back(w * h);
+  const auto l = PheromoneMap::compact_layout(w, h, first);
+  const size_t first_tiles = (named + 63) / 64, rest_tiles = (w * h - named + 63) / 64;
+  ASSERT_EQ(l->tiles, static_cast<int>(first_tiles + rest_tiles));
+  ASSERT_EQ(l->slot.size(), static_cast<size_t>(w * h));
+  ASSERT_EQ(l->cell.size(), static_cast<size_t>(l->tiles) * 64);
+  std::vector<uint8_t> is_first(w * h, 0);
+  for (size_t k = 0; k < named; ++k) is_first[first[k]] = 1;
+  for (int c = 0; c < w * h; ++c) {
+    ASSERT_EQ(l->cell[l->slot[c]], c);
+    if (is_first[c]) {
+      EXPECT_LT(l->slot[c], named) << c;
+    } else {
+      EXPECT_GE(l->slot[c], first_tiles * 64) << c;
+    }
+  }
+  int padding = 0;
+  for (size_t s = 0; s + 1 < named; ++s)
+    EXPECT_LT(morton_code({l->cell[s] % w, l->cell[s] / w}), morton_code({l->cell[s + 1] % w, l->cell[s + 1] / w}));
+  for (int32_t c : l->cell) padding += c < 0;
+  EXPECT_EQ(padding, l->tiles * 64 - w * h);
+  // A layout of another grid size is refused.
+  EXPECT_THROW(PheromoneMap(w + 1, h, false, l), std::invalid_argument);
 }
 
 // Grid shapes around the 8 x 8 tile: smaller than a tile, exact tiles,

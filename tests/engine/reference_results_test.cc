@@ -97,6 +97,19 @@ TEST_P(ReferenceResults, BothMapFormsGiveTheSameResult) {
   EXPECT_EQ(narrow_json.dump(1), wide_json.dump(1));
 }
 
+// The compact layout of the open cells (the engine's) and the plain 8 x 8
+// tiles (the agent processes') give the same result to the last bit, in
+// both map forms.
+TEST_P(ReferenceResults, BothMapLayoutsGiveTheSameResult) {
+  const Scenario s = scenario_of(GetParam().flags);
+  for (const bool wide : {false, true}) {
+    RunOptions compact, plain;
+    compact.wide_maps = plain.wide_maps = wide;
+    plain.plain_map_layout = true;
+    EXPECT_EQ(result_json(run_scenario(s, compact)), result_json(run_scenario(s, plain))) << "wide " << wide;
+  }
+}
+
 // The engine leaves the 16-bit form exactly when it must, and says so.
 TEST(MapStorage, TheResultNamesWhenAndWhyTheMapsWidened) {
   struct Want {
