@@ -154,6 +154,14 @@ void Engine::share(uint32_t tick) {
   for_each_agent(static_cast<int>(order_.size()), options_.threads, [&](int k) {
     const int j = order_[k].second;
     PheromoneInbox& inbox = inbox_[j];
+    if (k + 1 < static_cast<int>(order_.size())) {  // the next receiver's exchange records, ahead of need
+      const int next = order_[k + 1].second;
+      const uint32_t* row = cursors_.data() + static_cast<size_t>(next) * n();
+      for (int i : medium_.newcomers(next)) {
+        __builtin_prefetch(row + i);
+        team_[i].map().prefetch();
+      }
+    }
     // Deposits are made where the depositors stand: only occupied cells in
     // range can have one.
     for (int c : medium_.occupied_in_range(j)) {
