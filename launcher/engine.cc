@@ -162,16 +162,17 @@ void Engine::share(uint32_t tick) {
         team_[i].map().prefetch();
       }
     }
-    // Deposits are made where the depositors stand: only occupied cells in
-    // range can have one.
-    for (int c : medium_.occupied_in_range(j)) {
-      const CellDeposits& d = deposits_[c];
-      inbox.offer(c, d.agent == j ? d.second : d.first);  // never one's own deposit
-    }
     int64_t b = 0;
     uint32_t* row = cursors_.data() + static_cast<size_t>(j) * n();
     for (int i : medium_.newcomers(j)) b += message_bytes(team_[i].catch_up_kept(row[i], tick, inbox));
     sizes_[j] = b;
+    // Deposits are made where the depositors stand: only occupied cells in
+    // range can have one. (After the catch-ups, whose tiles around here
+    // have brought the inbox into the cache.)
+    for (int c : medium_.occupied_in_range(j)) {
+      const CellDeposits& d = deposits_[c];
+      inbox.offer(c, d.agent == j ? d.second : d.first);  // never one's own deposit
+    }
   });
   int64_t sent = 0, bytes = 0;
   for (int j = 0; j < n(); ++j) {

@@ -7,7 +7,7 @@ namespace antsar {
 Medium::Medium(const LinkTable& links, int agents)
     : links_(&links), n_(agents), words_((static_cast<size_t>(std::max(agents, 0)) + 63) / 64),
       cell_now_(agents, -1), cell_before_(agents, -1), slot_now_(links.grid().size(), -1),
-      slot_before_(links.grid().size(), -1), heard_(agents, 0), fresh_(agents), now_(agents) {}
+      slot_before_(links.grid().size(), -1), heard_(agents, 0), fresh_begin_(agents + 1, 0), now_(agents) {}
 
 const Medium::Word* Medium::range_of(int agent, const std::vector<int>& cell_of,
                                      const std::vector<int32_t>& slot_of, const std::vector<Word>& bits) const {
@@ -57,9 +57,9 @@ void Medium::update(std::span<const Cell> positions, const std::vector<bool>& pa
     }
   }
   linked_begin_[cells] = linked_.size();
+  fresh_.clear();
   for (int i = 0; i < n_; ++i) {
-    auto& f = fresh_[i];
-    f.clear();
+    fresh_begin_[i] = fresh_.size();
     heard_[i] = 0;
     const Word* now = range_of(i, cell_now_, slot_now_, range_now_);
     if (!now) continue;
@@ -71,11 +71,12 @@ void Medium::update(std::span<const Cell> positions, const std::vector<bool>& pa
       const Word others = w == static_cast<size_t>(i / 64) ? now[w] & ~self : now[w];
       heard_[i] |= others != 0;
       while (bits) {
-        f.push_back(static_cast<int>(w * 64) + __builtin_ctzll(bits));
+        fresh_.push_back(static_cast<int>(w * 64) + __builtin_ctzll(bits));
         bits &= bits - 1;
       }
     }
   }
+  fresh_begin_[n_] = fresh_.size();
   lists_built_ = false;
 }
 

@@ -29,7 +29,9 @@ class Medium {
   // Whether anyone is in range of the agent.
   bool heard(int agent) const { return heard_[agent]; }
   std::span<const int> neighbours(int agent) const;  // built on first use after an update
-  std::span<const int> newcomers(int agent) const { return fresh_[agent]; }
+  std::span<const int> newcomers(int agent) const {
+    return std::span<const int>(fresh_.data() + fresh_begin_[agent], fresh_begin_[agent + 1] - fresh_begin_[agent]);
+  }
   // The occupied cells the agent's cell links to (its own included), in no
   // particular order: where everything it hears this tick comes from.
   // Empty for an agent not participating.
@@ -60,7 +62,9 @@ class Medium {
   std::vector<int> linked_;
   std::vector<size_t> linked_begin_;
   std::vector<char> heard_;
-  std::vector<std::vector<int>> fresh_;
+  // Per agent its newcomers, as fresh_[fresh_begin_[i] .. fresh_begin_[i + 1]).
+  std::vector<int> fresh_;
+  std::vector<size_t> fresh_begin_;
   mutable std::vector<std::vector<int>> now_;
   mutable bool lists_built_ = false;
 };
