@@ -179,6 +179,10 @@ PheromoneMap::PheromoneMap(int width, int height, bool wide, std::shared_ptr<con
 
 void PheromoneMap::raise(uint32_t tile, uint32_t stamp) {
   const auto t = static_cast<int32_t>(tile);
+  if (t == newest_) {  // the common case: already at the front
+    tile_stamp_[t] = stamp;
+    return;
+  }
   const bool listed = tile_stamp_[t] > 0;
   tile_stamp_[t] = stamp;
   if (listed) {  // unlink

@@ -7,15 +7,22 @@ WorldState::WorldState(const Grid& grid, const Eigen::ArrayXXd& beacon, int agen
   open_ = std::max(1, grid.open_count());
   visits_[grid.index(grid.base())] = static_cast<uint32_t>(agents);
   covered_ = 1;
+  open_mask_.assign(grid.size(), 0);
+  rssi_.assign(grid.size(), 0.0);
+  for (int c = 0; c < grid.size(); ++c) {
+    const Cell at = grid.cell(c);
+    for (Dir d : kSteps)
+      if (grid.open(step(at, d))) open_mask_[c] |= static_cast<uint8_t>(1u << (static_cast<int>(d) - 1));
+    rssi_[c] = beacon(at.y, at.x);
+  }
 }
 
 Sense WorldState::sense(int agent) const {
   Sense s;
   s.pos = pos_[agent];
-  for (Dir d : kSteps) {
-    if (grid_->open(step(s.pos, d))) s.open_mask |= static_cast<uint8_t>(1u << (static_cast<int>(d) - 1));
-  }
-  s.rssi = (*beacon_)(s.pos.y, s.pos.x);
+  const int c = grid_->index(s.pos);
+  s.open_mask = open_mask_[c];
+  s.rssi = rssi_[c];
   s.on_target = s.pos == grid_->target();
   return s;
 }

@@ -36,6 +36,10 @@ class WorldState {
   const Eigen::ArrayXXd* beacon_;
   std::vector<Cell> pos_;
   std::vector<uint32_t> visits_;
+  // Per grid cell: which of its four neighbours are open (Sense::open_mask)
+  // and its beacon strength, read once at the start.
+  std::vector<uint8_t> open_mask_;
+  std::vector<double> rssi_;
   int64_t steps_ = 0;
   int covered_ = 0;
   int open_ = 1;
