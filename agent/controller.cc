@@ -23,10 +23,9 @@ AgentController::AgentController(const AgentConfig& config)
     : config_(config),
       rng_(Rng::stream(config.run_seed, static_cast<uint64_t>(config.id))),
       map_(config.width, config.height, config.wide_map, config.map_layout),
-      last_exchange_(static_cast<size_t>(std::max(config.agents, 0)), 0),
       pos_(config.base) {}
 
-double AgentController::read(int cell) const {
+[[gnu::always_inline]] inline double AgentController::read(int cell) const {
   const ModelParams& m = config_.model;
   double v = map_.value(cell);
   if (m.model == Model::AA && m.aa_cap > 0.0) v = std::min(v, m.aa_cap);
@@ -34,29 +33,35 @@ double AgentController::read(int cell) const {
   return v;
 }
 
-// (c + n)^alpha for AA, (c + n)^-alpha for the repulsive models.
-double AgentController::weight(Cell cell) const {
+// iAA-R's n: the mean over the cells within Chebyshev distance r that the
+// agent knows to be open: the candidate itself and every cell its map holds.
+double AgentController::range_mean(Cell cell) const {
   const ModelParams& m = config_.model;
-  if (m.model == Model::Random) return 1.0;
   const int w = config_.width;
   const int idx = cell.y * w + cell.x;
+  double sum = 0.0;
+  int count = 0;
+  for (int dy = -m.range_r; dy <= m.range_r; ++dy) {
+    for (int dx = -m.range_r; dx <= m.range_r; ++dx) {
+      const Cell c{cell.x + dx, cell.y + dy};
+      if (c.x < 0 || c.y < 0 || c.x >= w || c.y >= config_.height) continue;
+      const int ci = c.y * w + c.x;
+      if (ci != idx && !map_.known(ci)) continue;
+      sum += read(ci);
+      ++count;
+    }
+  }
+  return sum / count;
+}
+
+// (c + n)^alpha for AA, (c + n)^-alpha for the repulsive models.
+[[gnu::always_inline]] inline double AgentController::weight(Cell cell) const {
+  const ModelParams& m = config_.model;
+  if (m.model == Model::Random) return 1.0;
+  const int idx = cell.y * config_.width + cell.x;
   double n;
   if (m.model == Model::IAAR) {
-    // Mean over the cells within Chebyshev distance r that the agent knows
-    // to be open: the candidate itself and every cell its map holds.
-    double sum = 0.0;
-    int count = 0;
-    for (int dy = -m.range_r; dy <= m.range_r; ++dy) {
-      for (int dx = -m.range_r; dx <= m.range_r; ++dx) {
-        const Cell c{cell.x + dx, cell.y + dy};
-        if (c.x < 0 || c.y < 0 || c.x >= w || c.y >= config_.height) continue;
-        const int ci = c.y * w + c.x;
-        if (ci != idx && !map_.known(ci)) continue;
-        sum += read(ci);
-        ++count;
-      }
-    }
-    n = sum / count;
+    n = range_mean(cell);
   } else {
     n = read(idx);
     if (m.model == Model::IAAB && config_.prior) n += (*config_.prior)[idx];
@@ -159,10 +164,17 @@ void AgentController::moved(Dir done, Cell now, uint32_t tick) {
   last_deposit_ = {static_cast<uint32_t>(idx), map_.value(idx)};
 }
 
+uint32_t* AgentController::exchange_record(int peer) {
+  if (peer < 0 || peer >= config_.agents) return nullptr;
+  if (last_exchange_.empty()) last_exchange_.assign(static_cast<size_t>(config_.agents), 0);
+  return &last_exchange_[peer];
+}
+
 void AgentController::catch_up(int peer, uint32_t tick, std::vector<PheromoneEntry>& out) {
-  if (peer < 0 || peer >= static_cast<int>(last_exchange_.size())) return;
-  map_.changes_since(last_exchange_[peer], out);
-  last_exchange_[peer] = deposit_stamp(tick);
+  uint32_t* cursor = exchange_record(peer);
+  if (!cursor) return;
+  map_.changes_since(*cursor, out);
+  *cursor = deposit_stamp(tick);
 }
 
 void AgentController::catch_up(std::span<const int> peers, uint32_t tick, std::vector<PheromoneEntry>& payloads,
@@ -176,8 +188,8 @@ void AgentController::catch_up(std::span<const int> peers, uint32_t tick, std::v
 }
 
 int AgentController::catch_up_into(int peer, uint32_t tick, PheromoneInbox& inbox) {
-  if (peer < 0 || peer >= static_cast<int>(last_exchange_.size())) return 0;
-  return catch_up_kept(last_exchange_[peer], tick, inbox);
+  uint32_t* cursor = exchange_record(peer);
+  return cursor ? catch_up_kept(*cursor, tick, inbox) : 0;
 }
 
 int AgentController::catch_up_kept(uint32_t& cursor, uint32_t tick, PheromoneInbox& inbox) const {

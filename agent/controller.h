@@ -134,6 +134,7 @@ class AgentController {
   std::optional<Dir> toward_point(const Sense& here);
   double read(int cell) const;  // the model's n_i for a cell (before iAA-R averaging)
   double weight(Cell cell) const;
+  double range_mean(Cell cell) const;  // iAA-R's averaged n
 
   AgentConfig config_;
   Rng rng_;
@@ -143,7 +144,10 @@ class AgentController {
   double energy_ = 0.0;
   double return_energy_ = 0.0;
   PheromoneEntry last_deposit_{0, 0.0f};
-  std::vector<uint32_t> last_exchange_;  // per peer, the stamp of the last catch-up
+  // Per peer, the stamp of the last catch-up; made on first use (an engine
+  // that keeps the records itself never makes it).
+  std::vector<uint32_t> last_exchange_;
+  uint32_t* exchange_record(int peer);  // nullptr for no such peer
   std::vector<Cell> home_;               // remaining way home, next step first
   size_t home_next_ = 0;
   Cell pos_;
