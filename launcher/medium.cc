@@ -7,7 +7,15 @@ namespace antsar {
 Medium::Medium(const LinkTable& links, int agents)
     : links_(&links), n_(agents), words_((static_cast<size_t>(std::max(agents, 0)) + 63) / 64),
       cell_now_(agents, -1), cell_before_(agents, -1), slot_now_(links.grid().size(), -1),
-      slot_before_(links.grid().size(), -1), heard_(agents, 0), fresh_begin_(agents + 1, 0), now_(agents) {}
+      slot_before_(links.grid().size(), -1), heard_(agents, 0), fresh_begin_(agents + 1, 0), now_(agents) {
+  const int cells = links.grid().size();
+  linked_cells_begin_.assign(static_cast<size_t>(cells) + 1, 0);
+  for (int c = 0; c < cells; ++c) {
+    linked_cells_begin_[c] = linked_cells_.size();
+    for (const LinkTable::Link& l : links.links(c)) linked_cells_.push_back(l.cell);
+  }
+  linked_cells_begin_[cells] = linked_cells_.size();
+}
 
 const Medium::Word* Medium::range_of(int agent, const std::vector<int>& cell_of,
                                      const std::vector<int32_t>& slot_of, const std::vector<Word>& bits) const {
@@ -36,27 +44,38 @@ void Medium::update(std::span<const Cell> positions, const std::vector<bool>& pa
     }
   }
   const size_t cells = occupied_.size();
-  occupants_.assign(cells * words_, 0);
+  occupants_.assign((cells + 1) * words_, 0);  // row `cells`: nobody (for cells not occupied)
   for (int i = 0; i < n_; ++i)
     if (cell_now_[i] >= 0)
       occupants_[static_cast<size_t>(slot_now_[cell_now_[i]]) * words_ + i / 64] |= Word{1} << (i % 64);
   // The agents in range of an occupied cell: the occupants of every cell it
   // links to (itself included).
+  // Without branches on who is occupied (not predictable): a cell not
+  // occupied ORs the empty row and is written to linked_ but not kept.
   range_now_.assign(cells * words_, 0);
-  linked_.clear();
   linked_begin_.assign(cells + 1, 0);
+  size_t most = 0;
+  for (int c : occupied_) most += linked_cells_begin_[c + 1] - linked_cells_begin_[c];
+  if (linked_.size() < most) linked_.resize(most);
+  const int32_t* slot = slot_now_.data();
+  const Word* occupants = occupants_.data();
+  const int* linked_cells = linked_cells_.data();
+  int* linked = linked_.data();
+  size_t len = 0;
   for (size_t k = 0; k < cells; ++k) {
     Word* out = range_now_.data() + k * words_;
-    linked_begin_[k] = linked_.size();
-    for (const LinkTable::Link& l : links_->links(occupied_[k])) {
-      const int32_t s = slot_now_[l.cell];
-      if (s < 0) continue;
-      linked_.push_back(l.cell);
-      const Word* in = occupants_.data() + static_cast<size_t>(s) * words_;
+    linked_begin_[k] = len;
+    const int c = occupied_[k];
+    for (size_t x = linked_cells_begin_[c]; x < linked_cells_begin_[c + 1]; ++x) {
+      const int other = linked_cells[x];
+      const int32_t s = slot[other];
+      linked[len] = other;
+      len += s >= 0;
+      const Word* in = occupants + static_cast<size_t>(s >= 0 ? s : static_cast<int32_t>(cells)) * words_;
       for (size_t w = 0; w < words_; ++w) out[w] |= in[w];
     }
   }
-  linked_begin_[cells] = linked_.size();
+  linked_begin_[cells] = len;
   fresh_.clear();
   for (int i = 0; i < n_; ++i) {
     fresh_begin_[i] = fresh_.size();

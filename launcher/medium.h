@@ -61,6 +61,10 @@ class Medium {
   // linked_[linked_begin_[k] .. linked_begin_[k + 1]).
   std::vector<int> linked_;
   std::vector<size_t> linked_begin_;
+  // Per grid cell the cells it links to (the link table's, without costs):
+  // linked_cells_[linked_cells_begin_[c] .. linked_cells_begin_[c + 1]).
+  std::vector<int> linked_cells_;
+  std::vector<size_t> linked_cells_begin_;
   std::vector<char> heard_;
   // Per agent its newcomers, as fresh_[fresh_begin_[i] .. fresh_begin_[i + 1]).
   std::vector<int> fresh_;
