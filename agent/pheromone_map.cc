@@ -324,7 +324,7 @@ int PheromoneMap::take(PheromoneInbox& inbox, uint32_t stamp) {
       if (one_by_one) {
         for (size_t s = first; s < first + kTile; ++s) {
           const float b = inbox.b32_[s];
-          if (b > 0.0f) grown += merge(layout_->cell[s], b, stamp);
+          if (b > 0.0f) grown += merge_slot(static_cast<uint32_t>(s), b, stamp);
           inbox.b32_[s] = 0.0f;
         }
         continue;
@@ -346,7 +346,7 @@ int PheromoneMap::take(PheromoneInbox& inbox, uint32_t stamp) {
   // Single offers (deposits heard); those in a touched tile are done.
   for (uint32_t s : inbox.sparse_) {
     const float b = inbox.best(s);
-    if (b > 0.0f) grown += merge(layout_->cell[s], b, stamp);
+    if (b > 0.0f) grown += merge_slot(static_cast<uint32_t>(s), b, stamp);
     if (inbox.wide_) inbox.b32_[s] = 0.0f; else inbox.b16_[s] = 0;
   }
   inbox.sparse_.clear();

@@ -97,23 +97,7 @@ class PheromoneMap {
   // Adds tau at cell; the change is stamped `stamp` (stamps never decrease).
   void deposit(int cell, float tau, uint32_t stamp);
   // values[cell] = max(values[cell], value); true (and stamped) if it grew.
-  bool merge(int cell, float value, uint32_t stamp) {
-    const uint32_t s = layout_->slot[cell];
-    if (!wide_) {
-      const float v = static_cast<float>(v16_[s]);
-      if (!(value > v)) return false;  // the common case; also rejects NaN
-      if (!narrow_holds(value, stamp)) return merge_widened(s, value, stamp);
-      if (v == 0.0f) ++known_version_;
-      v16_[s] = static_cast<uint16_t>(value);
-      touch(s, stamp);
-      return true;
-    }
-    if (!(value > v32_[s])) return false;
-    if (v32_[s] == 0.0f) ++known_version_;
-    v32_[s] = value;
-    touch(s, stamp);
-    return true;
-  }
+  bool merge(int cell, float value, uint32_t stamp) { return merge_slot(layout_->slot[cell], value, stamp); }
   void merge(std::span<const PheromoneEntry> entries, uint32_t stamp);
   // Multiplies every value by factor (stamps unchanged: it never adds
   // knowledge). Any factor but 1 widens the map (recorded at `stamp`, the
@@ -160,6 +144,22 @@ class PheromoneMap {
   }
 
  private:
+  bool merge_slot(uint32_t s, float value, uint32_t stamp) {
+    if (!wide_) {
+      const float v = static_cast<float>(v16_[s]);
+      if (!(value > v)) return false;  // the common case; also rejects NaN
+      if (!narrow_holds(value, stamp)) return merge_widened(s, value, stamp);
+      if (v == 0.0f) ++known_version_;
+      v16_[s] = static_cast<uint16_t>(value);
+      touch(s, stamp);
+      return true;
+    }
+    if (!(value > v32_[s])) return false;
+    if (v32_[s] == 0.0f) ++known_version_;
+    v32_[s] = value;
+    touch(s, stamp);
+    return true;
+  }
   // A slot's value and stamp in either form.
   float slot_value(size_t s) const { return wide_ ? v32_[s] : static_cast<float>(v16_[s]); }
   uint32_t slot_stamp(size_t s) const { return wide_ ? s32_[s] : s16_[s]; }
