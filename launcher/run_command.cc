@@ -251,9 +251,10 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     if (!rs.quiet && !rs.svg.empty() && rs.json != "-") std::cout << "picture:  " << rs.svg << "\n";
   }
   // A run that failed for a scenario reason (exit 1) is an ordinary result;
-  // the folder and its logs are kept only when something broke.
-  if (rs.log_dir.empty() && code <= 1) fs::remove_all(dir);
-  else if (rs.log_dir.empty()) std::fprintf(stderr, "antsar run: run folder kept: %s\n", dir.c_str());
+  // the folder (with the logs, unless --log-dir has them) is kept only when
+  // something broke.
+  if (code <= 1) fs::remove_all(dir);
+  else std::fprintf(stderr, "antsar run: run folder kept: %s\n", dir.c_str());
   return code;
 }
 

@@ -14,6 +14,7 @@
 namespace antsar {
 namespace {
 
+namespace fs = std::filesystem;
 using nlohmann::json;
 using test::bin;
 
@@ -204,10 +205,13 @@ TEST(Emulation, DelayJitterAndDuplicatesStillFinish) {
 TEST(Emulation, DdsLevelLossIsSurvivedByReliableTopics) {
   json run;
   const int code = run_emulation({"--maze", write_file("umaze_x.txt", kUMaze), "--agents", "6", "--walls",
-                                  "penetrable", "--dds-loss", "50"},
+                                  "penetrable", "--dds-loss", "50", "--log-dir", temp("logs-194")},
                                  194, run);
   ASSERT_FALSE(run.is_null());
   EXPECT_EQ(code, 0);
+  // --log-dir keeps every process's log there.
+  for (const char* f : {"world.log", "relay.log", "agents-0.log", "agents-5.log"})
+    EXPECT_TRUE(fs::exists(temp("logs-194") + "/" + f)) << f;
   // Reliable topics retransmit: the result is still the fault-free one.
   expect_same(run_sim({"--maze", temp("umaze_x.txt"), "--agents", "6", "--walls", "penetrable"}), run);
 }
@@ -246,9 +250,13 @@ TEST(Emulation, KillingTheLauncherTakesEveryChildWithIt) {
   for (int i = 0; i < 500 && test::processes_with(needles).size() < 8; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   EXPECT_EQ(test::processes_with(needles).size(), 8u);
+  const std::string folder = test::run_folder_of(domain);
+  EXPECT_EQ(folder.rfind("/tmp/antsar-run-", 0), 0u) << folder;
   kill(p.pid, SIGKILL);
   test::wait_for(p, std::chrono::seconds(10));
   EXPECT_TRUE(test::none_left(domain));
+  // A launcher killed outright cannot tidy up: its run folder is this test's.
+  if (folder.rfind("/tmp/antsar-run-", 0) == 0) fs::remove_all(folder);
 }
 
 TEST(Emulation, SigtermEndsTheRunAndEveryChild) {
@@ -259,9 +267,15 @@ TEST(Emulation, SigtermEndsTheRunAndEveryChild) {
   const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
   for (int i = 0; i < 500 && test::processes_with(needles).size() < 8; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const std::string folder = test::run_folder_of(domain);
   kill(p.pid, SIGTERM);
   EXPECT_EQ(test::wait_for(p, std::chrono::seconds(20)), 130);
   EXPECT_TRUE(test::none_left(domain));
+  // An interrupted run keeps its folder (the logs) and says where.
+  EXPECT_EQ(folder.rfind("/tmp/antsar-run-", 0), 0u) << folder;
+  EXPECT_NE(test::slurp(temp("sigterm.log")).find("run folder kept: " + folder), std::string::npos);
+  EXPECT_TRUE(fs::exists(folder + "/world.log"));
+  if (folder.rfind("/tmp/antsar-run-", 0) == 0) fs::remove_all(folder);
 }
 
 TEST(Emulation, BadInputIsAOneLineErrorAndNoProcess) {

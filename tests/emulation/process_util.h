@@ -89,6 +89,20 @@ inline std::vector<pid_t> processes_with(const std::vector<std::string>& needles
   return found;
 }
 
+// The run folder (/tmp/antsar-run-...) of the run of domain `domain`, read
+// off the command line of one of its processes ("" if none runs).
+inline std::string run_folder_of(int domain) {
+  const std::string flag = "--scenario ", file = "/scenario.toml";
+  for (pid_t pid : processes_with({"antsar-", "--domain " + std::to_string(domain) + " "})) {
+    std::string cmd = slurp("/proc/" + std::to_string(pid) + "/cmdline");
+    for (char& c : cmd)
+      if (c == '\0') c = ' ';
+    const size_t at = cmd.find(flag), end = cmd.find(file);
+    if (at != std::string::npos && end != std::string::npos && end > at) return cmd.substr(at + flag.size(), end - at - flag.size());
+  }
+  return "";
+}
+
 // Polls until no process of domain `domain` is left (true) or 10 s passed.
 inline bool none_left(int domain) {
   const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
