@@ -83,7 +83,6 @@ class PheromoneMap {
   // wide = true starts in the 32-bit form (for tests and comparisons).
   // layout: null for tile_layout(width, height); else one of that size.
   PheromoneMap(int width, int height, bool wide = false, std::shared_ptr<const Layout> layout = nullptr);
-  const std::shared_ptr<const Layout>& layout() const { return layout_; }
 
   int size() const { return cells_; }
   float value(int cell) const { return slot_value(layout_->slot[cell]); }

@@ -43,11 +43,15 @@ std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, cons
   std::shared_ptr<const std::vector<float>> prior;
   if (s.model.model == Model::IAAB)
     prior = std::make_shared<const std::vector<float>>(beacon_prior(grid, beacon, s.model.beacon_b));
-  std::vector<int> open;
-  for (int c = 0; c < grid.size(); ++c)
-    if (grid.open(grid.cell(c))) open.push_back(c);
-  const auto layout = plain_layout ? PheromoneMap::tile_layout(grid.width(), grid.height())
-                                   : PheromoneMap::compact_layout(grid.width(), grid.height(), open);
+  std::shared_ptr<const PheromoneMap::Layout> layout;
+  if (plain_layout) {
+    layout = PheromoneMap::tile_layout(grid.width(), grid.height());
+  } else {
+    std::vector<int> open;
+    for (int c = 0; c < grid.size(); ++c)
+      if (grid.open(grid.cell(c))) open.push_back(c);
+    layout = PheromoneMap::compact_layout(grid.width(), grid.height(), open);
+  }
   std::vector<AgentController> team;
   team.reserve(s.agents);
   for (int i = 0; i < s.agents; ++i) {

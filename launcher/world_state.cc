@@ -3,7 +3,7 @@
 namespace antsar {
 
 WorldState::WorldState(const Grid& grid, const Eigen::ArrayXXd& beacon, int agents)
-    : grid_(&grid), beacon_(&beacon), pos_(agents, grid.base()), visits_(grid.size(), 0) {
+    : grid_(&grid), pos_(agents, grid.base()), visits_(grid.size(), 0) {
   open_ = std::max(1, grid.open_count());
   visits_[grid.index(grid.base())] = static_cast<uint32_t>(agents);
   covered_ = 1;

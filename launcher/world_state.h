@@ -33,7 +33,6 @@ class WorldState {
 
  private:
   const Grid* grid_;
-  const Eigen::ArrayXXd* beacon_;
   std::vector<Cell> pos_;
   std::vector<uint32_t> visits_;
   // Per grid cell: which of its four neighbours are open (Sense::open_mask)

@@ -69,6 +69,15 @@ inline std::string slurp(const std::string& path) {
   return b.str();
 }
 
+// A process's command line, its arguments joined by spaces ("" for a zombie
+// or a process gone).
+inline std::string cmdline_of(pid_t pid) {
+  std::string cmd = slurp("/proc/" + std::to_string(pid) + "/cmdline");
+  for (char& c : cmd)
+    if (c == '\0') c = ' ';
+  return cmd;
+}
+
 // Pids of processes whose command line holds every one of `needles`.
 inline std::vector<pid_t> processes_with(const std::vector<std::string>& needles) {
   std::vector<pid_t> found;
@@ -77,9 +86,7 @@ inline std::vector<pid_t> processes_with(const std::vector<std::string>& needles
   while (dirent* e = readdir(d)) {
     const pid_t pid = static_cast<pid_t>(std::atoi(e->d_name));
     if (pid <= 0) continue;
-    std::string cmd = slurp("/proc/" + std::string(e->d_name) + "/cmdline");
-    for (char& c : cmd)
-      if (c == '\0') c = ' ';
+    const std::string cmd = cmdline_of(pid);
     bool all = !cmd.empty();
     for (const auto& n : needles) all = all && cmd.find(n) != std::string::npos;
     // Zombies have an empty cmdline; they are not running.
@@ -94,9 +101,7 @@ inline std::vector<pid_t> processes_with(const std::vector<std::string>& needles
 inline std::string run_folder_of(int domain) {
   const std::string flag = "--scenario ", file = "/scenario.toml";
   for (pid_t pid : processes_with({"antsar-", "--domain " + std::to_string(domain) + " "})) {
-    std::string cmd = slurp("/proc/" + std::to_string(pid) + "/cmdline");
-    for (char& c : cmd)
-      if (c == '\0') c = ' ';
+    const std::string cmd = cmdline_of(pid);
     const size_t at = cmd.find(flag), end = cmd.find(file);
     if (at != std::string::npos && end != std::string::npos && end > at) return cmd.substr(at + flag.size(), end - at - flag.size());
   }
