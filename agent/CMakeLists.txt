@@ -1,8 +1,6 @@
 add_library(antsar_agent
   model.cc
   pheromone_map.cc
-  roulette.cc
-  energy.cc
   home_path.cc
   home_field.cc
   relay_point.cc

@@ -23,7 +23,11 @@ AgentController::AgentController(const AgentConfig& config)
     : config_(config),
       rng_(Rng::stream(config.run_seed, static_cast<uint64_t>(config.id))),
       map_(config.width, config.height, config.wide_map, config.map_layout),
-      pos_(config.base) {}
+      pos_(config.base) {
+  const ModelParams& m = config_.model;
+  inverse_square_ = (m.model == Model::IAA || m.model == Model::IAAB) && m.alpha == 2.0 && !(m.cap > 0.0);
+  if (m.model == Model::IAAB && config_.prior) prior_ = config_.prior->data();
+}
 
 [[gnu::always_inline]] inline double AgentController::read(int cell) const {
   const ModelParams& m = config_.model;
@@ -81,6 +85,10 @@ Dir AgentController::decide(const Sense& here) {
     const std::optional<Dir> towards = toward_point(here);
     if (towards) return *towards;
   }
+  return inverse_square_ ? draw_inverse_square(here) : draw_general(here);
+}
+
+Dir AgentController::draw_general(const Sense& here) {
   Dir candidates[5];
   double weights[5];
   int n = 0;
@@ -96,6 +104,36 @@ Dir AgentController::decide(const Sense& here) {
   if (n == 0) return Dir::Stay;
   const int pick = roulette(std::span<const double>(weights, n), rng_.uniform());
   return pick < 0 ? Dir::Stay : candidates[pick];
+}
+
+// weight() for iAA and iAA-B at alpha 2 without a cap, in the same
+// operations: n = value (+ prior), base = c + n, 1 / (base * base). Every
+// move is weighed, a closed one (and Stay when it is not a candidate) as 0:
+// the sums, and so the pick, are those of the open candidates alone, and
+// nothing branches on the maze or the draw.
+Dir AgentController::draw_inverse_square(const Sense& here) {
+  const unsigned open = here.open_mask & 15u;
+  const bool stay = config_.model.allow_stay;
+  if (!stay && open == 0) return Dir::Stay;  // no candidate: no draw
+  const int w = config_.width;
+  const int idx = here.pos.y * w + here.pos.x;
+  const double c = config_.model.c;
+  const auto weight_at = [&](int cell) {
+    double n = map_.value(cell);
+    if (prior_) n += prior_[cell];
+    const double base = c + n;
+    return 1.0 / (base * base);
+  };
+  double weights[5];  // indexed by Dir: Stay, East, West, North, South
+  weights[0] = stay ? weight_at(idx) : 0.0;
+  const int offsets[4] = {1, -1, -w, w};
+  for (int b = 0; b < 4; ++b) {
+    const bool is_open = open >> b & 1u;
+    const double x = weight_at(is_open ? idx + offsets[b] : idx);  // a closed move reads its own cell
+    weights[b + 1] = is_open ? x : 0.0;
+  }
+  const int pick = roulette_nonnegative(weights, rng_.uniform());
+  return pick < 0 ? Dir::Stay : static_cast<Dir>(pick);
 }
 
 // The step towards the named relay point, Stay once there; nullopt (move

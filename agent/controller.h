@@ -132,11 +132,18 @@ class AgentController {
 
  private:
   std::optional<Dir> toward_point(const Sense& here);
+  // The model's draw in general, and where the weight is 1 / (c + n)^2
+  // (iAA, iAA-B with alpha 2 and no cap: SPEC's defaults) the same draw
+  // with the rule reduced to that expression: the same weights to the bit.
+  Dir draw_general(const Sense& here);
+  Dir draw_inverse_square(const Sense& here);
   double read(int cell) const;  // the model's n_i for a cell (before iAA-R averaging)
   double weight(Cell cell) const;
   double range_mean(Cell cell) const;  // iAA-R's averaged n
 
   AgentConfig config_;
+  bool inverse_square_ = false;  // draw_inverse_square applies
+  const float* prior_ = nullptr;  // iAA-B's prior, when it has one
   Rng rng_;
   PheromoneMap map_;
   Motion motion_;

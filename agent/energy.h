@@ -21,7 +21,19 @@ struct Motion {
   bool at_rest = true;
 
   // Cost of doing `move` (Stay = hover) and the motion state after it.
-  double apply(Dir move, const EnergyParams& e);
+  // Chosen without a branch on the move: moves are random.
+  double apply(Dir move, const EnergyParams& e) {
+    const int m = static_cast<int>(move), h = static_cast<int>(heading);
+    const double costs[5] = {e.hover, e.start, e.forward, e.backward, e.turn};
+    int k = 4;                                        // a turn
+    k = m == static_cast<int>(opposite(heading)) ? 3 : k;
+    k = m == h ? 2 : k;
+    k = at_rest ? 1 : k;
+    k = move == Dir::Stay ? 0 : k;
+    heading = move == Dir::Stay ? heading : move;
+    at_rest = at_rest && move == Dir::Stay;
+    return costs[k];
+  }
 };
 
 }  // namespace antsar

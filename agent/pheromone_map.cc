@@ -226,8 +226,7 @@ std::vector<float> PheromoneMap::values() const {
   return out;
 }
 
-void PheromoneMap::deposit(int cell, float tau, uint32_t stamp) {
-  const uint32_t s = layout_->slot[cell];
+void PheromoneMap::deposit_slot(uint32_t s, float tau, uint32_t stamp) {
   if (!wide_) {
     const float was = static_cast<float>(v16_[s]);
     const float now = was + tau;

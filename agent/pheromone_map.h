@@ -94,7 +94,15 @@ class PheromoneMap {
   const MapWidening& widening() const { return widening_; }
 
   // Adds tau at cell; the change is stamped `stamp` (stamps never decrease).
-  void deposit(int cell, float tau, uint32_t stamp);
+  void deposit(int cell, float tau, uint32_t stamp) {
+    const uint32_t s = layout_->slot[cell];
+    if (!wide_ && tau == 1.0f && stamp <= kNarrowMax && v16_[s] < kNarrowMax) {  // SPEC's tau, narrow
+      if (v16_[s]++ == 0) ++known_version_;
+      touch(s, stamp);
+      return;
+    }
+    deposit_slot(s, tau, stamp);
+  }
   // values[cell] = max(values[cell], value); true (and stamped) if it grew.
   bool merge(int cell, float value, uint32_t stamp) { return merge_slot(layout_->slot[cell], value, stamp); }
   void merge(std::span<const PheromoneEntry> entries, uint32_t stamp);
@@ -165,8 +173,14 @@ class PheromoneMap {
   void touch(uint32_t slot, uint32_t stamp) {
     if (wide_) s32_[slot] = stamp; else s16_[slot] = static_cast<uint16_t>(stamp);
     const uint32_t t = slot / kTile;
-    if (stamp > tile_stamp_[t]) raise(t, stamp);
+    if (stamp <= tile_stamp_[t]) return;
+    if (static_cast<int32_t>(t) == newest_) {
+      tile_stamp_[t] = stamp;  // the common case: already at the front
+      return;
+    }
+    raise(t, stamp);
   }
+  void deposit_slot(uint32_t slot, float tau, uint32_t stamp);
   // Sets tile t's stamp to `stamp` (larger than its own) and moves it to
   // its place in the recency list: the front, since stamps never decrease.
   void raise(uint32_t t, uint32_t stamp);

@@ -74,6 +74,7 @@ class Engine {
   // Every pair's exchange record (the stamp of its last catch-up), row j
   // holding what j's senders keep of j: a receiver's loop reads one row.
   std::vector<uint32_t> cursors_;
+  std::optional<Cell> point_in_force_;  // the relay point every agent has been given
   RunResult r_;
   double energy_at_discovery_ = 0, energy_at_close_ = 0;
   std::vector<double> energy_before_return_;
@@ -206,10 +207,15 @@ void Engine::carry_out(const Orders& orders, int64_t tick) {
     r_.phase1.target_agent = mission_.target_agent();
   }
   if (orders.closed) energy_at_close_ = team_energy();
-  for (int i = 0; i < n(); ++i) {
-    if (!obey(team_[i], orders, world_.position(i))) {
-      mission_.stranded(i);  // its map knows no way home: it stays as a relay
-      ++r_.ret.stranded;
+  // Orders that change nothing (no command, and the relay point every
+  // agent has already) leave the team alone.
+  if (orders.commands() || orders.relay_point != point_in_force_) {
+    point_in_force_ = orders.relay_point;
+    for (int i = 0; i < n(); ++i) {
+      if (!obey(team_[i], orders, world_.position(i))) {
+        mission_.stranded(i);  // its map knows no way home: it stays as a relay
+        ++r_.ret.stranded;
+      }
     }
   }
   // The mission's mirror of the states must be the controllers' truth: the

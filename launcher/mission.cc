@@ -25,7 +25,7 @@ Phase last_phase(const std::string& stop_after) {
 
 bool obey(AgentController& agent, const Orders& orders, Cell here) {
   agent.set_relay_point(orders.relay_point);
-  if (orders.resume.empty() && orders.stop.empty() && orders.hold.empty() && orders.release.empty()) return true;
+  if (!orders.commands()) return true;
   const int id = agent.id();
   auto has = [id](const std::vector<int>& v) { return std::find(v.begin(), v.end(), id) != v.end(); };
   if (has(orders.resume)) agent.resume();

@@ -33,6 +33,8 @@ struct Orders {
   // The relay point in force (relay_motion = recruit, chain open): moving
   // agents that know it fly there. Sent with every tick's orders.
   std::optional<Cell> relay_point;
+  // Whether any agent is told to change state.
+  bool commands() const { return !stop.empty() || !hold.empty() || !release.empty() || !resume.empty(); }
 };
 
 // What an agent does with its orders (both engines call this).

@@ -27,14 +27,20 @@ Sense WorldState::sense(int agent) const {
   return s;
 }
 
+// Without a branch on the move (moves are random): a refused move is a
+// step of zero.
 Dir WorldState::apply(int agent, Dir wanted) {
-  const Cell to = step(pos_[agent], wanted);
-  if (wanted == Dir::Stay || !grid_->open(to)) return Dir::Stay;
+  const Cell from = pos_[agent];
+  const int d = static_cast<int>(wanted);
+  const bool ok = d >= 1 && d <= 4 && (open_mask_[grid_->index(from)] >> (d - 1) & 1u);
+  const Dir done = ok ? wanted : Dir::Stay;
+  const Cell to = step(from, done);
   pos_[agent] = to;
-  ++steps_;
+  steps_ += ok;
   uint32_t& v = visits_[grid_->index(to)];
-  if (v++ == 0) ++covered_;
-  return wanted;
+  covered_ += ok && v == 0;
+  v += ok;
+  return done;
 }
 
 }  // namespace antsar

@@ -21,14 +21,11 @@ enum class Dir : uint8_t { Stay = 0, East = 1, West = 2, North = 3, South = 4 };
 inline constexpr Dir kSteps[4] = {Dir::East, Dir::West, Dir::North, Dir::South};
 
 constexpr Cell step(Cell c, Dir d) {
-  switch (d) {
-    case Dir::East: return {c.x + 1, c.y};
-    case Dir::West: return {c.x - 1, c.y};
-    case Dir::North: return {c.x, c.y - 1};
-    case Dir::South: return {c.x, c.y + 1};
-    case Dir::Stay: break;
-  }
-  return c;
+  // By table, not by branch: moves are random. Values beyond South stay.
+  constexpr int8_t dx[8] = {0, 1, -1, 0, 0, 0, 0, 0};
+  constexpr int8_t dy[8] = {0, 0, 0, -1, 1, 0, 0, 0};
+  const int k = static_cast<int>(d) & 7;
+  return {c.x + dx[k], c.y + dy[k]};
 }
 
 // The direction that turns a into b when they are 4-neighbours; Stay if equal
