@@ -642,6 +642,44 @@ TEST(Controller, ReleaseAtBaseIsHome) {
   EXPECT_EQ(a.decide(sense(kBase)), Dir::Stay);
 }
 
+// iAA and iAA-B at alpha 2 without a cap draw by a reduced rule; a cap
+// too large to bite sends the same model through the general rule. Both
+// must make the same decisions, draw for draw, on any map, any open mask
+// (the closed ones too) and with or without Stay.
+TEST(Controller, TheReducedInverseSquareDrawIsTheGeneralRule) {
+  Rng world(7);
+  for (Model m : {Model::IAA, Model::IAAB}) {
+    for (bool stay : {true, false}) {
+      for (double c : {20.0, 0.5, 0.0}) {
+        AgentConfig fast = config(m, 1, 99);
+        fast.model.allow_stay = stay;
+        fast.model.c = c;
+        if (m == Model::IAAB) {
+          auto prior = std::make_shared<std::vector<float>>(kW * kH);
+          for (float& p : *prior) p = static_cast<float>(world.uniform() * 3.0);
+          fast.prior = prior;
+        }
+        AgentConfig general = fast;
+        general.model.cap = 1e12;  // never reached: the same weights by the general rule
+        AgentController a(fast), b(general);
+        std::vector<PheromoneEntry> entries;
+        for (int y = 1; y < kH - 1; ++y)
+          for (int x = 1; x < kW - 1; ++x)
+            if (world.uniform() < 0.6) entries.push_back({idx({x, y}), static_cast<float>(1 + (world.next() % 40))});
+        ASSERT_EQ(a.receive(entries, 1), 0);
+        ASSERT_EQ(b.receive(entries, 1), 0);
+        for (int k = 0; k < 2000; ++k) {
+          const Cell at{1 + static_cast<int>(world.next() % (kW - 2)), 1 + static_cast<int>(world.next() % (kH - 2))};
+          const auto mask = static_cast<uint8_t>(world.next() % 16);
+          const Dir da = a.decide(sense(at, mask)), db = b.decide(sense(at, mask));
+          ASSERT_EQ(da, db) << model_name(m) << " stay " << stay << " c " << c << " draw " << k;
+          if (da != Dir::Stay) EXPECT_TRUE(sense(at, mask).open(da));
+        }
+      }
+    }
+  }
+}
+
 TEST(Controller, ModelNamesRoundTrip) {
   for (Model m : {Model::Random, Model::AA, Model::IAA, Model::IAAB, Model::IAAR}) {
     const auto parsed = parse_model(model_name(m));
