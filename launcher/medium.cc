@@ -24,6 +24,70 @@ const Medium::Word* Medium::range_of(int agent, const std::vector<int>& cell_of,
   return bits.data() + static_cast<size_t>(slot_of[c]) * words_;
 }
 
+// The agents in range of each occupied cell. W: words per bitset known at
+// compile time (0: words_), so the common teams' inner loops unroll.
+template <size_t W>
+void Medium::link_pass(size_t cells) {
+  const size_t words = W ? W : words_;
+  const int32_t* slot = slot_now_.data();
+  const Word* occupants = occupants_.data();
+  const int* linked_cells = linked_cells_.data();
+  int* linked = linked_.data();
+  size_t len = 0;
+  for (size_t k = 0; k < cells; ++k) {
+    Word* out = range_now_.data() + k * words;
+    linked_begin_[k] = len;
+    const int c = occupied_[k];
+    // Known widths are ORed in registers (out[] would be a chain through memory).
+    Word acc[W ? W : 1] = {};
+    for (size_t x = linked_cells_begin_[c]; x < linked_cells_begin_[c + 1]; ++x) {
+      const int other = linked_cells[x];
+      const int32_t s = slot[other];
+      linked[len] = other;
+      len += s >= 0;
+      // -1 (not occupied) as unsigned is above every row: min() picks the empty one.
+      const Word* in = occupants + std::min<size_t>(static_cast<uint32_t>(s), cells) * words;
+      if constexpr (W > 0) {
+        for (size_t w = 0; w < W; ++w) acc[w] |= in[w];
+      } else {
+        for (size_t w = 0; w < words; ++w) out[w] |= in[w];
+      }
+    }
+    if constexpr (W > 0)
+      for (size_t w = 0; w < W; ++w) out[w] = acc[w];
+  }
+  linked_begin_[cells] = len;
+}
+
+// Per agent: whether anyone is in range, and who is in range now and was
+// not at the update before.
+template <size_t W>
+void Medium::newcomer_pass() {
+  const size_t words = W ? W : words_;
+  fresh_.clear();
+  for (int i = 0; i < n_; ++i) {
+    fresh_begin_[i] = fresh_.size();
+    heard_[i] = 0;
+    const Word* now = range_of(i, cell_now_, slot_now_, range_now_);
+    if (!now) continue;
+    const Word* before = range_of(i, cell_before_, slot_before_, range_before_);
+    const size_t own = static_cast<size_t>(i / 64);
+    const Word self = Word{1} << (i % 64);
+    Word others = 0;
+    for (size_t w = 0; w < words; ++w) {
+      const Word mine = w == own ? self : 0;
+      const Word here = now[w] & ~mine;
+      others |= here;
+      Word bits = here & ~(before ? before[w] : 0);
+      while (bits) {
+        fresh_.push_back(static_cast<int>(w * 64) + __builtin_ctzll(bits));
+        bits &= bits - 1;
+      }
+    }
+    heard_[i] = others != 0;
+  }
+}
+
 void Medium::update(std::span<const Cell> positions, const std::vector<bool>& participating) {
   const Grid& grid = links_->grid();
   std::swap(cell_now_, cell_before_);
@@ -57,43 +121,15 @@ void Medium::update(std::span<const Cell> positions, const std::vector<bool>& pa
   size_t most = 0;
   for (int c : occupied_) most += linked_cells_begin_[c + 1] - linked_cells_begin_[c];
   if (linked_.size() < most) linked_.resize(most);
-  const int32_t* slot = slot_now_.data();
-  const Word* occupants = occupants_.data();
-  const int* linked_cells = linked_cells_.data();
-  int* linked = linked_.data();
-  size_t len = 0;
-  for (size_t k = 0; k < cells; ++k) {
-    Word* out = range_now_.data() + k * words_;
-    linked_begin_[k] = len;
-    const int c = occupied_[k];
-    for (size_t x = linked_cells_begin_[c]; x < linked_cells_begin_[c + 1]; ++x) {
-      const int other = linked_cells[x];
-      const int32_t s = slot[other];
-      linked[len] = other;
-      len += s >= 0;
-      const Word* in = occupants + static_cast<size_t>(s >= 0 ? s : static_cast<int32_t>(cells)) * words_;
-      for (size_t w = 0; w < words_; ++w) out[w] |= in[w];
-    }
-  }
-  linked_begin_[cells] = len;
-  fresh_.clear();
-  for (int i = 0; i < n_; ++i) {
-    fresh_begin_[i] = fresh_.size();
-    heard_[i] = 0;
-    const Word* now = range_of(i, cell_now_, slot_now_, range_now_);
-    if (!now) continue;
-    const Word* before = range_of(i, cell_before_, slot_before_, range_before_);
-    const Word self = Word{1} << (i % 64);
-    for (size_t w = 0; w < words_; ++w) {
-      Word bits = now[w] & ~(before ? before[w] : 0);
-      if (w == static_cast<size_t>(i / 64)) bits &= ~self;
-      const Word others = w == static_cast<size_t>(i / 64) ? now[w] & ~self : now[w];
-      heard_[i] |= others != 0;
-      while (bits) {
-        fresh_.push_back(static_cast<int>(w * 64) + __builtin_ctzll(bits));
-        bits &= bits - 1;
-      }
-    }
+  if (words_ == 1) {
+    link_pass<1>(cells);
+    newcomer_pass<1>();
+  } else if (words_ == 2) {
+    link_pass<2>(cells);
+    newcomer_pass<2>();
+  } else {
+    link_pass<0>(cells);
+    newcomer_pass<0>();
   }
   fresh_begin_[n_] = fresh_.size();
   lists_built_ = false;

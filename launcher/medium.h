@@ -44,6 +44,10 @@ class Medium {
 
  private:
   using Word = uint64_t;
+  template <size_t W>
+  void link_pass(size_t cells);
+  template <size_t W>
+  void newcomer_pass();
   const Word* range_of(int agent, const std::vector<int>& cell_of, const std::vector<int32_t>& slot_of,
                        const std::vector<Word>& bits) const;
 
