@@ -1,6 +1,7 @@
 #include "agent/controller.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "agent/home_path.h"
@@ -127,10 +128,11 @@ Dir AgentController::draw_inverse_square(const Sense& here) {
   double weights[5];  // indexed by Dir: Stay, East, West, North, South
   weights[0] = stay ? weight_at(idx) : 0.0;
   const int offsets[4] = {1, -1, -w, w};
+  // Masks, not selects: the compiler turns a select into a branch here.
   for (int b = 0; b < 4; ++b) {
-    const bool is_open = open >> b & 1u;
-    const double x = weight_at(is_open ? idx + offsets[b] : idx);  // a closed move reads its own cell
-    weights[b + 1] = is_open ? x : 0.0;
+    const auto is_open = static_cast<int>(open >> b & 1u);
+    const double x = weight_at(idx + (offsets[b] & -is_open));  // a closed move reads its own cell
+    weights[b + 1] = std::bit_cast<double>(std::bit_cast<uint64_t>(x) & (0 - static_cast<uint64_t>(is_open)));
   }
   const int pick = roulette_nonnegative(weights, rng_.uniform());
   return pick < 0 ? Dir::Stay : static_cast<Dir>(pick);

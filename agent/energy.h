@@ -21,17 +21,19 @@ struct Motion {
   bool at_rest = true;
 
   // Cost of doing `move` (Stay = hover) and the motion state after it.
-  // Chosen without a branch on the move: moves are random.
+  // Chosen by arithmetic, not by branch or select (which the compiler
+  // makes a branch): moves are random.
   double apply(Dir move, const EnergyParams& e) {
     const int m = static_cast<int>(move), h = static_cast<int>(heading);
     const double costs[5] = {e.hover, e.start, e.forward, e.backward, e.turn};
-    int k = 4;                                        // a turn
-    k = m == static_cast<int>(opposite(heading)) ? 3 : k;
-    k = m == h ? 2 : k;
-    k = at_rest ? 1 : k;
-    k = move == Dir::Stay ? 0 : k;
-    heading = move == Dir::Stay ? heading : move;
-    at_rest = at_rest && move == Dir::Stay;
+    const int stay = move == Dir::Stay;
+    // The heading is never Stay: its opposite is ((h - 1) ^ 1) + 1 (east-west, north-south).
+    const int forward = m == h, backward = m == ((h - 1) ^ 1) + 1;  // never both
+    int k = 4 - 2 * forward - backward;  // forward 2, backward 3, a turn 4
+    k -= (k - 1) * static_cast<int>(at_rest);  // from rest: 1
+    k *= 1 - stay;                             // a hover: 0
+    heading = static_cast<Dir>(h + (m - h) * (1 - stay));
+    at_rest = at_rest && stay;
     return costs[k];
   }
 };

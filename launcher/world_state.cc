@@ -28,17 +28,18 @@ Sense WorldState::sense(int agent) const {
 }
 
 // Without a branch on the move (moves are random): a refused move is a
-// step of zero.
+// step of zero, and the counters add 0 or 1.
 Dir WorldState::apply(int agent, Dir wanted) {
   const Cell from = pos_[agent];
-  const int d = static_cast<int>(wanted);
-  const bool ok = d >= 1 && d <= 4 && (open_mask_[grid_->index(from)] >> (d - 1) & 1u);
-  const Dir done = ok ? wanted : Dir::Stay;
+  const auto d = static_cast<unsigned>(wanted);
+  // Bit d of (mask << 1) is "Dir d is open"; Stay's bit 0 is never set.
+  const unsigned ok = (static_cast<unsigned>(open_mask_[grid_->index(from)]) << 1 >> (d & 7u) & 1u) & (d < 8u);
+  const Dir done = static_cast<Dir>(d * ok);
   const Cell to = step(from, done);
   pos_[agent] = to;
   steps_ += ok;
   uint32_t& v = visits_[grid_->index(to)];
-  covered_ += ok && v == 0;
+  covered_ += static_cast<int>(ok & (v == 0));
   v += ok;
   return done;
 }

@@ -673,7 +673,9 @@ TEST(Controller, TheReducedInverseSquareDrawIsTheGeneralRule) {
           const auto mask = static_cast<uint8_t>(world.next() % 16);
           const Dir da = a.decide(sense(at, mask)), db = b.decide(sense(at, mask));
           ASSERT_EQ(da, db) << model_name(m) << " stay " << stay << " c " << c << " draw " << k;
-          if (da != Dir::Stay) EXPECT_TRUE(sense(at, mask).open(da));
+          if (da != Dir::Stay) {
+            EXPECT_TRUE(sense(at, mask).open(da));
+          }
         }
       }
     }
