@@ -105,6 +105,11 @@ class AgentController {
   int catch_up_kept(uint32_t& cursor, uint32_t tick, PheromoneInbox& inbox) const;
   // Merges everything offered to `inbox` during tick `tick` and empties it.
   void take(PheromoneInbox& inbox, uint32_t tick) { map_.take(inbox, merge_stamp(tick)); }
+  // Merges one deposit heard during tick `tick`: a cell of the map and a
+  // value (none if <= 0), both known good (the engine's own record).
+  void hear(uint32_t cell, float value, uint32_t tick) {
+    if (value > 0.0f) map_.merge(static_cast<int>(cell), value, merge_stamp(tick));
+  }
   // Merges entries received during tick `tick`. Entries naming cells outside
   // the map are ignored; returns how many were ignored.
   int receive(std::span<const PheromoneEntry> entries, uint32_t tick);

@@ -167,13 +167,6 @@ void Engine::share(uint32_t tick) {
     uint32_t* row = cursors_.data() + static_cast<size_t>(j) * n();
     for (int i : medium_.newcomers(j)) b += message_bytes(team_[i].catch_up_kept(row[i], tick, inbox));
     sizes_[j] = b;
-    // Deposits are made where the depositors stand: only occupied cells in
-    // range can have one. (After the catch-ups, whose tiles around here
-    // have brought the inbox into the cache.)
-    for (int c : medium_.occupied_in_range(j)) {
-      const CellDeposits& d = deposits_[c];
-      inbox.offer(c, d.agent == j ? d.second : d.first);  // never one's own deposit
-    }
   });
   int64_t sent = 0, bytes = 0;
   for (int j = 0; j < n(); ++j) {
@@ -183,7 +176,14 @@ void Engine::share(uint32_t tick) {
   }
   for_each_agent(static_cast<int>(order_.size()), options_.threads, [&](int k) {
     const int j = order_[k].second;
-    team_[j].take(inbox_[j], tick);
+    AgentController& a = team_[j];
+    a.take(inbox_[j], tick);
+    // The deposits heard, from this tick's record of them (the maps have
+    // been read): only occupied cells in range can have one.
+    for (int c : medium_.occupied_in_range(j)) {
+      const CellDeposits& d = deposits_[c];
+      a.hear(static_cast<uint32_t>(c), d.agent == j ? d.second : d.first, tick);  // never one's own deposit
+    }
   });
   for (int c : deposit_cells_) deposits_[c] = CellDeposits{};
   deposit_cells_.clear();
