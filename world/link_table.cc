@@ -5,9 +5,12 @@
 
 namespace antsar {
 
+// link_cost is symmetric (the same distance, the same supercover both
+// ways), so each pair is judged once, from its lower index, and entered in
+// both rows: row-major generation leaves every row sorted, the links from
+// lower cells first, then the cell itself, then the higher ones.
 LinkTable::LinkTable(const Grid& grid, const RadioParams& params) : grid_(&grid), params_(params) {
   const int w = grid.width(), h = grid.height();
-  offsets_.assign(static_cast<size_t>(grid.size()) + 1, 0);
   // A link needs d <= R (penetrable: d_eff >= max(d, d0) >= d), so every
   // partner lies in the box of radius ceil(R / cell_size) around the cell.
   int r = 0;
@@ -15,25 +18,39 @@ LinkTable::LinkTable(const Grid& grid, const RadioParams& params) : grid_(&grid)
     const double rr = std::ceil(params.range / params.cell_size);
     r = rr > Grid::kMaxSide ? Grid::kMaxSide : static_cast<int>(rr);
   }
+  struct Pair {
+    int32_t a, b;
+    double cost;
+  };
+  std::vector<Pair> pairs;  // a <= b, in the order rows are filled
+  std::vector<uint32_t> degree(static_cast<size_t>(grid.size()), 0);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const Cell a{x, y};
+      if (!grid.open(a)) continue;
       const int ia = grid.index(a);
-      if (grid.open(a)) {
-        const int y0 = std::max(0, y - r), y1 = std::min(h - 1, y + r);
-        const int x0 = std::max(0, x - r), x1 = std::min(w - 1, x + r);
-        for (int by = y0; by <= y1; ++by) {  // row-major: sorted by index
-          for (int bx = x0; bx <= x1; ++bx) {
-            const Cell b{bx, by};
-            if (!grid.open(b)) continue;
-            if (auto c = link_cost(grid, params, a, b)) {
-              links_.push_back({grid.index(b), *c});
-            }
+      const int x0 = std::max(0, x - r), x1 = std::min(w - 1, x + r);
+      for (int by = y; by <= std::min(h - 1, y + r); ++by) {
+        for (int bx = by == y ? x : x0; bx <= x1; ++bx) {  // index(b) >= index(a)
+          const Cell b{bx, by};
+          if (!grid.open(b)) continue;
+          if (auto c = link_cost(grid, params, a, b)) {
+            const int ib = grid.index(b);
+            pairs.push_back({ia, ib, *c});
+            ++degree[ia];
+            if (ib != ia) ++degree[ib];
           }
         }
       }
-      offsets_[static_cast<size_t>(ia) + 1] = static_cast<uint32_t>(links_.size());
     }
+  }
+  offsets_.assign(static_cast<size_t>(grid.size()) + 1, 0);
+  for (int c = 0; c < grid.size(); ++c) offsets_[c + 1] = offsets_[c] + degree[c];
+  links_.resize(offsets_.back());
+  std::vector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
+  for (const Pair& p : pairs) {
+    links_[fill[p.a]++] = {p.b, p.cost};
+    if (p.b != p.a) links_[fill[p.b]++] = {p.a, p.cost};
   }
 }
 
