@@ -1,5 +1,7 @@
 #include "launcher/run_command.h"
 
+#include <charconv>
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -52,6 +54,14 @@ struct RunSettings {
   int wall_timeout_s = 0;
   int heartbeat_ms = 0;
 };
+
+// A fault's target: AGENT@TICK.
+struct AgentAtTick {
+  int agent = 0;
+  int64_t tick = 0;
+};
+// nullopt unless both are whole numbers, the agent 0..65535 and the tick >= 1.
+std::optional<AgentAtTick> parse_agent_at_tick(const std::string& v);
 
 struct Child {
   std::string name;
@@ -129,8 +139,34 @@ std::string slurp(const std::string& path) {
   return b.str();
 }
 
+std::optional<AgentAtTick> parse_agent_at_tick(const std::string& v) {
+  const auto at = v.find('@');
+  if (at == std::string::npos) return std::nullopt;
+  AgentAtTick f;
+  const char* end = v.data() + v.size();
+  const auto a = std::from_chars(v.data(), v.data() + at, f.agent);
+  const auto t = std::from_chars(v.data() + at + 1, end, f.tick);
+  if (a.ec != std::errc() || a.ptr != v.data() + at || t.ec != std::errc() || t.ptr != end) return std::nullopt;
+  if (f.agent < 0 || f.agent > 65535 || f.tick < 1) return std::nullopt;
+  return f;
+}
+
 int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   (void)scenario_grid(scenario);  // a bad maze or cell fails here, with its reason
+  // Faults name agents and ticks of this run: checked before anything starts.
+  for (const auto* list : {&rs.crashes, &rs.stalls}) {
+    for (const std::string& c : *list) {
+      const auto f = parse_agent_at_tick(c);
+      const char* flag = list == &rs.crashes ? "--crash" : "--stall";
+      if (!f) throw std::invalid_argument(std::string(flag) + ": expected AGENT@TICK, got '" + c + "'");
+      if (f->agent >= scenario.agents)
+        throw std::invalid_argument(std::string(flag) + " " + c + ": no agent " + std::to_string(f->agent) + " in a team of " +
+                                    std::to_string(scenario.agents) + " (ids 0.." + std::to_string(scenario.agents - 1) + ")");
+      if (f->tick > scenario.max_ticks)
+        throw std::invalid_argument(std::string(flag) + " " + c + ": tick " + std::to_string(f->tick) +
+                                    " is past max_ticks " + std::to_string(scenario.max_ticks));
+    }
+  }
   const int agents = scenario.agents;
   const int per = std::max(1, rs.per_process);
   const int processes = (agents + per - 1) / per;
@@ -198,9 +234,8 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
                                   std::to_string(rs.fault_seed)};
     auto add_fault = [&](const std::vector<std::string>& list, const char* flag) {
       for (const std::string& c : list) {
-        const auto at = c.find('@');
-        const int id = std::stoi(c.substr(0, at));
-        if (id >= first && id <= last) a.insert(a.end(), {flag, c.substr(at + 1)});
+        const AgentAtTick f = *parse_agent_at_tick(c);  // checked before anything started
+        if (f.agent >= first && f.agent <= last) a.insert(a.end(), {flag, std::to_string(f.tick)});
       }
     };
     add_fault(rs.crashes, "--crash-at-tick");
@@ -369,11 +404,7 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--dds-loss", rs->dds_loss, "Cyclone Internal/Test/XmitLossiness: per mille of all packets")
       ->check(CLI::Range(0, 1000));
   const auto agent_at_tick = [](const std::string& v) -> std::string {
-    const auto at = v.find('@');
-    if (at == std::string::npos || at == 0 || at + 1 == v.size() ||
-        v.find_first_not_of("0123456789@") != std::string::npos || v.find('@', at + 1) != std::string::npos)
-      return "expected AGENT@TICK, got '" + v + "'";
-    return "";
+    return parse_agent_at_tick(v) ? "" : "expected AGENT@TICK (whole numbers, AGENT < 65536, TICK >= 1), got '" + v + "'";
   };
   cmd->add_option("--crash", rs->crashes, "SIGKILL the process of AGENT at TICK (AGENT@TICK; repeatable)")
       ->check(agent_at_tick)

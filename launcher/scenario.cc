@@ -4,19 +4,26 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
+#include <unistd.h>
 
 #include "world/maze_io.h"
 #include "world/presets.h"
+#include "world/text_file.h"
 
 namespace antsar {
 namespace {
 
+// What a key holds, which decides the TOML types it takes.
+enum class Kind { Text, Real, Integer, Bool, CellValue };
+
 // A key: how to set it from text and how to print it.
 struct Key {
   ParamInfo info;
+  Kind kind = Kind::Text;
   std::function<std::string(Scenario&, std::string_view)> set;
   std::function<std::string(const Scenario&)> get;
 };
@@ -60,6 +67,7 @@ Key real(const char* key, const char* help, double lo, double hi,
          std::function<double&(Scenario&)> ref) {
   Key k;
   k.info = {key, help};
+  k.kind = Kind::Real;
   k.set = [ref, lo, hi, key](Scenario& s, std::string_view t) -> std::string {
     auto v = to_double(t);
     if (!v) return std::string(key) + " must be a number, got '" + std::string(t) + "'";
@@ -76,6 +84,7 @@ template <class Int>
 Key integer(const char* key, const char* help, int64_t lo, int64_t hi, std::function<Int&(Scenario&)> ref) {
   Key k;
   k.info = {key, help};
+  k.kind = Kind::Integer;
   k.set = [ref, lo, hi, key](Scenario& s, std::string_view t) -> std::string {
     auto v = to_int(t);
     if (!v) return std::string(key) + " must be a whole number, got '" + std::string(t) + "'";
@@ -92,6 +101,7 @@ Key integer(const char* key, const char* help, int64_t lo, int64_t hi, std::func
 Key boolean(const char* key, const char* help, std::function<bool&(Scenario&)> ref) {
   Key k;
   k.info = {key, help};
+  k.kind = Kind::Bool;
   k.set = [ref, key](Scenario& s, std::string_view t) -> std::string {
     auto v = to_bool(t);
     if (!v) return std::string(key) + " must be true or false, got '" + std::string(t) + "'";
@@ -105,6 +115,7 @@ Key boolean(const char* key, const char* help, std::function<bool&(Scenario&)> r
 Key cell(const char* key, const char* help, std::function<std::optional<Cell>&(Scenario&)> ref) {
   Key k;
   k.info = {key, help};
+  k.kind = Kind::CellValue;
   k.set = [ref, key](Scenario& s, std::string_view t) -> std::string {
     if (t.empty()) {
       ref(s).reset();
@@ -153,7 +164,8 @@ const std::vector<Key>& keys() {
     t.push_back(real("braid", "share of dead ends removed from a preset (default 0)", 0, 1, REF(braid)));
     t.push_back(cell("base", "base station cell x,y (default the maze's S, (1,1))", REF(base)));
     t.push_back(cell("target", "victim cell x,y (default the maze's T, (W-2,H-2))", REF(target)));
-    t.push_back(integer<int>("agents", "number of agents (default 100)", 1, 100000, REF(agents)));
+    // Agent ids are 16 bits on the wire; memory limits most teams further (scenario_grid).
+    t.push_back(integer<int>("agents", "number of agents (default 100; at most 65535)", 1, 65535, REF(agents)));
     {
       Key k;
       k.info = {"model", "movement model: random, AA, iAA, iAA-B, iAA-R (default iAA)"};
@@ -258,21 +270,72 @@ const Key* find_key(std::string_view name) {
   return nullptr;
 }
 
-// The text form set_param takes, from a TOML value; nullopt if of no usable type.
-std::optional<std::string> toml_text(const toml::node& n) {
-  if (auto v = n.as_string()) return v->get();
-  if (auto v = n.as_integer()) return std::to_string(v->get());
-  if (auto v = n.as_floating_point()) return fmt_double(v->get());
-  if (auto v = n.as_boolean()) return std::string(v->get() ? "true" : "false");
-  if (auto a = n.as_array()) {
-    if (a->size() != 2 || !(*a)[0].is_integer() || !(*a)[1].is_integer()) return std::nullopt;
-    return std::to_string((*a)[0].as_integer()->get()) + "," + std::to_string((*a)[1].as_integer()->get());
+// The text form set_param takes, from a TOML value of the key's kind
+// (a real also takes an integer, a cell a string "x,y"); nullopt for any
+// other type: `agents = 5.0` or `maze = true` is an error, not a guess.
+std::optional<std::string> toml_text(const toml::node& n, Kind kind) {
+  switch (kind) {
+    case Kind::Text:
+      if (auto v = n.as_string()) return v->get();
+      break;
+    case Kind::Real:
+      if (auto v = n.as_floating_point()) return fmt_double(v->get());
+      [[fallthrough]];
+    case Kind::Integer:
+      if (auto v = n.as_integer()) return std::to_string(v->get());
+      break;
+    case Kind::Bool:
+      if (auto v = n.as_boolean()) return std::string(v->get() ? "true" : "false");
+      break;
+    case Kind::CellValue:
+      if (auto v = n.as_string()) return v->get();
+      if (auto a = n.as_array()) {
+        if (a->size() != 2 || !(*a)[0].is_integer() || !(*a)[1].is_integer()) return std::nullopt;
+        return std::to_string((*a)[0].as_integer()->get()) + "," + std::to_string((*a)[1].as_integer()->get());
+      }
+      break;
   }
   return std::nullopt;
 }
 
+const char* kind_name(Kind kind) {
+  switch (kind) {
+    case Kind::Text: return "a string";
+    case Kind::Real: return "a number";
+    case Kind::Integer: return "a whole number (a TOML integer)";
+    case Kind::Bool: return "true or false";
+    case Kind::CellValue: return "a cell [x, y]";
+  }
+  return "?";
+}
+
 std::string where(const std::string& source, const toml::source_region& r) {
   return source + ":" + std::to_string(r.begin.line) + ":" + std::to_string(r.begin.column) + ": ";
+}
+
+// The model's weights, (c + n)^alpha (AA) or (c + n)^-alpha, for every n a
+// cell can hold (0 up to max_ticks * tau, or a cap; iAA-B adds up to B),
+// must be positive doubles of full precision: otherwise agents see weights
+// of 0 or infinity and stop moving, or move by rounding.
+std::optional<ScenarioCheck> weights_out_of_range(const Scenario& s) {
+  const ModelParams& m = s.model;
+  if (m.model == Model::Random || m.alpha == 0.0) return std::nullopt;
+  const bool aa = m.model == Model::AA;
+  double n_hi = m.tau * static_cast<double>(s.max_ticks);
+  if (aa && m.aa_cap > 0.0) n_hi = std::min(n_hi, m.aa_cap);
+  if (m.cap > 0.0) n_hi = std::min(n_hi, m.cap);
+  if (m.model == Model::IAAB) n_hi += m.beacon_b;
+  const std::string rule = aa ? "(c + n)^alpha" : "(c + n)^-alpha";
+  if (!(m.c > 0.0))
+    return ScenarioCheck{"c", "c = 0 makes the weight " + rule + " " + (aa ? "0" : "infinite") +
+           " on every cell an agent has not seen; c must be positive for " + model_name(m.model)};
+  constexpr double kLimit = 300;  // a double holds 10^-307 .. 10^308 at full precision
+  const double lo = m.alpha * std::log10(m.c), hi = m.alpha * std::log10(m.c + n_hi);
+  if (std::max(std::abs(lo), std::abs(hi)) <= kLimit) return std::nullopt;
+  auto power = [aa](double e) { return "10^" + std::to_string(static_cast<long long>(std::lround(aa ? e : -e))); };
+  return ScenarioCheck{"alpha", "the weights " + rule + " reach " + power(std::abs(lo) > std::abs(hi) ? lo : hi) + " with c = " +
+         fmt_double(m.c) + ", alpha = " + fmt_double(m.alpha) + ", n up to " + fmt_double(n_hi) +
+         ", beyond what a double holds exactly (10^-300 .. 10^300): lower alpha or c"};
 }
 
 }  // namespace
@@ -304,25 +367,38 @@ Scenario parse_scenario(std::string_view text, const std::string& source, Scenar
   } catch (const toml::parse_error& e) {
     throw ScenarioError(where(source, e.source()) + std::string(e.description()));
   }
+  std::map<std::string, std::string> at;  // key -> "file:line:col: " of its value
   for (const auto& [name, node] : table) {
     const std::string key(name.str());
-    if (!find_key(key)) throw ScenarioError(where(source, name.source()) + "unknown key '" + key + "'");
-    auto text_value = toml_text(node);
-    if (!text_value) throw ScenarioError(where(source, node.source()) + key + ": value of the wrong type");
+    const Key* k = find_key(key);
+    if (!k) throw ScenarioError(where(source, name.source()) + "unknown key '" + key + "'");
+    auto text_value = toml_text(node, k->kind);
+    if (!text_value) {
+      std::ostringstream got;
+      node.visit([&got](const auto& v) { got << v; });
+      throw ScenarioError(where(source, node.source()) + key + " must be " + kind_name(k->kind) + ", got " + got.str());
+    }
     std::string err = set_param(s, key, *text_value);
     if (!err.empty()) throw ScenarioError(where(source, node.source()) + err);
+    at[key] = where(source, node.source());
   }
-  std::string err = check_scenario(s);
-  if (!err.empty()) throw ScenarioError(source + ": " + err);
+  // A cross-field problem is placed at the key it names, if the file set it.
+  auto located = [&](const ScenarioCheck& c) {
+    const auto it = at.find(c.key);
+    return (it != at.end() ? it->second : source + ": ") + c.key + ": " + c.message;
+  };
+  if (const auto c = check_scenario_key(s)) throw ScenarioError(located(*c));
+  // Cells of the maze the file names are checked against the maze now.
+  if (at.count("base") || at.count("target")) {
+    if (const auto c = check_scenario_cells(s)) throw ScenarioError(located(*c));
+  }
   return s;
 }
 
 Scenario load_scenario(const std::string& path, Scenario base) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": cannot open scenario file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return parse_scenario(buf.str(), path, std::move(base));
+  const TextFile f = read_text_file(path, kMaxScenarioFileBytes);
+  if (!f.error.empty()) throw ScenarioError(f.error);
+  return parse_scenario(f.text, path, std::move(base));
 }
 
 std::string scenario_toml(const Scenario& s) {
@@ -348,11 +424,64 @@ std::string scenario_toml(const Scenario& s) {
   return out;
 }
 
-std::string check_scenario(const Scenario& s) {
-  if (s.maze_file.empty() && !find_preset(s.preset)) return "unknown preset '" + s.preset + "'";
-  if (s.radio.range <= 0) return "range must be positive";
-  return "";
+std::optional<ScenarioCheck> check_scenario_key(const Scenario& s) {
+  if (s.maze_file.empty() && !find_preset(s.preset)) return ScenarioCheck{"preset", "unknown preset '" + s.preset + "'"};
+  if (s.radio.range <= 0) return ScenarioCheck{"range", "must be positive, got " + fmt_double(s.radio.range)};
+  if (auto c = weights_out_of_range(s)) return c;
+  return std::nullopt;
 }
+
+std::string check_scenario(const Scenario& s) {
+  const auto c = check_scenario_key(s);
+  return c ? c->key + ": " + c->message : std::string();
+}
+
+std::optional<ScenarioCheck> check_scenario_cells(const Scenario& s) {
+  try {
+    (void)scenario_grid(s);
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    const auto colon = what.find(": ");
+    if (colon != std::string::npos) return ScenarioCheck{what.substr(0, colon), what.substr(colon + 2)};
+    return ScenarioCheck{"maze", what};
+  } catch (const MazeError&) {
+    // A maze file's own errors are placed in that file, where the maze is loaded.
+  }
+  return std::nullopt;
+}
+
+ScenarioFootprint scenario_footprint(const Scenario& s, const Grid& g) {
+  ScenarioFootprint f;
+  const double cells = static_cast<double>(g.size()), agents = s.agents;
+  // Links: every open cell to the open cells of its box of radius
+  // ceil(R / cell size), clipped by the grid: 16 bytes in the table and 4 in
+  // the medium's copy.
+  const double r = std::ceil(s.radio.range / s.radio.cell_size);
+  const double box = std::min(2 * r + 1, static_cast<double>(g.width())) * std::min(2 * r + 1, static_cast<double>(g.height()));
+  f.links = static_cast<double>(g.open_count()) * std::min(box, static_cast<double>(g.open_count())) * 20;
+  // Per pair of agents: the exchange record (4), the medium's bitsets (1/4)
+  // and, when the relay plans, the team's radio graph (16 when everyone is
+  // in range of everyone).
+  f.pairs = agents * agents * 20.25;
+  f.maps = agents * cells * 12;     // value, stamp and inbox per cell, 32-bit at worst
+  f.total = f.links + f.pairs + f.maps + cells * 64;  // and the world's tables per cell
+  return f;
+}
+
+double memory_budget_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+  const double phys = pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 8.0 * (1 << 30);
+  return phys * 0.5;
+}
+
+namespace {
+std::string gigabytes(double b) {
+  std::ostringstream o;
+  o.precision(3);
+  if (b < 1e9) o << b / 1e6 << " MB"; else o << b / 1e9 << " GB";
+  return o.str();
+}
+}  // namespace
 
 Grid scenario_grid(const Scenario& s) {
   Grid g;
@@ -369,6 +498,21 @@ Grid scenario_grid(const Scenario& s) {
   if (s.base && !g.open(*s.base)) throw ScenarioError("base: cell " + describe(*s.base) + " is not an open cell of the maze");
   if (s.target && !g.open(*s.target))
     throw ScenarioError("target: cell " + describe(*s.target) + " is not an open cell of the maze");
+  if ((s.base || s.target) && g.base() == g.target())
+    throw ScenarioError(std::string(s.target ? "target" : "base") + ": cell " + describe(g.base()) +
+                        " is both the base and the target");
+  // What a run would allocate, checked before anything is: a scenario this
+  // machine cannot hold is refused, not left to fail in bad_alloc or swap.
+  const ScenarioFootprint f = scenario_footprint(s, g);
+  if (const double budget = memory_budget_bytes(); f.total > budget) {
+    const bool links = f.links >= f.pairs + f.maps;
+    const std::string key = links ? (s.maze_file.empty() ? "range" : "maze") : "agents";
+    throw ScenarioError(key + ": " + std::to_string(s.agents) + " agents on a " + std::to_string(g.width()) + "x" +
+                        std::to_string(g.height()) + " maze with range " + fmt_double(s.radio.range) +
+                        " m need about " + gigabytes(f.total) + " (radio links " + gigabytes(f.links) +
+                        ", pairs of agents " + gigabytes(f.pairs) + ", maps " + gigabytes(f.maps) +
+                        "), more than the limit of " + gigabytes(budget) + " (half this machine's memory)");
+  }
   std::string err = g.validate();
   if (!err.empty()) throw ScenarioError("maze: " + err);
   return g;

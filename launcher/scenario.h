@@ -68,6 +68,8 @@ std::string get_param(const Scenario& s, std::string_view key);
 
 // Loads a TOML scenario: flat keys as in scenario_keys(); unknown keys and
 // bad or out-of-range values are rejected with file:line:col.
+// A scenario file holds at most this many bytes (every key fits in 4 KB).
+inline constexpr size_t kMaxScenarioFileBytes = 1 << 20;
 Scenario load_scenario(const std::string& path, Scenario base = {});
 Scenario parse_scenario(std::string_view toml_text, const std::string& source, Scenario base = {});
 
@@ -75,11 +77,33 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source, S
 // gives back the same scenario (how antsar run hands it to its processes).
 std::string scenario_toml(const Scenario& s);
 
-// Cross-field checks that need no maze (empty if fine).
+// A problem found across fields, and the key it is placed at.
+struct ScenarioCheck {
+  std::string key;
+  std::string message;
+};
+// Cross-field checks that need no maze: the range, a preset that exists,
+// the model's weights within what a double holds (nullopt if fine).
+std::optional<ScenarioCheck> check_scenario_key(const Scenario& s);
+// The same as one line, "key: message" (empty if fine).
 std::string check_scenario(const Scenario& s);
+// The base and target cells against the maze (open, not the same cell);
+// nullopt if fine, or if the maze itself cannot be loaded (its own error
+// comes where it is loaded).
+std::optional<ScenarioCheck> check_scenario_cells(const Scenario& s);
+
+// What a run of the scenario on maze `g` allocates at most, in bytes, by
+// part: an estimate from the sizes alone, made before anything is allocated.
+struct ScenarioFootprint {
+  double links = 0, pairs = 0, maps = 0, total = 0;
+};
+ScenarioFootprint scenario_footprint(const Scenario& s, const Grid& g);
+// The most a run may take: half this machine's physical memory.
+double memory_budget_bytes();
 
 // Builds the maze a scenario names: the maze file or the preset layout, with
-// base/target overrides applied and validated. Throws ScenarioError / MazeError.
+// base/target overrides applied and validated, and refuses a scenario whose
+// footprint exceeds the memory budget. Throws ScenarioError / MazeError.
 Grid scenario_grid(const Scenario& s);
 
 }  // namespace antsar

@@ -31,8 +31,13 @@ Scenario ScenarioOptions::resolve() const {
     std::replace(flag.begin(), flag.end(), '_', '-');
     if (!err.empty()) throw ScenarioError("--" + flag + ": " + err);
   }
-  std::string err = check_scenario(s);
-  if (!err.empty()) throw ScenarioError(err);
+  // A cross-field problem names the flag when the key came from one.
+  if (const auto c = check_scenario_key(s)) {
+    const auto it = values_.find(c->key);
+    std::string flag = c->key;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    throw ScenarioError((it != values_.end() && !it->second.empty() ? "--" + flag : c->key) + ": " + c->message);
+  }
   return s;
 }
 

@@ -6,7 +6,8 @@ add_library(antsar_world
   complexity.cc
   maze_io.cc
   radio.cc
-  link_table.cc)
+  link_table.cc
+  text_file.cc)
 target_include_directories(antsar_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(antsar_world PUBLIC Eigen3::Eigen)
 

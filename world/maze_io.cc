@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "world/complexity.h"
+#include "world/text_file.h"
 
 namespace antsar {
 
@@ -113,12 +114,9 @@ Grid parse_maze(std::string_view text, const std::string& src) {
 }
 
 Grid load_maze(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MazeError(path + ": cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw MazeError(path + ": read error");
-  return parse_maze(ss.str(), path);
+  const TextFile f = read_text_file(path, kMaxMazeFileBytes);
+  if (!f.error.empty()) throw MazeError(f.error);
+  return parse_maze(f.text, path);
 }
 
 std::string format_maze(const Grid& grid) {

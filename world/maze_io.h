@@ -4,6 +4,7 @@
 // connected, and grids outside 5x5 .. 4097x4097.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -20,7 +21,9 @@ class MazeError : public std::runtime_error {
 };
 
 Grid parse_maze(std::string_view text, const std::string& source_name);
-Grid load_maze(const std::string& path);  // throws MazeError (also if unreadable)
+// The largest maze file read: the largest grid's rows with CR LF line ends.
+inline constexpr size_t kMaxMazeFileBytes = static_cast<size_t>(Grid::kMaxSide) * (Grid::kMaxSide + 2);
+Grid load_maze(const std::string& path);  // throws MazeError (also if unreadable or larger)
 std::string format_maze(const Grid& grid);  // '\n' after every row
 void save_maze(const Grid& grid, const std::string& path);  // throws std::runtime_error
 

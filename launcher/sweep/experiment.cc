@@ -8,6 +8,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "world/text_file.h"
+
 namespace antsar::sweep {
 
 namespace {
@@ -467,14 +469,12 @@ class Parser {
         } else {
           fs::path path = fs::path(names[i]);
           if (path.is_relative() && !dir_.empty()) path = fs::path(dir_) / path;
-          std::ifstream in(path);
-          if (!in)
-            fail(source_, at.source(),
-                 "include '" + names[i] + "' is neither a built-in experiment nor a readable file");
-          std::stringstream ss;
-          ss << in.rdbuf();
+          const TextFile f = read_text_file(path.string(), kMaxExperimentFileBytes);
+          if (!f.error.empty() && !fs::exists(path))
+            fail(source_, at.source(), "include '" + names[i] + "' is neither a built-in experiment nor a readable file");
+          if (!f.error.empty()) fail(source_, at.source(), "include '" + names[i] + "': " + f.error);
           Parser sp(path.string(), backend_, path.parent_path().string());
-          sub = sp.parse(ss.str(), depth + 1);
+          sub = sp.parse(f.text, depth + 1);
         }
       } catch (const SweepError& e) {
         if (std::string(e.what()).rfind(place(source_, at.source()), 0) == 0) throw;
@@ -520,15 +520,15 @@ Experiment parse_experiment(std::string_view toml_text, const std::string& sourc
 Experiment load_experiment(const std::string& name_or_path, const Backend& backend) {
   if (const Builtin* b = find_builtin(name_or_path))
     return parse_experiment(b->toml, "builtin:" + std::string(b->name), backend);
-  std::ifstream in(name_or_path);
-  if (!in)
-    throw SweepError(name_or_path +
-                     ": no such built-in experiment or readable file (antsar sweep --list shows "
-                     "the built-ins)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_experiment(ss.str(), name_or_path, backend,
-                          fs::path(name_or_path).parent_path().string());
+  const TextFile f = read_text_file(name_or_path, kMaxExperimentFileBytes);
+  if (!f.error.empty()) {
+    if (!fs::exists(name_or_path))
+      throw SweepError(name_or_path +
+                       ": no such built-in experiment or readable file (antsar sweep --list shows "
+                       "the built-ins)");
+    throw SweepError(f.error);
+  }
+  return parse_experiment(f.text, name_or_path, backend, fs::path(name_or_path).parent_path().string());
 }
 
 void apply_overrides(Experiment& e, const Overrides& o, const Backend& backend) {

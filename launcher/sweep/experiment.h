@@ -111,6 +111,8 @@ Experiment parse_experiment(std::string_view toml_text, const std::string& sourc
                             const Backend& backend, const std::string& dir = "");
 
 // NAME is a built-in definition, else a path to a TOML file.
+// An experiment file (and each file it includes) holds at most this many bytes.
+inline constexpr size_t kMaxExperimentFileBytes = 1 << 20;
 Experiment load_experiment(const std::string& name_or_path, const Backend& backend);
 
 struct Builtin {

@@ -287,6 +287,27 @@ TEST(Emulation, BadInputIsAOneLineErrorAndNoProcess) {
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
 }
 
+// A fault aimed at an agent or a tick the run does not have is refused
+// before any process or folder exists (it used to fail after the world and
+// relay had started, as "stoi"). Domain 178.
+TEST(Emulation, FaultsOutsideTheRunAreRefusedBeforeAnythingStarts) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--agents", "3", "--crash", "5@5"}, "antsar: error: --crash 5@5: no agent 5 in a team of 3 (ids 0..2)\n"},
+      {{"--max-ticks", "100", "--stall", "1@999999"},
+       "antsar: error: --stall 1@999999: tick 999999 is past max_ticks 100\n"},
+  };
+  for (const auto& [flags, message] : cases) {
+    json run;
+    std::string log;
+    EXPECT_EQ(run_emulation(flags, 178, run, &log), 2);
+    EXPECT_EQ(log, message);  // the whole output: nothing was started
+  }
+  json run;
+  std::string log;
+  EXPECT_EQ(run_emulation({"--crash", "99999999999@5"}, 178, run, &log), 2);  // CLI: not a whole number in range
+  EXPECT_NE(log.find("expected AGENT@TICK"), std::string::npos) << log;
+}
+
 // `antsar sweep --engine dds` runs every run as an `antsar run` emulation;
 // since lockstep runs equal in-process ones field for field, the same
 // experiment must give the same runs.csv, byte for byte, failed runs

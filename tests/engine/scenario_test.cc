@@ -50,7 +50,7 @@ TEST(Scenario, UnknownKeyNamesFileLineAndColumn) {
 }
 
 TEST(Scenario, OutOfRangeValueNamesTheLine) {
-  EXPECT_EQ(error_of("\nagents = 0\n"), "exp.toml:2:10: agents must be in [1, 100000], got 0");
+  EXPECT_EQ(error_of("\nagents = 0\n"), "exp.toml:2:10: agents must be in [1, 65535], got 0");
   EXPECT_EQ(error_of("layout = 10\n"), "exp.toml:1:10: layout must be in [0, 9], got 10");
   // The maps' 32-bit stamps (2 x tick + 1) bound a run's length.
   EXPECT_EQ(error_of("max_ticks = 2147483648\n"),
@@ -61,8 +61,8 @@ TEST(Scenario, OutOfRangeValueNamesTheLine) {
 TEST(Scenario, BadValuesAreRejected) {
   EXPECT_EQ(error_of("model = \"ants\"\n"),
             "exp.toml:1:9: model must be one of random, AA, iAA, iAA-B, iAA-R, got 'ants'");
-  EXPECT_EQ(error_of("agents = \"many\"\n"), "exp.toml:1:10: agents must be a whole number, got 'many'");
-  EXPECT_EQ(error_of("target = [1, 2, 3]\n"), "exp.toml:1:10: target: value of the wrong type");
+  EXPECT_EQ(error_of("agents = \"many\"\n"), "exp.toml:1:10: agents must be a whole number (a TOML integer), got 'many'");
+  EXPECT_EQ(error_of("target = [1, 2, 3]\n"), "exp.toml:1:10: target must be a cell [x, y], got [ 1, 2, 3 ]");
   EXPECT_EQ(error_of("preset = \"M9\"\n"),
             "exp.toml:1:10: preset must be one of M1, M2, M3, M4, M5, B8, B15, got 'M9'");
   EXPECT_NE(error_of("agents = \n"), "");  // TOML syntax error, with a position
@@ -92,6 +92,75 @@ TEST(Scenario, MissingMazeFileIsAMazeError) {
   Scenario s;
   s.maze_file = "/nonexistent/maze.txt";
   EXPECT_THROW(scenario_grid(s), MazeError);
+}
+
+// Input that cannot hurt: every value of the wrong TOML type, every
+// cross-field problem placed at its key, every size the machine cannot hold
+// refused before anything is allocated.
+TEST(Scenario, ValuesOfTheWrongTypeAreRefusedNotGuessed) {
+  EXPECT_EQ(error_of("agents = 5.0\n"), "exp.toml:1:10: agents must be a whole number (a TOML integer), got 5.0");
+  EXPECT_EQ(error_of("maze = true\n"), "exp.toml:1:8: maze must be a string, got true");
+  EXPECT_EQ(error_of("stay = \"yes\"\n"), "exp.toml:1:8: stay must be true or false, got 'yes'");
+  EXPECT_EQ(error_of("range = 6\n"), "");  // a real takes an integer
+  EXPECT_EQ(error_of("target = \"3,5\"\n").find("must be"), std::string::npos);  // a cell takes "x,y"
+}
+
+TEST(Scenario, CrossFieldProblemsArePlacedAtTheirKey) {
+  EXPECT_EQ(error_of("agents = 3\nrange = 0\n"), "exp.toml:2:9: range: must be positive, got 0");
+  EXPECT_EQ(error_of("preset = \"B8\"\ntarget = [40, 40]\n"),
+            "exp.toml:2:10: target: cell (40,40) is not an open cell of the maze");
+  EXPECT_EQ(error_of("preset = \"B8\"\nbase = [1, 1]\ntarget = [1, 1]\n"),
+            "exp.toml:3:10: target: cell (1,1) is both the base and the target");
+  EXPECT_EQ(error_of("preset = \"B8\"\nbase = [0, 0]\n"), "exp.toml:2:8: base: cell (0,0) is not an open cell of the maze");
+}
+
+TEST(Scenario, WeightsOutsideADoubleAreRefused) {
+  EXPECT_EQ(error_of("c = 1e9\nalpha = 35.0\n"),
+            "exp.toml:2:9: alpha: the weights (c + n)^-alpha reach 10^-315 with c = 1000000000, alpha = 35, n up "
+            "to 100000, beyond what a double holds exactly (10^-300 .. 10^300): lower alpha or c");
+  EXPECT_NE(error_of("model = \"AA\"\nc = 1e9\nalpha = 35.0\n").find("(c + n)^alpha reach 10^315"), std::string::npos);
+  EXPECT_EQ(error_of("c = 0\n"), "exp.toml:1:5: c: c = 0 makes the weight (c + n)^-alpha infinite on every cell an "
+                                  "agent has not seen; c must be positive for iAA");
+  // Not refused: random ignores the weights, alpha 0 makes them 1, and a
+  // steep alpha is fine on a short run (n stays small).
+  EXPECT_EQ(error_of("model = \"random\"\nc = 0\n"), "");
+  EXPECT_EQ(error_of("alpha = 0.0\nc = 0\n"), "");
+  EXPECT_EQ(error_of("alpha = 100.0\nmax_ticks = 5\n"), "");
+  EXPECT_NE(error_of("alpha = 100.0\n"), "");  // (20 + 100000)^-100
+}
+
+TEST(Scenario, ATeamTheMachineCannotHoldIsRefusedBeforeAllocating) {
+  Scenario s;
+  s.preset = "B8";
+  s.agents = 65535;
+  try {
+    (void)scenario_grid(s);
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("agents: 65535 agents on a 17x17 maze with range 5 m need about ", 0), 0u) << what;
+    EXPECT_NE(what.find("(half this machine's memory)"), std::string::npos) << what;
+  }
+  // The footprint grows with the pairs of agents and with the radio links.
+  s.agents = 100;
+  const Grid g = scenario_grid(s);
+  const ScenarioFootprint small = scenario_footprint(s, g);
+  s.agents = 200;
+  EXPECT_NEAR(scenario_footprint(s, g).pairs, 4 * small.pairs, 1e-6);
+  s.radio.range = 10;
+  EXPECT_GT(scenario_footprint(s, g).links, small.links);
+  EXPECT_LT(small.total, memory_budget_bytes());
+  // The wire's 16-bit ids bound the key itself.
+  EXPECT_EQ(error_of("agents = 65536\n"), "exp.toml:1:10: agents must be in [1, 65535], got 65536");
+}
+
+TEST(Scenario, AScenarioFileIsReadUpToItsCap) {
+  try {
+    (void)load_scenario("/dev/zero");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/zero: larger than 1048576 bytes, the limit for this file");
+  }
 }
 
 }  // namespace
