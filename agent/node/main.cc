@@ -425,7 +425,7 @@ void AgentNode::on_tick(const antsar_WorldTick& t) {
     h.neighbours.assign(a.neighbours._buffer, a.neighbours._buffer + a.neighbours._length);
     h.newcomers.assign(a.newcomers._buffer, a.newcomers._buffer + a.newcomers._length);
     if (t.tick > 0 && h.alive) {
-      const Dir done = a.done <= 4 ? static_cast<Dir>(a.done) : Dir::Stay;
+      const auto done = static_cast<Dir>(a.done);  // valid(): 0..4
       h.ctrl.moved(done, h.sense.pos, static_cast<uint32_t>(t.tick));
     }
   }
@@ -478,8 +478,9 @@ int AgentNode::run() {
         world_done = true;
         return;
       }
-      if (t.agents._length != static_cast<uint32_t>(s_.agents)) {
+      if (!emu::valid_world_tick(t, s_.agents, width_, height_)) {
         ++rejected_;
+        spdlog::warn("agents {}+: dropped a malformed world tick (tick {})", first_, t.tick);
         return;
       }
       on_tick(t);

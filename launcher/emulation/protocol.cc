@@ -73,6 +73,22 @@ OrdersMsg orders_from_idl(const antsar_Orders& m) {
   return o;
 }
 
+bool valid_world_tick(const antsar_WorldTick& t, int agents, int width, int height) {
+  if (t.agents._length != static_cast<uint32_t>(agents)) return false;
+  const auto ids_ok = [agents](const auto& seq) {
+    for (uint16_t id : dds::view(seq))
+      if (id >= agents) return false;
+    return true;
+  };
+  uint32_t k = 0;
+  for (const auto& a : dds::view(t.agents)) {
+    if (a.id != k++ || a.x < 0 || a.y < 0 || a.x >= width || a.y >= height || a.done > 4 || a.open_mask > 15)
+      return false;
+    if (!ids_ok(a.neighbours) || !ids_ok(a.newcomers)) return false;
+  }
+  return true;
+}
+
 bool home_reports_due(const antsar_WorldTick& t) {
   if (t.phase == static_cast<uint8_t>(Phase::Relay)) return true;
   if (t.phase != static_cast<uint8_t>(Phase::Search)) return false;

@@ -17,7 +17,7 @@ namespace {
 
 // What the relay drops or misses, reported with every orders sample.
 struct Counters {
-  uint64_t bad_reports = 0, missing_reports = 0;
+  uint64_t bad_reports = 0, missing_reports = 0, bad_ticks = 0;  // bad_ticks: logged only
 };
 
 void publish(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
@@ -135,9 +135,12 @@ int run(const ProcessOptions& opt, int per_process) {
         done = true;
         return;
       }
-      if (t.agents._length != static_cast<uint32_t>(s.agents)) return;
+      if (!emu::valid_world_tick(t, s.agents, grid.width(), grid.height())) {
+        ++counters.bad_ticks;
+        spdlog::warn("antsar-relay: dropped a malformed world tick (tick {})", t.tick);
+        return;
+      }
       for (const auto& a : dds::view(t.agents)) {
-        if (a.id >= s.agents) return;
         pos[a.id] = {a.x, a.y};
         alive[a.id] = a.alive;
       }
@@ -157,9 +160,10 @@ int run(const ProcessOptions& opt, int per_process) {
     deadline = after_ms(std::max(opt.timeout_ms * 4, 30000));
   }
   orders.wait_for_acks(std::chrono::seconds(2));
-  if (counters.bad_reports > 0 || counters.missing_reports > 0)
-    spdlog::warn("antsar-relay: {} malformed report samples dropped, {} agent reports missing in all",
-                 counters.bad_reports, counters.missing_reports);
+  if (counters.bad_reports > 0 || counters.missing_reports > 0 || counters.bad_ticks > 0)
+    spdlog::warn("antsar-relay: {} malformed report samples and {} malformed world ticks dropped, {} agent reports "
+                 "missing in all",
+                 counters.bad_reports, counters.bad_ticks, counters.missing_reports);
   return 0;
 }
 

@@ -29,6 +29,7 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
   dds::Topic<antsar_Delivery> del_t(p);
   dds::Topic<antsar_HomeReports> home_t(p);
   dds::Writer<antsar_HomeReports> to_relay(p, home_t);
+  dds::Writer<antsar_WorldTick> forged_ticks(p, tick_t);
   dds::Reader<antsar_WorldTick> ticks(p, tick_t);
   dds::Writer<antsar_Pheromone> to_medium(p, pher_t, dds::topic_qos::pheromone().partition(emu::kMediumPartition));
   dds::Writer<antsar_Delivery> to_a0(p, del_t, dds::topic_qos::delivery().partition(emu::delivery_partition(0)));
@@ -41,10 +42,35 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
     if (!ticks.wait_for(std::chrono::milliseconds(50))) continue;
     std::vector<int32_t> seen;
     uint64_t run = 0;
+    std::vector<antsar_AgentTick> views;
     ticks.take([&](const antsar_WorldTick& t, const dds::SampleInfo&) {
+      // Not our own forgeries (this participant hears its own writer) nor
+      // the world's last tick, which has no agents.
+      const antsar_AgentTick* a = t.agents._buffer;
+      if (t.agents._length < 2 || a[0].id != 0 || a[1].id != 1 || a[0].x == 30000 || a[0].done > 4 ||
+          a[0].open_mask > 15)
+        return;
       seen.push_back(t.tick);
       run = t.run;
+      views.assign(t.agents._buffer, t.agents._buffer + t.agents._length);
     });
+    // The next tick, forged from this one: in each, one agent off the grid,
+    // a move or a mask that does not exist, or entries out of id order.
+    // Agents and relay must drop them whole (the next tick is then the
+    // world's own).
+    for (int kind = 0; kind < 4 && !seen.empty() && !views.empty(); ++kind) {
+      std::vector<antsar_AgentTick> bad = views;
+      for (auto& v : bad) v.neighbours = v.newcomers = {};
+      if (kind == 0) bad[0].x = 30000;
+      if (kind == 1) bad[0].done = 9;
+      if (kind == 2) bad[0].open_mask = 0xff;
+      if (kind == 3 && bad.size() > 1) std::swap(bad[0].id, bad[1].id);
+      antsar_WorldTick t{};
+      t.run = run;
+      t.tick = seen.back() + 1;
+      dds::borrow(t.agents, bad);
+      forged_ticks.write(t);
+    }
     for (int32_t tick : seen) {
       ++ticks_seen;
       auto msg = [&](uint16_t sender, int32_t at, uint16_t receiver, uint8_t kind,
