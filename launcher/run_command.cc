@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -139,6 +140,65 @@ std::string slurp(const std::string& path) {
   return b.str();
 }
 
+// A DDS domain held for one run: an exclusive lock on
+// /tmp/antsar-domain-N.lock, which the kernel drops when this process ends
+// however it ends, so two runs on one host never share a domain.
+class DomainClaim {
+ public:
+  DomainClaim() = default;
+  DomainClaim(const DomainClaim&) = delete;
+  DomainClaim& operator=(const DomainClaim&) = delete;
+  ~DomainClaim() {
+    if (fd_ >= 0) close(fd_);
+  }
+  // Claims `domain`; false if another run holds it (its pid in *holder).
+  bool claim(int domain, std::string* holder) {
+    const std::string path = "/tmp/antsar-domain-" + std::to_string(domain) + ".lock";
+    int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);  // another user's file: lock it read-only
+    if (fd < 0) {
+      *holder = "unknown (cannot open " + path + ")";
+      return false;
+    }
+    if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      char buf[32] = {};
+      const ssize_t n = pread(fd, buf, sizeof buf - 1, 0);
+      *holder = n > 0 ? std::string(buf, static_cast<size_t>(n)) : "unknown";
+      close(fd);
+      return false;
+    }
+    const std::string me = std::to_string(getpid());
+    if (ftruncate(fd, 0) == 0 && pwrite(fd, me.data(), me.size(), 0) < 0) {
+      // the pid is only for the message of a clashing run
+    }
+    fd_ = fd;
+    domain_ = domain;
+    return true;
+  }
+  int domain() const { return domain_; }
+
+ private:
+  int fd_ = -1;
+  int domain_ = -1;
+};
+
+// The run's domain: the one asked for (an error if another run on this host
+// holds it), else the first free one from 1 + pid % 200 on.
+void claim_domain(DomainClaim& claim, int requested) {
+  std::string holder;
+  if (requested >= 0) {
+    if (!claim.claim(requested, &holder))
+      throw std::invalid_argument("--domain " + std::to_string(requested) +
+                                  ": another antsar run on this host is using it (pid " + holder +
+                                  "); two runs on one domain would hear each other");
+    return;
+  }
+  const int start = static_cast<int>(getpid() % 200);
+  for (int k = 0; k < 200; ++k)
+    if (claim.claim(1 + (start + k) % 200, &holder)) return;
+  throw std::runtime_error("every DDS domain 1..200 is held by another antsar run on this host");
+}
+
 std::optional<AgentAtTick> parse_agent_at_tick(const std::string& v) {
   const auto at = v.find('@');
   if (at == std::string::npos) return std::nullopt;
@@ -176,7 +236,9 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   // discovers faster with the shipped 500 ms (100 processes: 5.8 vs 9.3 s).
   const int heartbeat_ms = rs.heartbeat_ms > 0 ? rs.heartbeat_ms : (per > 1 ? 50 : 0);
   const pid_t me = getpid();
-  const int domain = rs.domain >= 0 ? rs.domain : 1 + static_cast<int>(me % 200);
+  DomainClaim claim;
+  claim_domain(claim, rs.domain);
+  const int domain = claim.domain();
   const uint64_t run_id =
       (static_cast<uint64_t>(me) << 32) ^ static_cast<uint64_t>(Clock::now().time_since_epoch().count());
 
@@ -394,7 +456,8 @@ void add_run_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(1, 3600000))->capture_default_str();
   cmd->add_option("--agents-per-process", rs->per_process, "agents sharing one process and participant")
       ->check(CLI::Range(1, 100000))->capture_default_str();
-  cmd->add_option("--domain", rs->domain, "DDS domain id (default: one derived from the launcher's pid)")
+  cmd->add_option("--domain", rs->domain,
+                  "DDS domain id (default: the first from 1 + pid % 200 that no other run on this host holds)")
       ->check(CLI::Range(0, 230));
   cmd->add_option("--loss", rs->loss, "pheromone message loss probability (transport layer)")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--delay", rs->delay_ms, "pheromone message delay, ms")->check(CLI::Range(0, 600000));

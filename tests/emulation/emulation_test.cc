@@ -278,6 +278,31 @@ TEST(Emulation, SigtermEndsTheRunAndEveryChild) {
   if (folder.rfind("/tmp/antsar-run-", 0) == 0) fs::remove_all(folder);
 }
 
+// Two runs on one domain would hear each other: the second is refused at
+// once, naming the first's pid, and the first goes on untouched (the
+// first is then ended by its pid). Domain 177.
+TEST(Emulation, ASecondRunOnADomainInUseIsRefused) {
+  const int domain = 177;
+  test::Proc first = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6",
+                                  "--preset", "M3", "--quiet"},
+                                 temp("clash-first.log"));
+  const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
+  for (int i = 0; i < 500 && test::processes_with(needles).size() < 8; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const std::string folder = test::run_folder_of(domain);
+  test::Proc second = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6",
+                                   "--preset", "M3", "--quiet"},
+                                  temp("clash-second.log"));
+  EXPECT_EQ(test::wait_for(second, std::chrono::seconds(20)), 2);
+  EXPECT_EQ(test::slurp(temp("clash-second.log")),
+            "antsar: error: --domain 177: another antsar run on this host is using it (pid " +
+                std::to_string(first.pid) + "); two runs on one domain would hear each other\n");
+  kill(first.pid, SIGTERM);
+  EXPECT_EQ(test::wait_for(first, std::chrono::seconds(20)), 130);
+  EXPECT_TRUE(test::none_left(domain));
+  if (folder.rfind("/tmp/antsar-run-", 0) == 0) fs::remove_all(folder);
+}
+
 TEST(Emulation, BadInputIsAOneLineErrorAndNoProcess) {
   json run;
   std::string log;
