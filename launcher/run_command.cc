@@ -310,9 +310,9 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
                  processes, domain, logs.c_str());
 
   const auto started = Clock::now();
-  int world_status = -1;
-  bool interrupted = false, timed_out = false;
-  while (world_status < 0) {
+  int world_status = -1, relay_status = -1;
+  bool interrupted = false, timed_out = false, relay_died = false;
+  while (world_status < 0 && !relay_died) {
     if (g_stop) {
       interrupted = true;
       break;
@@ -323,16 +323,34 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     }
     for (auto& c : kids) {
       if (c.done || !c.reap(WNOHANG)) continue;
-      if (c.name == "world") world_status = c.status;
-      else if (!(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0) && !rs.quiet)
+      const bool clean = WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
+      if (c.name == "world") {
+        world_status = c.status;
+      } else if (c.name == "relay" && !clean) {
+        // Nothing can close the chain without it: the run ends now, not at
+        // the world's deadline.
+        relay_status = c.status;
+        relay_died = true;
+      } else if (!clean && !rs.quiet) {
         std::fprintf(stderr, "antsar run: %s ended (%s)\n", c.name.c_str(), describe(c.status).c_str());
+      }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   // Give the others a moment to finish their reports, then end them all.
   end_children(kids, std::chrono::milliseconds(world_status >= 0 ? 3000 : 500));
   int code;
-  if (interrupted || timed_out) {
+  if (relay_died) {
+    // A result that says what happened, and the logs kept.
+    std::fprintf(stderr, "antsar run: the relay died (%s); the run ends: relay died\n", describe(relay_status).c_str());
+    nlohmann::json j = {{"ok", false},
+                        {"found", false},
+                        {"reason", "relay died"},
+                        {"emulation", {{"relay_status", describe(relay_status)}}}};
+    std::ofstream(json_file) << j.dump(2) << "\n";
+    if (rs.json == "-") std::cout << slurp(json_file);
+    code = 1;
+  } else if (interrupted || timed_out) {
     std::fprintf(stderr, "antsar run: %s; every process ended\n",
                  interrupted ? "interrupted" : "wall-clock timeout (--wall-timeout)");
     code = interrupted ? 130 : 1;
@@ -350,7 +368,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   // A run that failed for a scenario reason (exit 1) is an ordinary result;
   // the folder (with the logs, unless --log-dir has them) is kept only when
   // something broke.
-  if (code <= 1) fs::remove_all(dir);
+  if (code <= 1 && !relay_died) fs::remove_all(dir);
   else std::fprintf(stderr, "antsar run: run folder kept: %s\n", dir.c_str());
   return code;
 }

@@ -303,6 +303,36 @@ TEST(Emulation, ASecondRunOnADomainInUseIsRefused) {
   if (folder.rfind("/tmp/antsar-run-", 0) == 0) fs::remove_all(folder);
 }
 
+// Nothing closes the chain without the relay: when it dies the run ends at
+// once with the reason "relay died" (it used to wait for the world's
+// deadline and fail as an ordinary run). Domain 176.
+TEST(Emulation, ADeadRelayEndsTheRunAtOnce) {
+  const int domain = 176;
+  const std::string json_path = temp("relay-died.json");
+  test::Proc p = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6", "--preset",
+                              "M3", "--quiet", "--json", json_path},
+                             temp("relay-died.log"));
+  const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
+  for (int i = 0; i < 500 && test::processes_with(needles).size() < 8; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const std::string folder = test::run_folder_of(domain);
+  const std::vector<pid_t> relay = test::processes_with({"antsar-relay", "--domain " + std::to_string(domain) + " "});
+  ASSERT_EQ(relay.size(), 1u);
+  const auto killed = std::chrono::steady_clock::now();
+  kill(relay[0], SIGKILL);
+  EXPECT_EQ(test::wait_for(p, std::chrono::seconds(20)), 1);
+  EXPECT_LT(std::chrono::steady_clock::now() - killed, std::chrono::seconds(5));
+  EXPECT_TRUE(test::none_left(domain));
+  const std::string log = test::slurp(temp("relay-died.log"));
+  EXPECT_NE(log.find("antsar run: the relay died (killed by signal 9); the run ends: relay died"), std::string::npos)
+      << log;
+  const json result = json::parse(test::slurp(json_path));
+  EXPECT_EQ(result["reason"], "relay died");
+  EXPECT_EQ(result["ok"], false);
+  EXPECT_NE(log.find("run folder kept: " + folder), std::string::npos) << log;
+  if (folder.rfind("/tmp/antsar-run-", 0) == 0) fs::remove_all(folder);
+}
+
 TEST(Emulation, BadInputIsAOneLineErrorAndNoProcess) {
   json run;
   std::string log;
