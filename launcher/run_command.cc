@@ -67,6 +67,7 @@ std::optional<AgentAtTick> parse_agent_at_tick(const std::string& v);
 struct Child {
   std::string name;
   pid_t pid = -1;
+  int first = -1, last = -1;  // the agent ids of an agent process
   int status = 0;
   bool done = false;
   rusage usage{};
@@ -279,8 +280,11 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   sigaction(SIGHUP, &sa, nullptr);
 
   std::vector<Child> kids;
+  // An agent process that ends is written here ("first last") and the world
+  // told by SIGUSR1: what the launcher sees is authoritative.
+  const std::string deaths_file = dir + "/deaths";
   std::vector<std::string> wargs = {"--json", json_file, "--summary", summary_file, "--agents-per-process",
-                                    std::to_string(per)};
+                                    std::to_string(per), "--deaths-file", deaths_file};
   if (!rs.svg.empty()) wargs.insert(wargs.end(), {"--svg", rs.svg});
   if (!rs.quiet) wargs.push_back("--progress");
   // The world's progress goes to our stderr; everything else to log files.
@@ -303,7 +307,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     add_fault(rs.crashes, "--crash-at-tick");
     add_fault(rs.stalls, "--stall-at-tick");
     kids.push_back({"agents " + std::to_string(first) + "-" + std::to_string(last),
-                    spawn(with("antsar-agent", a), logs + "/agents-" + std::to_string(p) + ".log")});
+                    spawn(with("antsar-agent", a), logs + "/agents-" + std::to_string(p) + ".log"), first, last});
   }
   if (!rs.quiet)
     std::fprintf(stderr, "antsar run: %d agents in %d processes, world, relay; domain %d; logs in %s\n", agents,
@@ -331,8 +335,12 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
         // the world's deadline.
         relay_status = c.status;
         relay_died = true;
-      } else if (!clean && !rs.quiet) {
-        std::fprintf(stderr, "antsar run: %s ended (%s)\n", c.name.c_str(), describe(c.status).c_str());
+      } else if (c.first >= 0 && !clean) {
+        // An agent process that fails has died: the world hears it now
+        // (a clean exit comes only after the world's last tick).
+        std::ofstream(deaths_file, std::ios::app) << c.first << " " << c.last << "\n";
+        if (!kids[0].done) kill(kids[0].pid, SIGUSR1);
+        if (!rs.quiet) std::fprintf(stderr, "antsar run: %s ended (%s)\n", c.name.c_str(), describe(c.status).c_str());
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -150,6 +150,48 @@ TEST(Emulation, KilledAgentMidSearchIsDroppedAndTheRunGoesOn) {
   for (const auto& a : run["phase2"]["route"]) EXPECT_NE(a, 3);
 }
 
+// Six of twenty agents SIGKILLed at once from outside, by pid, in five
+// runs: the launcher sees each process end and tells the world, so every
+// one is dropped (a lost liveliness alone once left one or two waited for
+// forever, at 0.1 ticks/s) and every run ends. Domain 175.
+TEST(Emulation, ThirtyPercentKilledAtOnceAreAllDroppedEveryTime) {
+  const int domain = 175;
+  for (int trial = 0; trial < 5; ++trial) {
+    const std::string json_path = temp("kill30-" + std::to_string(trial) + ".json");
+    test::Proc p = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--preset", "M1",
+                                "--agents", "20", "--seed", std::to_string(trial + 1), "--quiet", "--json", json_path,
+                                "--wall-timeout", "90"},
+                               temp("kill30.log"));
+    const std::vector<std::string> agents = {"antsar-agent", "--domain " + std::to_string(domain) + " "};
+    for (int i = 0; i < 500 && test::processes_with(agents).size() < 20; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // past start-up, into the search
+    std::vector<pid_t> pids = test::processes_with(agents);
+    ASSERT_EQ(pids.size(), 20u) << "trial " << trial;
+    std::vector<int> killed;
+    for (int k = 0; k < 6; ++k) {
+      const pid_t victim = pids[static_cast<size_t>(3 * k + trial % 3)];
+      const std::string cmd = test::cmdline_of(victim);
+      const size_t at = cmd.find("--ids ");
+      ASSERT_NE(at, std::string::npos) << cmd;
+      killed.push_back(std::stoi(cmd.substr(at + 6)));
+      kill(victim, SIGKILL);
+    }
+    const int code = test::wait_for(p, std::chrono::seconds(100));
+    EXPECT_TRUE(code == 0 || code == 1) << "trial " << trial << ": exit " << code;
+    EXPECT_TRUE(test::none_left(domain));
+    const std::string text = test::slurp(json_path);
+    ASSERT_FALSE(text.empty()) << "trial " << trial;
+    const json run = json::parse(text);
+    std::vector<int> dropped;
+    for (const auto& d : run["emulation"]["dead_agents"]) dropped.push_back(d["agent"].get<int>());
+    std::sort(killed.begin(), killed.end());
+    std::sort(dropped.begin(), dropped.end());
+    EXPECT_EQ(dropped, killed) << "trial " << trial;
+    EXPECT_GT(run["emulation"]["ticks_per_second"].get<double>(), 20.0) << "trial " << trial;
+  }
+}
+
 TEST(Emulation, KilledAgentWhileTheChainFormsDoesNotStopIt) {
   const std::string maze = write_file("umaze_c.txt", kUMaze);
   // The paper's motion keeps the chain forming for a while (recruiting

@@ -5,11 +5,13 @@
 // liveliness, and assembles the run's result.
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 #include <map>
 #include <set>
+#include <sstream>
 #include <thread>
 #include <unistd.h>
 
@@ -22,6 +24,7 @@
 #include "world/complexity.h"
 #include "world/link_table.h"
 #include "world/radio.h"
+#include "world/text_file.h"
 
 using namespace antsar;
 using namespace antsar::emu;
@@ -30,6 +33,7 @@ namespace {
 
 struct Outputs {
   std::string json, svg, summary;
+  std::string deaths_file;  // where the launcher writes agent processes that ended ("first last" lines)
   bool progress = false;
   int per_process = 1;
 };
@@ -57,7 +61,7 @@ class WorldServer {
         status_(p_, status_t_), orders_(p_, orders_t_), reports_(p_, report_t_), results_(p_, result_t_),
         alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
         move_(s.agents, Dir::Stay), have_move_(s.agents, false), last_energy_(s.agents, 0.0),
-        reports_in_(s.agents), last_heard_(s.agents, Clk::now()), suspect_(s.agents, false),
+        reports_in_(s.agents), last_heard_(s.agents, Clk::now()), suspect_(s.agents, false), gone_(s.agents, false),
         pher_in_(p_, pher_t_, dds::topic_qos::pheromone().partition(kMediumPartition)) {
     for (int first = 0; first < n(); first += out_.per_process)
       deliver_.emplace_back(p_, delivery_t_, dds::topic_qos::delivery().partition(delivery_partition(first)));
@@ -117,6 +121,8 @@ class WorldServer {
   std::vector<double> death_ms_;          // notice delay after the agent's last move
   std::vector<Clk::time_point> last_heard_;
   std::vector<bool> suspect_;
+  std::vector<bool> gone_;  // the launcher saw its process end (never reset)
+  void take_launcher_deaths();
   static constexpr double kSilenceMs = 1000;
   // The medium: pheromone messages in, one Delivery per agent process out.
   dds::Reader<antsar_Pheromone> pher_in_;
@@ -152,7 +158,33 @@ void WorldServer::publish_setup() {
   setup_.write(m);
 }
 
+// SIGUSR1: the launcher has appended to the deaths file.
+volatile sig_atomic_t g_deaths_told = 0;
+void on_deaths_told(int) { g_deaths_told = 1; }
+
+// The launcher saw these agents' processes end: they are gone for good (a
+// late sample from before the end must not make them live again, as it
+// does a lost liveliness), and declared dead as soon as they are silent.
+void WorldServer::take_launcher_deaths() {
+  if (!g_deaths_told || out_.deaths_file.empty()) return;
+  g_deaths_told = 0;
+  const TextFile f = read_text_file(out_.deaths_file, 1 << 20);
+  if (!f.error.empty()) {
+    spdlog::warn("antsar-world: cannot read the launcher's deaths: {}", f.error);
+    return;
+  }
+  std::istringstream in(f.text);
+  for (int first = 0, last = 0; in >> first >> last;) {
+    for (int i = std::max(0, first); i <= std::min(last, n() - 1); ++i) {
+      if (gone_[i]) continue;
+      gone_[i] = true;
+      spdlog::info("antsar-world: the launcher says agent {}'s process ended (tick {})", i, tick_);
+    }
+  }
+}
+
 void WorldServer::poll_status() {
+  take_launcher_deaths();
   status_.take_all([&](const antsar_AgentStatus& st, const dds::SampleInfo& info) {
     if (st.id == kRelayStatusId) {
       relay_ready_ = info.instance_state == dds::InstanceState::kAlive;
@@ -179,7 +211,7 @@ void WorldServer::declare_deaths(Clk::time_point tick_start) {
   const auto now = Clk::now();
   if (std::chrono::duration<double, std::milli>(now - tick_start).count() < kSilenceMs) return;
   for (int i = 0; i < n(); ++i) {
-    if (!suspect_[i] || !alive_[i] || have_move_[i]) continue;
+    if (!(suspect_[i] || gone_[i]) || !alive_[i] || have_move_[i]) continue;
     const double silent = std::chrono::duration<double, std::milli>(now - last_heard_[i]).count();
     if (silent < kSilenceMs) continue;
     alive_[i] = false;
@@ -187,7 +219,8 @@ void WorldServer::declare_deaths(Clk::time_point tick_start) {
     deaths_.push_back(i);
     death_ticks_.push_back(tick_);
     death_ms_.push_back(silent);
-    spdlog::warn("antsar-world: agent {} is gone (liveliness lost, silent {:.0f} ms) at tick {}", i, silent, tick_);
+    spdlog::warn("antsar-world: agent {} is gone ({}, silent {:.0f} ms) at tick {}", i,
+                 gone_[i] ? "its process ended" : "liveliness lost", silent, tick_);
   }
 }
 
@@ -358,7 +391,8 @@ void WorldServer::forward_pheromones(int64_t tick) {
     poll_status();
     // A sender whose liveliness is gone sends nothing more: stop waiting.
     if (Clk::now() - started > std::chrono::milliseconds(static_cast<int>(kSilenceMs)))
-      std::erase_if(expected, [&](const std::pair<int, int>& k) { return suspect_[k.first] || !alive_[k.first]; });
+      std::erase_if(expected,
+                    [&](const std::pair<int, int>& k) { return suspect_[k.first] || gone_[k.first] || !alive_[k.first]; });
     watch_parent(opt_.parent_pid);
   }
   if (!expected.empty()) {
@@ -617,6 +651,11 @@ int WorldServer::run() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First of all: a SIGUSR1 from the launcher must never end the world.
+  struct sigaction sa {};
+  sa.sa_handler = on_deaths_told;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGUSR1, &sa, nullptr);
   CLI::App app{"antsar-world: the world-server of an emulation run (maze, beacon, positions, clock); started by antsar run"};
   ProcessOptions opt;
   opt.add_to(app);
@@ -627,6 +666,8 @@ int main(int argc, char** argv) {
   app.add_option("--agents-per-process", out.per_process, "agents per agent process (ids in blocks of this size)")
       ->check(CLI::Range(1, 100000));
   app.add_flag("--progress", out.progress, "print a progress line about once a second");
+  app.add_option("--deaths-file", out.deaths_file,
+                 "file where the launcher lists agent processes that ended (read on SIGUSR1)");
   CLI11_PARSE(app, argc, argv);
   try {
     watch_parent(opt.parent_pid);
