@@ -282,15 +282,23 @@ TEST(Emulation, AnAgentThatMissesTheDeadlineHoversAndTheRunGoesOn) {
   EXPECT_TRUE(run["emulation"]["dead_agents"].empty());
 }
 
-TEST(Emulation, KillingTheLauncherTakesEveryChildWithIt) {
-  const int domain = 196;
-  test::Proc p = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6",
-                              "--preset", "M3", "--quiet"},
-                             temp("orphan.log"));
-  // Wait until the world and all agents run.
+// Starts `antsar run` with 6 agents on M3 (a run long enough to act on)
+// on `domain`, and waits until its world, relay and agents all run.
+test::Proc start_long_run(int domain, const std::string& log, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6",
+                                   "--preset", "M3", "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  test::Proc p = test::start(args, log);
   const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
   for (int i = 0; i < 500 && test::processes_with(needles).size() < 8; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  return p;
+}
+
+TEST(Emulation, KillingTheLauncherTakesEveryChildWithIt) {
+  const int domain = 196;
+  test::Proc p = start_long_run(domain, temp("orphan.log"));
+  const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
   EXPECT_EQ(test::processes_with(needles).size(), 8u);
   const std::string folder = test::run_folder_of(domain);
   EXPECT_EQ(folder.rfind("/tmp/antsar-run-", 0), 0u) << folder;
@@ -303,12 +311,7 @@ TEST(Emulation, KillingTheLauncherTakesEveryChildWithIt) {
 
 TEST(Emulation, SigtermEndsTheRunAndEveryChild) {
   const int domain = 197;
-  test::Proc p = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6",
-                              "--preset", "M3", "--quiet"},
-                             temp("sigterm.log"));
-  const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
-  for (int i = 0; i < 500 && test::processes_with(needles).size() < 8; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  test::Proc p = start_long_run(domain, temp("sigterm.log"));
   const std::string folder = test::run_folder_of(domain);
   kill(p.pid, SIGTERM);
   EXPECT_EQ(test::wait_for(p, std::chrono::seconds(20)), 130);
@@ -325,12 +328,7 @@ TEST(Emulation, SigtermEndsTheRunAndEveryChild) {
 // first is then ended by its pid). Domain 177.
 TEST(Emulation, ASecondRunOnADomainInUseIsRefused) {
   const int domain = 177;
-  test::Proc first = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6",
-                                  "--preset", "M3", "--quiet"},
-                                 temp("clash-first.log"));
-  const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
-  for (int i = 0; i < 500 && test::processes_with(needles).size() < 8; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  test::Proc first = start_long_run(domain, temp("clash-first.log"));
   const std::string folder = test::run_folder_of(domain);
   test::Proc second = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6",
                                    "--preset", "M3", "--quiet"},
@@ -351,12 +349,7 @@ TEST(Emulation, ASecondRunOnADomainInUseIsRefused) {
 TEST(Emulation, ADeadRelayEndsTheRunAtOnce) {
   const int domain = 176;
   const std::string json_path = temp("relay-died.json");
-  test::Proc p = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--agents", "6", "--preset",
-                              "M3", "--quiet", "--json", json_path},
-                             temp("relay-died.log"));
-  const std::vector<std::string> needles = {"antsar-", "--domain " + std::to_string(domain) + " "};
-  for (int i = 0; i < 500 && test::processes_with(needles).size() < 8; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  test::Proc p = start_long_run(domain, temp("relay-died.log"), {"--json", json_path});
   const std::string folder = test::run_folder_of(domain);
   const std::vector<pid_t> relay = test::processes_with({"antsar-relay", "--domain " + std::to_string(domain) + " "});
   ASSERT_EQ(relay.size(), 1u);
