@@ -214,11 +214,12 @@ std::optional<AgentAtTick> parse_agent_at_tick(const std::string& v) {
 
 int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   (void)scenario_grid(scenario);  // a bad maze or cell fails here, with its reason
-  // Faults name agents and ticks of this run: checked before anything starts.
-  for (const auto* list : {&rs.crashes, &rs.stalls}) {
-    for (const std::string& c : *list) {
+  // Faults name agents and ticks of this run: parsed and checked once,
+  // before anything starts.
+  const auto faults_of = [&](const std::vector<std::string>& list, const char* flag) {
+    std::vector<AgentAtTick> out;
+    for (const std::string& c : list) {
       const auto f = parse_agent_at_tick(c);
-      const char* flag = list == &rs.crashes ? "--crash" : "--stall";
       if (!f) throw std::invalid_argument(std::string(flag) + ": expected AGENT@TICK, got '" + c + "'");
       if (f->agent >= scenario.agents)
         throw std::invalid_argument(std::string(flag) + " " + c + ": no agent " + std::to_string(f->agent) + " in a team of " +
@@ -226,8 +227,11 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
       if (f->tick > scenario.max_ticks)
         throw std::invalid_argument(std::string(flag) + " " + c + ": tick " + std::to_string(f->tick) +
                                     " is past max_ticks " + std::to_string(scenario.max_ticks));
+      out.push_back(*f);
     }
-  }
+    return out;
+  };
+  const std::vector<AgentAtTick> crashes = faults_of(rs.crashes, "--crash"), stalls = faults_of(rs.stalls, "--stall");
   const int agents = scenario.agents;
   const int per = std::max(1, rs.per_process);
   const int processes = (agents + per - 1) / per;
@@ -298,14 +302,12 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
                                   std::to_string(rs.delay_ms), "--jitter", std::to_string(rs.jitter_ms),
                                   "--duplicate", std::to_string(rs.duplicate), "--fault-seed",
                                   std::to_string(rs.fault_seed)};
-    auto add_fault = [&](const std::vector<std::string>& list, const char* flag) {
-      for (const std::string& c : list) {
-        const AgentAtTick f = *parse_agent_at_tick(c);  // checked before anything started
+    auto add_fault = [&](const std::vector<AgentAtTick>& list, const char* flag) {
+      for (const AgentAtTick& f : list)
         if (f.agent >= first && f.agent <= last) a.insert(a.end(), {flag, std::to_string(f.tick)});
-      }
     };
-    add_fault(rs.crashes, "--crash-at-tick");
-    add_fault(rs.stalls, "--stall-at-tick");
+    add_fault(crashes, "--crash-at-tick");
+    add_fault(stalls, "--stall-at-tick");
     kids.push_back({"agents " + std::to_string(first) + "-" + std::to_string(last),
                     spawn(with("antsar-agent", a), logs + "/agents-" + std::to_string(p) + ".log"), first, last});
   }
@@ -356,7 +358,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
                         {"reason", "relay died"},
                         {"emulation", {{"relay_status", describe(relay_status)}}}};
     std::ofstream(json_file) << j.dump(2) << "\n";
-    if (rs.json == "-") std::cout << slurp(json_file);
+    if (rs.json == "-") std::cout << j.dump(2) << "\n";
     code = 1;
   } else if (interrupted || timed_out) {
     std::fprintf(stderr, "antsar run: %s; every process ended\n",

@@ -1,8 +1,8 @@
 #include "launcher/scenario.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>

@@ -1,5 +1,6 @@
 #include "world/text_file.h"
 
+#include <algorithm>
 #include <fstream>
 
 namespace antsar {
