@@ -6,6 +6,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string_view>
+#include <arpa/inet.h>
 #include <unistd.h>
 
 namespace antsar::dds {
@@ -18,6 +19,7 @@ namespace {
 
 constexpr std::string_view kInternalMarker = "<!--antsar:internal-->";
 constexpr std::string_view kDomainMarker = "<!--antsar:domain-->";
+constexpr std::string_view kDiscoveryMarker = "<!--antsar:discovery-->";
 
 void replace_marker(std::string& xml, std::string_view marker, const std::string& with) {
   const auto pos = xml.find(marker);
@@ -38,6 +40,33 @@ std::string xml_escape(const std::string& s) {
     }
   }
   return r;
+}
+
+bool is_ipv4(const std::string& s) {
+  in_addr a{};
+  return inet_pton(AF_INET, s.c_str(), &a) == 1;
+}
+
+// Star discovery (ConfigOptions::discovery): multicast off, a hub at its
+// fixed index, everyone asking the hubs' ports only.
+void make_star(std::string& xml, const ConfigOptions& o) {
+  if (o.hubs < 1 || o.hubs > 100) throw std::invalid_argument("star discovery: hubs must be within 1..100");
+  if (o.hub_index < -1 || o.hub_index >= o.hubs)
+    throw std::invalid_argument("star discovery: hub index " + std::to_string(o.hub_index) + " is not within -1.." +
+                                std::to_string(o.hubs - 1));
+  if (!is_ipv4(o.peer)) throw std::invalid_argument("star discovery: peer '" + o.peer + "' is not an IPv4 address");
+  const auto set = [&xml](const std::string& element, const std::string& value) {
+    const std::string open = "<" + element + ">", close = "</" + element + ">";
+    const auto b = xml.find(open);
+    const auto e = b == std::string::npos ? b : xml.find(close, b);
+    if (e == std::string::npos) throw std::logic_error("antsar cyclonedds.xml lacks " + element);
+    xml.replace(b + open.size(), e - b - open.size(), value);
+  };
+  set("AllowMulticast", "false");
+  set("ParticipantIndex", o.hub_index >= 0 ? std::to_string(o.hub_index) : "none");
+  replace_marker(xml, kDiscoveryMarker,
+                 "<Peers><Peer address=\"" + o.peer + "\"/></Peers><MaxAutoParticipantIndex>" +
+                     std::to_string(o.hubs) + "</MaxAutoParticipantIndex>");  // ports of indexes 0 .. max - 1
 }
 
 }  // namespace
@@ -70,6 +99,7 @@ std::string config_xml(const ConfigOptions& o) {
     if (e == std::string::npos) throw std::logic_error("antsar cyclonedds.xml lacks HeartbeatInterval");
     xml.replace(b + open.size(), e - b - open.size(), xml_escape(hb));
   }
+  if (o.discovery == Discovery::Star) make_star(xml, o); else replace_marker(xml, kDiscoveryMarker, "");
   replace_marker(xml, kInternalMarker, internal);
   replace_marker(xml, kDomainMarker, domain);
   return xml;

@@ -8,7 +8,24 @@
 
 namespace antsar::dds {
 
+// How participants find each other. Multicast: every participant discovers
+// every other one on lo's multicast (the default; discovery grows with the
+// square of the participant count). Star: multicast off; a hub takes a
+// fixed participant index (so its unicast discovery port is known from the
+// domain id) and the others ask only the hubs' ports on `peer`, so they
+// discover the hubs and never each other: discovery grows with their
+// number. A hub must be up before the others ask (a first announcement to
+// a port nobody holds is lost until the periodic one).
+enum class Discovery { Multicast, Star };
+
 struct ConfigOptions {
+  Discovery discovery = Discovery::Multicast;
+  // Star: this participant's hub index (0 .. hubs-1), or -1 for one that is
+  // not a hub. Every participant asks the ports of indexes 0 .. hubs-1.
+  int hub_index = -1;
+  int hubs = 1;
+  // Star: the address the hubs are asked at (the interface's own address).
+  std::string peer = "127.0.0.1";
   // Drop this many per thousand of all outgoing packets (discovery, acks
   // and data alike; Internal/Test/XmitLossiness). 0: none. Data between
   // entities of one process never touches the network and is not affected.
@@ -36,7 +53,9 @@ const char* config_template() noexcept;
 // The configuration to pass to dds_create_domain(): loopback only, domain
 // id "any", with an <Internal><Test><XmitLossiness> element (and a 50 ms
 // heartbeat, see ConfigOptions) when permille_loss > 0. Throws
-// std::invalid_argument unless 0 <= permille_loss <= 1000.
+// std::invalid_argument unless 0 <= permille_loss <= 1000, and for a star
+// whose hub_index is not in -1 .. hubs-1, hubs not in 1..100 or a peer that
+// is not an IPv4 address.
 std::string config_xml(int permille_loss = 0);
 std::string config_xml(const ConfigOptions& options);
 

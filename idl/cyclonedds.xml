@@ -22,8 +22,11 @@
       <EnableMulticastLoopback>true</EnableMulticastLoopback>
     </General>
     <Discovery>
-      <!-- Multicast discovery: no participant index, no port probing. -->
+      <!-- Multicast discovery: no participant index, no port probing.
+           config_xml() replaces this for star discovery (a run's
+           processes: see idl/config.h, Discovery::Star). -->
       <ParticipantIndex>none</ParticipantIndex>
+      <!--antsar:discovery-->
       <!-- Fixed ports are 7400 + 100 * domain id (+0 SPDP, +1 data
            multicast; unicast sockets are ephemeral). With the standard
            gain of 250, domain ids above 101 land in Linux's ephemeral port

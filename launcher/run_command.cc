@@ -54,6 +54,7 @@ struct RunSettings {
   bool quiet = false;
   int wall_timeout_s = 0;
   int heartbeat_ms = 0;
+  std::string discovery = "star";
 };
 
 // A fault's target: AGENT@TICK.
@@ -76,6 +77,20 @@ struct Child {
     return done;
   }
 };
+
+// Waits until `file` exists (the child's participant is up): false if the
+// child ended first, Ctrl-C came or `ms` passed.
+bool await_ready(Child& c, const std::string& file, int ms) {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(ms);
+  while (!fs::exists(file)) {
+    siginfo_t info{};  // ended? (looked at, not reaped: the supervision loop reaps and reports it)
+    if (waitid(P_PID, static_cast<id_t>(c.pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == c.pid)
+      return false;
+    if (g_stop || Clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
 
 void end_children(std::vector<Child>& kids, std::chrono::milliseconds grace) {
   for (auto& c : kids)
@@ -265,7 +280,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
                                      std::to_string(rs.timeout_ms), "--startup-ms", std::to_string(rs.startup_ms),
                                      "--dds-loss", std::to_string(rs.dds_loss), "--parent-pid", std::to_string(me),
                                      "--processes", std::to_string(processes), "--heartbeat-ms",
-                                     std::to_string(heartbeat_ms)};
+                                     std::to_string(heartbeat_ms), "--discovery", rs.discovery};
   auto with = [&](std::string exe, std::vector<std::string> extra) {
     std::vector<std::string> a = {bin + "/" + exe};
     a.insert(a.end(), common.begin(), common.end());
@@ -292,10 +307,21 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   if (!rs.svg.empty()) wargs.insert(wargs.end(), {"--svg", rs.svg});
   if (!rs.quiet) wargs.push_back("--progress");
   // The world's progress goes to our stderr; everything else to log files.
-  kids.push_back({"world", spawn(with("antsar-world", wargs), rs.quiet ? logs + "/world.log" : "")});
-  kids.push_back(
-      {"relay", spawn(with("antsar-relay", {"--agents-per-process", std::to_string(per)}), logs + "/relay.log")});
-  for (int p = 0; p < processes; ++p) {
+  // The world, then the relay, then the agents, each stage once the one
+  // before has its participant up: with star discovery they are the hubs
+  // the agent processes ask, and an agent that asks before a hub is there
+  // would wait for its next periodic announcement.
+  bool started_all = false;
+  const auto stage = [&](const std::string& name, std::vector<std::string> args, const std::string& log) {
+    const std::string ready = dir + "/" + name + ".ready";
+    args.insert(args.end(), {"--ready-file", ready});
+    kids.push_back({name, spawn(args, log)});
+    return await_ready(kids.back(), ready, rs.startup_ms);
+  };
+  if (stage("world", with("antsar-world", wargs), rs.quiet ? logs + "/world.log" : "") &&
+      stage("relay", with("antsar-relay", {"--agents-per-process", std::to_string(per)}), logs + "/relay.log"))
+    started_all = true;
+  for (int p = 0; started_all && p < processes; ++p) {
     const int first = p * per, last = std::min(agents, first + per) - 1;
     std::vector<std::string> a = {"--ids", std::to_string(first) + "-" + std::to_string(last), "--loss",
                                   std::to_string(rs.loss), "--delay",
@@ -317,8 +343,19 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
 
   const auto started = Clock::now();
   int world_status = -1, relay_status = -1;
-  bool interrupted = false, timed_out = false, relay_died = false;
-  while (world_status < 0 && !relay_died) {
+  bool interrupted = false, timed_out = false, relay_died = false, stuck = false;
+  if (!started_all && !g_stop) {
+    const Child& c = kids.back();  // the stage that did not come up
+    siginfo_t info{};
+    const bool ended =
+        waitid(P_PID, static_cast<id_t>(c.pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == c.pid;
+    if (!ended) {
+      std::fprintf(stderr, "antsar run: error: the %s did not start its DDS participant within --startup-ms (%d ms)\n",
+                   c.name.c_str(), rs.startup_ms);
+      stuck = true;
+    }
+  }
+  while (world_status < 0 && !relay_died && !stuck) {
     if (g_stop) {
       interrupted = true;
       break;
@@ -360,6 +397,8 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     std::ofstream(json_file) << j.dump(2) << "\n";
     if (rs.json == "-") std::cout << j.dump(2) << "\n";
     code = 1;
+  } else if (stuck) {
+    code = 2;
   } else if (interrupted || timed_out) {
     std::fprintf(stderr, "antsar run: %s; every process ended\n",
                  interrupted ? "interrupted" : "wall-clock timeout (--wall-timeout)");
@@ -390,6 +429,7 @@ struct BenchSettings {
   std::string preset = "M1";
   int timeout_ms = 30000;
   int heartbeat_ms = 0;
+  std::string discovery = "star";
 };
 
 // Runs the emulation once per team size for a fixed number of ticks and
@@ -412,6 +452,7 @@ int bench_emulation(const BenchSettings& b) {
     rs.per_process = b.per_process;
     rs.timeout_ms = b.timeout_ms;
     rs.heartbeat_ms = b.heartbeat_ms;
+    rs.discovery = b.discovery;
     char tmpl[] = "/tmp/antsar-bench-XXXXXX";
     const char* d = mkdtemp(tmpl);
     if (!d) throw std::runtime_error("cannot create a folder in /tmp");
@@ -457,6 +498,8 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--preset", b->preset, "maze preset")->capture_default_str();
   cmd->add_option("--timeout-ms", b->timeout_ms, "lockstep timeout")->capture_default_str();
   cmd->add_option("--heartbeat-ms", b->heartbeat_ms, "Cyclone heartbeat interval, ms (0: the shipped config's)");
+  cmd->add_option("--discovery", b->discovery, "star (agents discover only the world and the relay) or multicast")
+      ->check(CLI::IsMember({"star", "multicast"}))->capture_default_str();
   cmd->callback([b, exit_code] { *exit_code = bench_emulation(*b); });
 }
 
@@ -507,6 +550,10 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--svg", rs->svg, "draw the final state to FILE");
   cmd->add_option("--log-dir", rs->log_dir, "keep every process's log in this folder");
   cmd->add_option("--wall-timeout", rs->wall_timeout_s, "give up after this many seconds (0: never)");
+  cmd->add_option("--discovery", rs->discovery,
+                  "star: agent processes discover only the world and the relay (O(N)); multicast: every process "
+                  "every other (O(N^2))")
+      ->check(CLI::IsMember({"star", "multicast"}))->capture_default_str();
   cmd->add_option("--heartbeat-ms", rs->heartbeat_ms,
                   "Cyclone heartbeat interval, ms (0: 500 ms with one agent per process, else 50 ms)")
       ->check(CLI::Range(0, 60000));

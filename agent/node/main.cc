@@ -56,7 +56,7 @@ class AgentNode {
   AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, const Faults& f, int64_t crash_at,
             int64_t stall_at)
       : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
-        p_(make_participant(opt)), setup_t_(p_), tick_t_(p_), orders_t_(p_), pher_t_(p_), move_t_(p_),
+        p_(make_participant(opt, Role::Agent)), setup_t_(p_), tick_t_(p_), orders_t_(p_), pher_t_(p_), move_t_(p_),
         status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), orders_(p_, orders_t_),
         delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)), pher_out_(p_, pher_t_, to_medium_qos()),
         moves_(p_, move_t_), status_(p_, status_t_), reports_(p_, report_t_), home_out_(p_, home_t_) {}

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
+#include <fstream>
+#include <stdexcept>
 #include <sys/prctl.h>
 #include <unistd.h>
 
@@ -27,6 +29,13 @@ void ProcessOptions::add_to(CLI::App& app) {
   app.add_option("--processes", processes, "number of agent processes in the run")->check(CLI::Range(1, 100000));
   app.add_option("--heartbeat-ms", heartbeat_ms, "Cyclone heartbeat interval, ms (0: the shipped config's)")
       ->check(CLI::Range(0, 60000));
+  app.add_option("--discovery", discovery,
+                 "star: agent processes discover only the world and the relay (started first); multicast: "
+                 "every process every other")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, dds::Discovery>{{"star", dds::Discovery::Star}, {"multicast", dds::Discovery::Multicast}}));
+  app.add_option("--hub-address", hub_address, "star: the IPv4 address the world and the relay are asked at");
+  app.add_option("--ready-file", ready_file, "write this file once the DDS participant exists");
 }
 
 Scenario ProcessOptions::scenario() const { return load_scenario(scenario_file); }
@@ -37,11 +46,20 @@ void watch_parent(int parent_pid) {
   if (getppid() != parent_pid) std::_Exit(3);
 }
 
-dds::Participant make_participant(const ProcessOptions& o) {
+dds::Participant make_participant(const ProcessOptions& o, Role role) {
   dds::ConfigOptions c;
   c.permille_loss = o.dds_loss;
   if (o.heartbeat_ms > 0) c.heartbeat_interval = std::to_string(o.heartbeat_ms) + " ms";
-  return dds::Participant(o.domain, dds::config_xml(c));
+  c.discovery = o.discovery;
+  c.hubs = 2;
+  c.hub_index = role == Role::World ? 0 : role == Role::Relay ? 1 : -1;
+  c.peer = o.hub_address;
+  dds::Participant p(o.domain, dds::config_xml(c));
+  if (!o.ready_file.empty()) {
+    std::ofstream f(o.ready_file, std::ios::trunc);
+    if (!(f << "ready\n") || !f.flush()) throw std::runtime_error("cannot write " + o.ready_file);
+  }
+  return p;
 }
 
 OrdersMsg orders_from_idl(const antsar_Orders& m) {

@@ -38,6 +38,11 @@ struct ProcessOptions {
   int parent_pid = 0;          // exit when this process is gone (0: not watched)
   int processes = 1;           // agent processes in the run (to wait for their endpoints)
   int heartbeat_ms = 0;        // Cyclone heartbeat interval (0: the shipped config's)
+  // Star: the world and the relay are discovery hubs, agent processes
+  // discover only them (dds::Discovery::Star); multicast: everyone everyone.
+  dds::Discovery discovery = dds::Discovery::Star;
+  std::string hub_address = "127.0.0.1";  // star: where the hubs are asked
+  std::string ready_file;      // written once the process's participant exists
 
   void add_to(CLI::App& app);
   // Lockstep: how long to wait for a tick's orders, or for what precedes
@@ -50,8 +55,14 @@ struct ProcessOptions {
 // Exits the process (code 3) if the parent died; also sets PDEATHSIG.
 void watch_parent(int parent_pid);
 
-// The participant of one process, on the project's loopback-only config.
-dds::Participant make_participant(const ProcessOptions& o);
+// The roles of a run's processes in discovery: with star discovery the
+// world and the relay are the hubs (participant indexes 0 and 1), which
+// must be up, in that order, before the agent processes start.
+enum class Role { World, Relay, Agent };
+
+// The participant of one process, on the project's loopback-only config;
+// then writes o.ready_file (if named), so a launcher can start what needs it.
+dds::Participant make_participant(const ProcessOptions& o, Role role);
 
 // Orders <-> IDL.
 struct OrdersMsg {

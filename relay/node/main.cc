@@ -94,7 +94,7 @@ int run(const ProcessOptions& opt, int per_process) {
   ReportTable reports(s.agents, per_process);
   Counters counters;
 
-  dds::Participant p = make_participant(opt);
+  dds::Participant p = make_participant(opt, Role::Relay);
   dds::Topic<antsar_WorldTick> tick_topic(p);
   dds::Topic<antsar_Orders> orders_topic(p);
   dds::Topic<antsar_AgentStatus> status_topic(p);

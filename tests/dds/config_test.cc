@@ -157,11 +157,21 @@ TEST(DdsConfig, ConfigUriFileHoldsTheXml) {
 // that every locator is on loopback (127.0.0.1 or the lo multicast group),
 // never the machine's other interface, while CYCLONEDDS_URI names a bogus
 // interface (proving the explicit configuration is what counts).
-TEST(DdsConfig, DiscoveryUsesLoopbackOnly) {
-  const dds_domainid_t domain = kDomainBase + 34;
+ConfigOptions star(int hub_index, int hubs = 2) {
+  ConfigOptions o;
+  o.discovery = Discovery::Star;
+  o.hub_index = hub_index;
+  o.hubs = hubs;
+  return o;
+}
+
+// One participant in a child (`other`), one here (`mine`, traced): every
+// locator the trace mentions is loopback's (or the unused multicast group
+// Cyclone names in its config lines).
+void expect_loopback_only(dds_domainid_t domain, ConfigOptions other, ConfigOptions mine) {
   ASSERT_EQ(testing::thread_count(), 1) << "fork needs a single-threaded parent";
-  Child child([domain](int fd) {
-    Participant p(domain);
+  Child child([domain, other](int fd) {
+    Participant p(domain, config_xml(other));
     Topic<antsar_Command> t(p);
     Writer<antsar_Command> w(p, t);
     testing::signal_ready(fd);
@@ -180,10 +190,9 @@ TEST(DdsConfig, DiscoveryUsesLoopbackOnly) {
   const std::string trace = std::string(::testing::TempDir()) + "antsar_dds_trace_" +
                             std::to_string(getpid()) + ".log";
   {
-    ConfigOptions o;
-    o.trace_file = trace;
-    o.trace_categories = "config,discovery";
-    Participant p(domain, config_xml(o));
+    mine.trace_file = trace;
+    mine.trace_categories = "config,discovery";
+    Participant p(domain, config_xml(mine));
     Topic<antsar_Command> t(p);
     Reader<antsar_Command> r(p, t);
     EXPECT_TRUE(r.wait_for_writers(1, 10s));
@@ -218,6 +227,63 @@ TEST(DdsConfig, DiscoveryUsesLoopbackOnly) {
   for (const auto& a : addrs)
     EXPECT_TRUE(a == "udp/127.0.0.1" || a == "udp/239.255.0.1") << "non-loopback locator " << a;
   std::remove(trace.c_str());
+}
+
+TEST(DdsConfig, DiscoveryUsesLoopbackOnly) { expect_loopback_only(kDomainBase + 34, {}, {}); }
+
+// The same for star discovery, from a participant that is not a hub.
+TEST(DdsConfig, StarDiscoveryUsesLoopbackOnly) { expect_loopback_only(kDomainBase + 51, star(0, 1), star(-1, 1)); }
+
+// Star discovery stays on loopback and asks the hubs' ports only.
+TEST(DdsConfig, StarDiscoveryIsUnicastOnLoopbackToTheHubsOnly) {
+  const std::string leaf = config_xml(star(-1));
+  EXPECT_NE(leaf.find(R"(<NetworkInterface name="lo" multicast="true"/>)"), std::string::npos);
+  EXPECT_NE(leaf.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
+  EXPECT_NE(leaf.find("<ParticipantIndex>none</ParticipantIndex>"), std::string::npos);
+  EXPECT_NE(leaf.find(R"(<Peers><Peer address="127.0.0.1"/></Peers>)"), std::string::npos);
+  EXPECT_NE(leaf.find("<MaxAutoParticipantIndex>2</MaxAutoParticipantIndex>"), std::string::npos);
+  EXPECT_EQ(leaf.find("<!--antsar:"), std::string::npos);
+  EXPECT_NE(config_xml(star(1)).find("<ParticipantIndex>1</ParticipantIndex>"), std::string::npos);
+  // The default is multicast on lo, without peers.
+  EXPECT_EQ(config_xml().find("<Peers>"), std::string::npos);
+  EXPECT_NE(config_xml().find("<AllowMulticast>true</AllowMulticast>"), std::string::npos);
+  EXPECT_THROW(config_xml(star(2)), std::invalid_argument);
+  EXPECT_THROW(config_xml(star(-2)), std::invalid_argument);
+  EXPECT_THROW(config_xml(star(0, 0)), std::invalid_argument);
+  ConfigOptions bad = star(-1);
+  bad.peer = "localhost\"/><Peer address=\"10.0.0.1";
+  EXPECT_THROW(config_xml(bad), std::invalid_argument);
+}
+
+// A hub and two others: each other one discovers the hub, and never the
+// other (its writer matches its own reader and the hub's, never a third).
+TEST(DdsConfig, StarLeavesDiscoverTheHubAndNeverEachOther) {
+  const dds_domainid_t domain = kDomainBase + 50;
+  ASSERT_EQ(testing::thread_count(), 1) << "fork needs a single-threaded parent";
+  auto node = [domain](int hub_index, bool leaf) {
+    return [=](int fd) {
+      Participant p(domain, config_xml(star(hub_index, 1)));
+      Topic<antsar_Move> t(p);
+      Writer<antsar_Move> w(p, t);
+      Reader<antsar_Move> r(p, t);
+      if (leaf && !w.wait_for_readers(2, 20s)) return 2;
+      testing::signal_ready(fd);
+      if (!leaf) {
+        for (;;) pause();
+      }
+      std::this_thread::sleep_for(2s);  // both leaves up: time to hear of each other, if they could
+      return w.matched().current == 2 && w.matched().total == 2 ? 0 : 3;
+    };
+  };
+  Child hub(node(0, false));
+  ASSERT_TRUE(hub.wait_ready(10s));
+  Child a(node(-1, true));
+  Child b(node(-1, true));
+  EXPECT_TRUE(a.wait_ready(20s));
+  EXPECT_TRUE(b.wait_ready(20s));
+  const int sa = a.wait(), sb = b.wait();
+  EXPECT_TRUE(WIFEXITED(sa) && WEXITSTATUS(sa) == 0) << sa;
+  EXPECT_TRUE(WIFEXITED(sb) && WEXITSTATUS(sb) == 0) << sb;
 }
 
 }  // namespace

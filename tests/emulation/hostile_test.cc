@@ -140,7 +140,11 @@ TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
   const std::vector<std::string> flags = {"--maze", maze, "--agents", "10", "--walls", "impenetrable"};
   std::vector<std::string> args = {test::bin("antsar"), "run", "--domain", std::to_string(domain), "--json",
                                    json_path, "--quiet", "--timeout-ms", "20000", "--wall-timeout", "120",
-                                   "--preset", "M1", "--agents", "100", "--walls", "impenetrable"};
+                                   "--preset", "M1", "--agents", "100", "--walls", "impenetrable",
+                                   // Every process discovers every other, so the injector (a
+                                   // participant of its own) reaches the agents too: with star
+                                   // discovery they would never hear of it.
+                                   "--discovery", "multicast"};
   args.insert(args.end(), flags.begin(), flags.end());
 
   std::atomic<bool> stop{false};

@@ -56,7 +56,7 @@ class WorldServer {
   WorldServer(const ProcessOptions& opt, const Scenario& s, const Outputs& out)
       : opt_(opt), s_(s), out_(out), grid_(scenario_grid(s)), links_(grid_, s.radio),
         beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents), medium_(links_, s.agents),
-        p_(make_participant(opt)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
+        p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
         report_t_(p_), result_t_(p_), pher_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), moves_(p_, move_t_),
         status_(p_, status_t_), orders_(p_, orders_t_), reports_(p_, report_t_), results_(p_, result_t_),
         alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
