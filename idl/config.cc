@@ -63,6 +63,11 @@ void make_star(std::string& xml, const ConfigOptions& o) {
     xml.replace(b + open.size(), e - b - open.size(), value);
   };
   set("AllowMulticast", "false");
+  // A receive thread per socket, each blocking in recvmsg (one in select()
+  // over every socket costs a syscall more per packet): 100 lockstep
+  // processes ran at 36 vs 33 ticks/s (medians of 3 alternating runs) and
+  // matched as fast.
+  set("MultipleReceiveThreads", "true");
   set("ParticipantIndex", o.hub_index >= 0 ? std::to_string(o.hub_index) : "none");
   replace_marker(xml, kDiscoveryMarker,
                  "<Peers><Peer address=\"" + o.peer + "\"/></Peers><MaxAutoParticipantIndex>" +

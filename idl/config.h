@@ -15,7 +15,8 @@ namespace antsar::dds {
 // domain id) and the others ask only the hubs' ports on `peer`, so they
 // discover the hubs and never each other: discovery grows with their
 // number. A hub must be up before the others ask (a first announcement to
-// a port nobody holds is lost until the periodic one).
+// a port nobody holds is lost until the periodic one). Star also gives each
+// socket its own receive thread.
 enum class Discovery { Multicast, Star };
 
 struct ConfigOptions {

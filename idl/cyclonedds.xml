@@ -50,7 +50,9 @@
     <Internal>
       <!-- Measured with antsar_dds_probe, 100 processes on 2 cores (see the
            numbers in idl/tools/probe.cc): -->
-      <!-- One receive thread per process: true was 30-60 % slower. -->
+      <!-- One receive thread per process, in select() over every socket:
+           with all-to-all multicast discovery true was 30-60 % slower to
+           match 100 processes. Star discovery (config_xml) sets true. -->
       <MultipleReceiveThreads>false</MultipleReceiveThreads>
       <!-- Bursts of discovery traffic: ask for a large socket buffer
            (net.core.rmem_max, 4 MiB here, caps it), accept what is given.

@@ -56,9 +56,9 @@ class AgentNode {
   AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, const Faults& f, int64_t crash_at,
             int64_t stall_at)
       : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
-        p_(make_participant(opt, Role::Agent)), setup_t_(p_), tick_t_(p_), orders_t_(p_), pher_t_(p_), move_t_(p_),
-        status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), orders_(p_, orders_t_),
-        delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)), pher_out_(p_, pher_t_, to_medium_qos()),
+        p_(make_participant(opt, Role::Agent)), setup_t_(p_), tick_t_(p_), orders_t_(p_), move_t_(p_),
+        status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_, tick_qos(first)), orders_(p_, orders_t_),
+        delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)), pher_out_(p_, delivery_t_, to_medium_qos()),
         moves_(p_, move_t_), status_(p_, status_t_), reports_(p_, report_t_), home_out_(p_, home_t_) {}
 
   int run();
@@ -69,6 +69,8 @@ class AgentNode {
   // partitions filter at the source, so no process is sent another's traffic.
   static dds::Qos to_medium_qos() { return dds::topic_qos::pheromone().partition(kMediumPartition); }
   static dds::Qos delivery_qos(int first) { return dds::topic_qos::delivery().partition(delivery_partition(first)); }
+  // The world's ticks come likewise, each holding this process's agents only.
+  static dds::Qos tick_qos(int first) { return dds::topic_qos::tick().partition(delivery_partition(first)); }
   bool hosts(int id) const { return id >= first_ && id < first_ + count_; }
   Hosted& agent(int id) { return *team_[id - first_]; }
   void await_setup();
@@ -97,7 +99,6 @@ class AgentNode {
   dds::Topic<antsar_Setup> setup_t_;
   dds::Topic<antsar_WorldTick> tick_t_;
   dds::Topic<antsar_Orders> orders_t_;
-  dds::Topic<antsar_Pheromone> pher_t_;
   dds::Topic<antsar_Move> move_t_;
   dds::Topic<antsar_AgentStatus> status_t_;
   dds::Topic<antsar_AgentReport> report_t_;
@@ -107,7 +108,7 @@ class AgentNode {
   dds::Reader<antsar_Orders> orders_;
   dds::Topic<antsar_Delivery> delivery_t_;
   dds::Reader<antsar_Delivery> deliveries_;
-  dds::Writer<antsar_Pheromone> pher_out_;
+  dds::Writer<antsar_Delivery> pher_out_;  // one batch a tick: every message its agents send
   dds::Writer<antsar_Move> moves_;
   dds::Writer<antsar_AgentStatus> status_;
   dds::Writer<antsar_AgentReport> reports_;
@@ -228,34 +229,52 @@ bool AgentNode::accept(const Inbound& m, int receiver) const {
 }
 
 void AgentNode::send_pheromones(int64_t tick) {
-  std::vector<PheromoneEntry> snapshot;
+  // Every message of this tick in one sample (a packet, not one per
+  // message): entries first, then the messages pointing into them.
+  std::vector<PheromoneEntry> entries;
   std::vector<uint32_t> starts;
-  auto send = [&](Hosted& h, int receiver, uint8_t kind, const PheromoneEntry* e, size_t n) {
-    antsar_Pheromone m{};
-    m.sender = static_cast<uint16_t>(h.ctrl.id());
-    m.tick = static_cast<int32_t>(tick);
-    m.receiver = static_cast<uint16_t>(receiver);
-    m.kind = kind;
-    m.entries._buffer = reinterpret_cast<antsar_PheromoneEntry*>(const_cast<PheromoneEntry*>(e));
-    m.entries._length = m.entries._maximum = static_cast<uint32_t>(n);
-    m.entries._release = false;
-    pher_out_.write(m);
+  struct Out {
+    uint16_t sender, receiver;
+    uint8_t kind;
+    size_t first, count;
+  };
+  std::vector<Out> out;
+  auto send = [&](Hosted& h, int receiver, uint8_t kind, size_t first, size_t n) {
+    const auto sender = static_cast<uint16_t>(h.ctrl.id());
+    out.push_back({sender, static_cast<uint16_t>(receiver), kind, first, n});
     ++h.sent;
     h.bytes += message_bytes(static_cast<int64_t>(n));
-    if (faults_.duplicated(m.sender, receiver, tick, kind)) pher_out_.write(m);
+    if (faults_.duplicated(sender, receiver, tick, kind)) out.push_back(out.back());
   };
   for (auto& hp : team_) {
     Hosted& h = *hp;
     if (!h.alive || h.ctrl.state() != AgentState::Searching || !s_.sharing) continue;
     if (!h.neighbours.empty()) {
-      const PheromoneEntry e = h.ctrl.last_deposit();
-      send(h, dds::kBroadcast, dds::kPheromoneDeposit, &e, 1);
+      entries.push_back(h.ctrl.last_deposit());
+      send(h, dds::kBroadcast, dds::kPheromoneDeposit, entries.size() - 1, 1);
     }
-    snapshot.clear();
-    h.ctrl.catch_up(h.newcomers, static_cast<uint32_t>(tick), snapshot, starts);
+    h.ctrl.catch_up(h.newcomers, static_cast<uint32_t>(tick), entries, starts);  // appends; starts index entries
     for (size_t k = 0; k < h.newcomers.size(); ++k)
-      send(h, h.newcomers[k], dds::kPheromoneCatchUp, snapshot.data() + starts[k], starts[k + 1] - starts[k]);
+      send(h, h.newcomers[k], dds::kPheromoneCatchUp, starts[k], starts[k + 1] - starts[k]);
   }
+  if (out.empty()) return;
+  std::vector<antsar_Pheromone> msgs(out.size());
+  for (size_t k = 0; k < out.size(); ++k) {
+    antsar_Pheromone& m = msgs[k];
+    m.sender = out[k].sender;
+    m.tick = static_cast<int32_t>(tick);
+    m.receiver = out[k].receiver;
+    m.kind = out[k].kind;
+    m.entries._buffer = reinterpret_cast<antsar_PheromoneEntry*>(entries.data() + out[k].first);
+    m.entries._length = m.entries._maximum = static_cast<uint32_t>(out[k].count);
+    m.entries._release = false;
+  }
+  antsar_Delivery d{};
+  d.run = opt_.run;
+  d.tick = static_cast<int32_t>(tick);
+  d.first = static_cast<uint16_t>(first_);
+  dds::borrow(d.messages, msgs);
+  pher_out_.write(d);
 }
 
 void AgentNode::merge_delayed(int64_t tick, bool all) {
@@ -478,7 +497,7 @@ int AgentNode::run() {
         world_done = true;
         return;
       }
-      if (!emu::valid_world_tick(t, s_.agents, width_, height_)) {
+      if (!emu::valid_world_tick(t, first_, count_, s_.agents, width_, height_)) {
         ++rejected_;
         spdlog::warn("agents {}+: dropped a malformed world tick (tick {})", first_, t.tick);
         return;
@@ -488,7 +507,7 @@ int AgentNode::run() {
         send_pheromones(tick_);
         receive_pheromones(tick_);
         merge_delayed(tick_, false);
-        if (home_reports_due(t)) send_home_reports(tick_);
+        if (t.reports_due) send_home_reports(tick_);
         await_orders(tick_);
       }
       if (crash_at_ >= 0 && tick_ >= crash_at_) {

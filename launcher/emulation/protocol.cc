@@ -91,14 +91,14 @@ OrdersMsg orders_from_idl(const antsar_Orders& m) {
   return o;
 }
 
-bool valid_world_tick(const antsar_WorldTick& t, int agents, int width, int height) {
-  if (t.agents._length != static_cast<uint32_t>(agents)) return false;
+bool valid_world_tick(const antsar_WorldTick& t, int first, int count, int agents, int width, int height) {
+  if (t.agents._length != static_cast<uint32_t>(count) || first < 0 || first + count > agents) return false;
   const auto ids_ok = [agents](const auto& seq) {
     for (uint16_t id : dds::view(seq))
       if (id >= agents) return false;
     return true;
   };
-  uint32_t k = 0;
+  auto k = static_cast<uint32_t>(first);
   for (const auto& a : dds::view(t.agents)) {
     if (a.id != k++ || a.x < 0 || a.y < 0 || a.x >= width || a.y >= height || a.done > 4 || a.open_mask > 15)
       return false;

@@ -80,12 +80,13 @@ struct OrdersMsg {
 };
 OrdersMsg orders_from_idl(const antsar_Orders& m);
 
-// Whether a world tick can be applied by an agent process or the relay: one
-// entry per agent of the team in id order, each on a cell of the
-// width x height grid, with a move (0..4) and an open mask (0..15) that
-// exist and neighbours that are agents of the team. A hostile or corrupt
-// sample must be dropped whole, never half applied.
-bool valid_world_tick(const antsar_WorldTick& t, int agents, int width, int height);
+// Whether a world tick can be applied by the process of agents first ..
+// first + count - 1 (the relay: 0 .. agents - 1): one entry per such agent
+// in id order, each on a cell of the width x height grid, with a move
+// (0..4) and an open mask (0..15) that exist and neighbours that are agents
+// of the team of `agents`. A hostile or corrupt sample must be dropped
+// whole, never half applied.
+bool valid_world_tick(const antsar_WorldTick& t, int first, int count, int agents, int width, int height);
 
 // Whether the agents send HomeReports after the exchange of tick t: when the
 // relay's mission will ask (Mission::wants_reports), as the tick shows it:

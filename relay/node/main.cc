@@ -135,7 +135,7 @@ int run(const ProcessOptions& opt, int per_process) {
         done = true;
         return;
       }
-      if (!emu::valid_world_tick(t, s.agents, grid.width(), grid.height())) {
+      if (!emu::valid_world_tick(t, 0, s.agents, s.agents, grid.width(), grid.height())) {
         ++counters.bad_ticks;
         spdlog::warn("antsar-relay: dropped a malformed world tick (tick {})", t.tick);
         return;

@@ -242,6 +242,7 @@ TEST(DdsConfig, StarDiscoveryIsUnicastOnLoopbackToTheHubsOnly) {
   EXPECT_NE(leaf.find("<ParticipantIndex>none</ParticipantIndex>"), std::string::npos);
   EXPECT_NE(leaf.find(R"(<Peers><Peer address="127.0.0.1"/></Peers>)"), std::string::npos);
   EXPECT_NE(leaf.find("<MaxAutoParticipantIndex>2</MaxAutoParticipantIndex>"), std::string::npos);
+  EXPECT_NE(leaf.find("<MultipleReceiveThreads>true</MultipleReceiveThreads>"), std::string::npos);
   EXPECT_EQ(leaf.find("<!--antsar:"), std::string::npos);
   EXPECT_NE(config_xml(star(1)).find("<ParticipantIndex>1</ParticipantIndex>"), std::string::npos);
   // The default is multicast on lo, without peers.

@@ -25,13 +25,14 @@ using nlohmann::json;
 void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
   dds::Participant p(domain, dds::config_xml());
   dds::Topic<antsar_WorldTick> tick_t(p);
-  dds::Topic<antsar_Pheromone> pher_t(p);
   dds::Topic<antsar_Delivery> del_t(p);
   dds::Topic<antsar_HomeReports> home_t(p);
   dds::Writer<antsar_HomeReports> to_relay(p, home_t);
-  dds::Writer<antsar_WorldTick> forged_ticks(p, tick_t);
+  dds::Writer<antsar_WorldTick> forged_ticks(p, tick_t);  // to the relay
+  dds::Writer<antsar_WorldTick> forged_slices(p, tick_t, dds::topic_qos::tick().partition(emu::delivery_partition(0)));
   dds::Reader<antsar_WorldTick> ticks(p, tick_t);
-  dds::Writer<antsar_Pheromone> to_medium(p, pher_t, dds::topic_qos::pheromone().partition(emu::kMediumPartition));
+  // An agent process sends the medium one batch (a Delivery) a tick.
+  dds::Writer<antsar_Delivery> to_medium(p, del_t, dds::topic_qos::pheromone().partition(emu::kMediumPartition));
   dds::Writer<antsar_Delivery> to_a0(p, del_t, dds::topic_qos::delivery().partition(emu::delivery_partition(0)));
   dds::Writer<antsar_Delivery> to_a1(p, del_t, dds::topic_qos::delivery().partition(emu::delivery_partition(1)));
   std::vector<antsar_PheromoneEntry> bad_cell = {{1u << 30, 5.0f}};
@@ -70,6 +71,11 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
       t.tick = seen.back() + 1;
       dds::borrow(t.agents, bad);
       forged_ticks.write(t);
+      // And agent 0's own view as its process is sent it (kind 3: agent 1's).
+      std::vector<antsar_AgentTick> mine = {bad[0]};
+      if (kind == 3) mine[0].id = 1;
+      dds::borrow(t.agents, mine);
+      forged_slices.write(t);
     }
     for (int32_t tick : seen) {
       ++ticks_seen;
@@ -83,13 +89,22 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
         dds::borrow(m.entries, e);
         return m;
       };
-      // To the medium: unknown sender, a tick from the future, an oversized
-      // sequence, a cell outside the map, a NaN value, a bad kind.
+      // To the medium, each in a batch of its sender's process: unknown
+      // sender, a tick from the future, an oversized sequence, a cell
+      // outside the map, a NaN value, a bad kind; and a batch of agent 5's
+      // message from agent 0's process.
       for (const antsar_Pheromone& m :
            {msg(9999, tick, dds::kBroadcast, 0, fine), msg(0, tick + 1000, dds::kBroadcast, 0, fine),
             msg(1, tick, 2, 1, huge), msg(2, tick, dds::kBroadcast, 0, bad_cell),
-            msg(3, tick, 0, 1, nan_value), msg(4, tick, 0, 7, fine)})
-        to_medium.write(m);
+            msg(3, tick, 0, 1, nan_value), msg(4, tick, 0, 7, fine), msg(5, tick, dds::kBroadcast, 0, fine)}) {
+        std::vector<antsar_Pheromone> one = {m};
+        antsar_Delivery d{};
+        d.run = run;
+        d.tick = tick;
+        d.first = m.sender == 5 ? 0 : m.sender;
+        dds::borrow(d.messages, one);
+        to_medium.write(d);
+      }
       // Straight to agent processes: deliveries with the same faults inside,
       // a wrong first id, and a tick from the future.
       for (const antsar_Pheromone& m : {msg(9999, tick, dds::kBroadcast, 0, fine), msg(1, tick, 0, 1, bad_cell)}) {

@@ -57,14 +57,16 @@ class WorldServer {
       : opt_(opt), s_(s), out_(out), grid_(scenario_grid(s)), links_(grid_, s.radio),
         beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents), medium_(links_, s.agents),
         p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
-        report_t_(p_), result_t_(p_), pher_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), moves_(p_, move_t_),
+        report_t_(p_), result_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), moves_(p_, move_t_),
         status_(p_, status_t_), orders_(p_, orders_t_), reports_(p_, report_t_), results_(p_, result_t_),
         alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
         move_(s.agents, Dir::Stay), have_move_(s.agents, false), last_energy_(s.agents, 0.0),
         reports_in_(s.agents), last_heard_(s.agents, Clk::now()), suspect_(s.agents, false), gone_(s.agents, false),
-        pher_in_(p_, pher_t_, dds::topic_qos::pheromone().partition(kMediumPartition)) {
-    for (int first = 0; first < n(); first += out_.per_process)
+        pher_in_(p_, delivery_t_, dds::topic_qos::pheromone().partition(kMediumPartition)) {
+    for (int first = 0; first < n(); first += out_.per_process) {
       deliver_.emplace_back(p_, delivery_t_, dds::topic_qos::delivery().partition(delivery_partition(first)));
+      slices_.emplace_back(p_, tick_t_, dds::topic_qos::tick().partition(delivery_partition(first)));
+    }
   }
 
   int run();
@@ -80,6 +82,9 @@ class WorldServer {
   bool await_orders(int64_t tick);
   void collect_reports();
   void forward_pheromones(int64_t tick);
+  void take_pheromone(const antsar_Pheromone& m, int64_t tick, uint32_t cells, std::vector<Held>& held,
+                      std::vector<std::vector<int>>& deposits, std::map<std::pair<int, int>, int>& catch_up,
+                      std::set<std::pair<int, int>>& expected);
   RunResult assemble(int64_t ticks);
   void progress(int64_t tick, Phase phase, bool force);
 
@@ -99,7 +104,6 @@ class WorldServer {
   dds::Topic<antsar_Orders> orders_t_;
   dds::Topic<antsar_AgentReport> report_t_;
   dds::Topic<antsar_RunResult> result_t_;
-  dds::Topic<antsar_Pheromone> pher_t_;
   dds::Topic<antsar_Delivery> delivery_t_;
   dds::Writer<antsar_Setup> setup_;
   dds::Writer<antsar_WorldTick> ticks_;
@@ -125,8 +129,11 @@ class WorldServer {
   void take_launcher_deaths();
   static constexpr double kSilenceMs = 1000;
   // The medium: pheromone messages in, one Delivery per agent process out.
-  dds::Reader<antsar_Pheromone> pher_in_;
+  dds::Reader<antsar_Delivery> pher_in_;  // the agent processes' batches of messages, in the medium partition
   std::vector<dds::Writer<antsar_Delivery>> deliver_;
+  // Per agent process, in its partition: each tick with its agents only
+  // (ticks_ carries every agent, to the relay).
+  std::vector<dds::Writer<antsar_WorldTick>> slices_;
   uint64_t medium_in_ = 0, medium_out_ = 0, medium_bad_ = 0, deliveries_ = 0;
   uint64_t medium_missing_ = 0, medium_unexpected_ = 0;  // expected but not there in time / not expected
   double neighbour_sum_ = 0, sharing_sum_ = 0;
@@ -244,9 +251,10 @@ void WorldServer::await_ready() {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(std::max(deadline - Clk::now(), Clk::duration(0)));
   };
   const auto procs = static_cast<uint32_t>(opt_.processes);
-  bool matched = ticks_.wait_for_readers(procs + 1, left()) && moves_.wait_for_writers(procs, left()) &&
+  bool matched = ticks_.wait_for_readers(1, left()) && moves_.wait_for_writers(procs, left()) &&
                  pher_in_.wait_for_writers(procs, left());
   for (auto& w : deliver_) matched = matched && w.wait_for_readers(1, left());
+  for (auto& w : slices_) matched = matched && w.wait_for_readers(1, left());
   if (!matched) throw std::runtime_error("agent endpoints not all matched within --startup-ms");
   const double secs = std::chrono::duration<double>(Clk::now() - start_).count();
   spdlog::info("antsar-world: {} agents in {} processes and the relay matched in {:.2f} s", n(), deliver_.size(), secs);
@@ -308,8 +316,21 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
       dds::borrow(v.newcomers, fresh[i]);
     }
     dds::borrow(t.agents, views);
+    t.reports_due = home_reports_due(t);
   }
-  ticks_.write(t);
+  ticks_.write(t);  // every agent, to the relay
+  // Each agent process is sent its own agents' views: a tick's size and
+  // decoding cost per process do not grow with the team.
+  const int per = out_.per_process;
+  for (size_t p = 0; p < slices_.size(); ++p) {
+    antsar_WorldTick slice = t;
+    if (phase != Phase::Done) {
+      const size_t first = p * static_cast<size_t>(per), count = std::min<size_t>(per, views.size() - first);
+      slice.agents._buffer = views.data() + first;
+      slice.agents._length = slice.agents._maximum = static_cast<uint32_t>(count);
+    }
+    slices_[p].write(slice);
+  }
 }
 
 // Takes the relay's orders up to this tick (keeping the last); true once
@@ -344,6 +365,33 @@ bool WorldServer::await_orders(int64_t tick) {
   }
 }
 
+// One pheromone message the medium was sent: judged, held for forwarding
+// (duplicates too) and struck off what the tick expects.
+void WorldServer::take_pheromone(const antsar_Pheromone& m, int64_t tick, uint32_t cells, std::vector<Held>& held,
+                                 std::vector<std::vector<int>>& deposits, std::map<std::pair<int, int>, int>& catch_up,
+                                 std::set<std::pair<int, int>>& expected) {
+  ++medium_in_;
+  bool ok = m.tick == tick && m.sender < n() && m.entries._length <= cells &&
+            ((m.kind == dds::kPheromoneDeposit && m.receiver == dds::kBroadcast && m.entries._length == 1) ||
+             (m.kind == dds::kPheromoneCatchUp && m.receiver < n()));
+  for (const auto& e : dds::view(m.entries))
+    ok = ok && e.cell < cells && e.value >= 0.0f && !std::isinf(e.value);
+  if (!ok) {
+    if (++medium_bad_ <= 10)
+      spdlog::warn("antsar-world: medium dropped a malformed pheromone sample (sender {}, tick {}, {} entries)",
+                   m.sender, m.tick, m.entries._length);
+    return;
+  }
+  Held h{m.sender, m.receiver, m.kind, dds::to_vector(m.entries)};
+  const bool first = m.kind == dds::kPheromoneDeposit ? deposits[m.sender].empty()
+                                                      : !catch_up.count({m.sender, m.receiver});
+  if (m.kind == dds::kPheromoneDeposit) deposits[m.sender].push_back(static_cast<int>(held.size()));
+  else if (first) catch_up[{m.sender, m.receiver}] = static_cast<int>(held.size());
+  if (expected.erase({m.sender, m.kind == dds::kPheromoneDeposit ? dds::kBroadcast : m.receiver}) == 0 && first)
+    ++medium_unexpected_;
+  held.push_back(std::move(h));  // duplicates are forwarded too
+}
+
 // The radio medium over DDS: gathers this tick's pheromone messages (every
 // sharing agent's deposit when it has peers in range, a catch-up for every
 // newcomer) and sends each agent process one Delivery holding exactly what
@@ -364,27 +412,22 @@ void WorldServer::forward_pheromones(int64_t tick) {
   const auto deadline = after_ms(lockstep ? opt_.timeout_ms : std::max(1, opt_.tick_ms / 2));
   const uint32_t cells = static_cast<uint32_t>(grid_.size());
   while (!expected.empty()) {
-    pher_in_.take([&](const antsar_Pheromone& m, const dds::SampleInfo&) {
-      ++medium_in_;
-      bool ok = m.tick == tick && m.sender < n() && m.entries._length <= cells &&
-                ((m.kind == dds::kPheromoneDeposit && m.receiver == dds::kBroadcast && m.entries._length == 1) ||
-                 (m.kind == dds::kPheromoneCatchUp && m.receiver < n()));
-      for (const auto& e : dds::view(m.entries))
-        ok = ok && e.cell < cells && e.value >= 0.0f && !std::isinf(e.value);
-      if (!ok) {
+    pher_in_.take([&](const antsar_Delivery& d, const dds::SampleInfo&) {
+      // One sample per agent process and tick, holding its agents' messages:
+      // a batch from a process that may not send for those agents is
+      // dropped whole; otherwise each message is judged on its own.
+      const int per = out_.per_process;
+      bool senders_ok = d.run == opt_.run && d.first < n() && d.first % per == 0;
+      for (const antsar_Pheromone& m : dds::view(d.messages))
+        senders_ok = senders_ok && m.sender >= d.first && m.sender < d.first + per;
+      if (!senders_ok) {
+        medium_in_ += d.messages._length;
         if (++medium_bad_ <= 10)
-          spdlog::warn("antsar-world: medium dropped a malformed pheromone sample (sender {}, tick {}, {} entries)",
-                       m.sender, m.tick, m.entries._length);
+          spdlog::warn("antsar-world: medium dropped a pheromone batch not of its sender's process (first {}, {} "
+                       "messages)", d.first, d.messages._length);
         return;
       }
-      Held h{m.sender, m.receiver, m.kind, dds::to_vector(m.entries)};
-      const bool first = m.kind == dds::kPheromoneDeposit ? deposits[m.sender].empty()
-                                                          : !catch_up.count({m.sender, m.receiver});
-      if (m.kind == dds::kPheromoneDeposit) deposits[m.sender].push_back(static_cast<int>(held.size()));
-      else if (first) catch_up[{m.sender, m.receiver}] = static_cast<int>(held.size());
-      if (expected.erase({m.sender, m.kind == dds::kPheromoneDeposit ? dds::kBroadcast : m.receiver}) == 0 && first)
-        ++medium_unexpected_;
-      held.push_back(std::move(h));  // duplicates are forwarded too
+      for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(m, tick, cells, held, deposits, catch_up, expected);
     });
     if (expected.empty() || Clk::now() > deadline) break;
     pher_in_.wait_until(std::min(deadline, after_ms(50)));
