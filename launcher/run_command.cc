@@ -50,6 +50,7 @@ struct RunSettings {
   int dds_loss = 0;
   std::vector<std::string> crashes;  // "AGENT@TICK"
   std::vector<std::string> stalls;   // "AGENT@TICK"
+  std::vector<std::string> late;     // "AGENT@MS": its process starts MS ms after the others
   std::string json, svg, log_dir;
   bool quiet = false;
   int wall_timeout_s = 0;
@@ -247,6 +248,15 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     return out;
   };
   const std::vector<AgentAtTick> crashes = faults_of(rs.crashes, "--crash"), stalls = faults_of(rs.stalls, "--stall");
+  std::vector<AgentAtTick> late;  // (agent, milliseconds)
+  for (const std::string& c : rs.late) {
+    const auto f = parse_agent_at_tick(c);
+    if (!f) throw std::invalid_argument("--late-start: expected AGENT@MS, got '" + c + "'");
+    if (f->agent >= scenario.agents)
+      throw std::invalid_argument("--late-start " + c + ": no agent " + std::to_string(f->agent) + " in a team of " +
+                                  std::to_string(scenario.agents));
+    late.push_back(*f);
+  }
   const int agents = scenario.agents;
   const int per = std::max(1, rs.per_process);
   const int processes = (agents + per - 1) / per;
@@ -312,6 +322,15 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   // the agent processes ask, and an agent that asks before a hub is there
   // would wait for its next periodic announcement.
   bool started_all = false;
+  // Agent processes started late (--late-start), when their time comes.
+  struct Deferred {
+    Clock::time_point at;
+    std::string name;
+    std::vector<std::string> args;
+    std::string log;
+    int first, last;
+  };
+  std::vector<Deferred> later;
   const auto stage = [&](const std::string& name, std::vector<std::string> args, const std::string& log) {
     const std::string ready = dir + "/" + name + ".ready";
     args.insert(args.end(), {"--ready-file", ready});
@@ -334,8 +353,13 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     };
     add_fault(crashes, "--crash-at-tick");
     add_fault(stalls, "--stall-at-tick");
-    kids.push_back({"agents " + std::to_string(first) + "-" + std::to_string(last),
-                    spawn(with("antsar-agent", a), logs + "/agents-" + std::to_string(p) + ".log"), first, last});
+    int64_t delay_ms = 0;
+    for (const AgentAtTick& f : late)
+      if (f.agent >= first && f.agent <= last) delay_ms = std::max(delay_ms, f.tick);
+    Deferred d{Clock::now() + std::chrono::milliseconds(delay_ms), "agents " + std::to_string(first) + "-" +
+               std::to_string(last), with("antsar-agent", a), logs + "/agents-" + std::to_string(p) + ".log", first, last};
+    if (delay_ms > 0) later.push_back(std::move(d));
+    else kids.push_back({d.name, spawn(d.args, d.log), first, last});
   }
   if (!rs.quiet)
     std::fprintf(stderr, "antsar run: %d agents in %d processes, world, relay; domain %d; logs in %s\n", agents,
@@ -356,6 +380,11 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     }
   }
   while (world_status < 0 && !relay_died && !stuck) {
+    std::erase_if(later, [&](const Deferred& d) {
+      if (Clock::now() < d.at) return false;
+      kids.push_back({d.name, spawn(d.args, d.log), d.first, d.last});
+      return true;
+    });
     if (g_stop) {
       interrupted = true;
       break;
@@ -404,8 +433,15 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
                  interrupted ? "interrupted" : "wall-clock timeout (--wall-timeout)");
     code = interrupted ? 130 : 1;
   } else if (!WIFEXITED(world_status) || WEXITSTATUS(world_status) > 1) {
-    std::fprintf(stderr, "antsar run: error: the world-server failed (%s); see %s\n",
-                 describe(world_status).c_str(), rs.quiet ? (logs + "/world.log").c_str() : "its output above");
+    // Its own error line, if its output went to a file.
+    std::string why;
+    if (rs.quiet) {
+      std::ifstream log(logs + "/world.log");
+      for (std::string line; std::getline(log, line);)
+        if (line.find("error: ") != std::string::npos) why = line.substr(line.find("error: ") + 7);
+    }
+    std::fprintf(stderr, "antsar run: error: the world-server failed (%s)%s%s; see %s\n", describe(world_status).c_str(),
+                 why.empty() ? "" : ": ", why.c_str(), rs.quiet ? (logs + "/world.log").c_str() : "its output above");
     code = 2;
   } else {
     code = WEXITSTATUS(world_status);
@@ -430,58 +466,117 @@ struct BenchSettings {
   int timeout_ms = 30000;
   int heartbeat_ms = 0;
   std::string discovery = "star";
+  int repeat = 3;
+  int domain = -1;  // every run's DDS domain (-1: the first free one)
 };
 
-// Runs the emulation once per team size for a fixed number of ticks and
-// prints one table row each.
+// The machine's 1-minute load average (-1 if unknown): beside each row, so
+// figures from different days can be compared.
+double load_average() {
+  std::ifstream f("/proc/loadavg");
+  double l = -1;
+  return (f >> l) ? l : -1;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0 : n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+// One run of the emulation for `n` agents: its figures, or nullopt (and
+// the exit code) if it failed.
+struct BenchFigures {
+  double discovery = 0, ticks_per_s = 0, cpu = 0, rss = 0, msgs = 0, neighbours = 0, samples = 0;
+  int procs = 0, hovers = 0;
+};
+std::optional<BenchFigures> bench_once(const BenchSettings& b, int n, int& code) {
+  Scenario s;
+  s.preset = b.preset;
+  s.agents = n;
+  s.radio.walls = WallModel::Penetrable;
+  s.max_ticks = b.ticks;
+  RunSettings rs;
+  rs.quiet = true;
+  rs.per_process = b.per_process;
+  rs.timeout_ms = b.timeout_ms;
+  rs.heartbeat_ms = b.heartbeat_ms;
+  rs.discovery = b.discovery;
+  rs.domain = b.domain;
+  char tmpl[] = "/tmp/antsar-bench-XXXXXX";
+  const char* d = mkdtemp(tmpl);
+  if (!d) throw std::runtime_error("cannot create a folder in /tmp");
+  rs.json = std::string(d) + "/result.json";
+  code = run_emulation(s, rs);
+  std::ifstream in(rs.json);
+  nlohmann::json j;
+  const bool ok = code <= 1 && in && (in >> j) && j.contains("emulation");
+  fs::remove_all(d);
+  if (!ok) return std::nullopt;
+  const auto& e = j["emulation"];
+  const double ticks = j["ticks"].get<double>();
+  BenchFigures f;
+  f.procs = e["processes"].get<int>();
+  f.discovery = e["discovery_seconds"].get<double>();
+  f.ticks_per_s = e["ticks_per_second"].get<double>();
+  f.cpu = 100 * e["launcher"]["cpu_share"].get<double>();
+  f.rss = e["launcher"]["agent_process_rss_mb_max"].get<double>();
+  f.msgs = e["medium_samples_out"].get<double>() / (n * ticks);
+  f.neighbours = e["mean_radio_neighbours"].get<double>();
+  f.samples = e["deliveries"].get<double>() / (f.procs * ticks);
+  f.hovers = e["hovers"].get<int>();
+  return f;
+}
+
+// Runs the emulation b.repeat times per team size for a fixed number of
+// ticks and prints one table row of medians each.
 int bench_emulation(const BenchSettings& b) {
-  std::printf("# antsar bench-emulation: preset %s, penetrable walls, iAA, %d lockstep ticks, %d agent(s) per process\n",
-              b.preset.c_str(), b.ticks, b.per_process);
-  std::printf("%7s %6s %12s %8s %6s %12s %12s %12s %12s %7s\n", "agents", "procs", "discovery_s", "ticks/s", "cpu%",
-              "rss_mb/proc", "msgs/agent/t", "neighbours", "samples/p/t", "hovers");
+  std::printf("# antsar bench-emulation: preset %s, penetrable walls, iAA, %d lockstep ticks, %d agent(s) per process, "
+              "%s discovery, median of %d run(s) per row\n",
+              b.preset.c_str(), b.ticks, b.per_process, b.discovery.c_str(), b.repeat);
+  std::printf("%7s %6s %12s %8s %14s %6s %12s %12s %12s %12s %7s %6s\n", "agents", "procs", "discovery_s", "ticks/s",
+              "ticks/s_range", "cpu%", "rss_mb/proc", "msgs/agent/t", "neighbours", "samples/p/t", "hovers", "load");
   std::fflush(stdout);
   int failures = 0;
   for (int n : b.agents) {
-    Scenario s;
-    s.preset = b.preset;
-    s.agents = n;
-    s.radio.walls = WallModel::Penetrable;
-    s.max_ticks = b.ticks;
-    RunSettings rs;
-    rs.quiet = true;
-    rs.per_process = b.per_process;
-    rs.timeout_ms = b.timeout_ms;
-    rs.heartbeat_ms = b.heartbeat_ms;
-    rs.discovery = b.discovery;
-    char tmpl[] = "/tmp/antsar-bench-XXXXXX";
-    const char* d = mkdtemp(tmpl);
-    if (!d) throw std::runtime_error("cannot create a folder in /tmp");
-    rs.json = std::string(d) + "/result.json";
-    const int code = run_emulation(s, rs);
-    std::ifstream in(rs.json);
-    nlohmann::json j;
-    if (code > 1 || !in || !(in >> j) || !j.contains("emulation")) {
-      std::printf("%7d  failed (exit %d)\n", n, code);
-      ++failures;
-      fs::remove_all(d);
-      continue;
+    const double load = load_average();
+    std::vector<BenchFigures> runs;
+    for (int k = 0; k < b.repeat; ++k) {
+      int code = 0;
+      if (auto f = bench_once(b, n, code)) {
+        runs.push_back(*f);
+      } else {
+        std::printf("%7d  run %d of %d failed (exit %d)\n", n, k + 1, b.repeat, code);
+        ++failures;
+      }
     }
-    const auto& e = j["emulation"];
-    const double ticks = j["ticks"].get<double>();
-    const int procs = e["processes"].get<int>();
-    std::printf("%7d %6d %12.2f %8.1f %6.0f %12.1f %12.2f %12.2f %12.2f %7d\n", n, procs,
-                e["discovery_seconds"].get<double>(), e["ticks_per_second"].get<double>(),
-                100 * e["launcher"]["cpu_share"].get<double>(), e["launcher"]["agent_process_rss_mb_max"].get<double>(),
-                e["medium_samples_out"].get<double>() / (n * ticks), e["mean_radio_neighbours"].get<double>(),
-                e["deliveries"].get<double>() / (procs * ticks), e["hovers"].get<int>());
+    if (runs.empty()) continue;
+    auto med = [&](double BenchFigures::*field) {
+      std::vector<double> v;
+      for (const auto& r : runs) v.push_back(r.*field);
+      return median(v);
+    };
+    double lo = runs[0].ticks_per_s, hi = lo;
+    int hovers = 0;
+    for (const auto& r : runs) {
+      lo = std::min(lo, r.ticks_per_s);
+      hi = std::max(hi, r.ticks_per_s);
+      hovers += r.hovers;
+    }
+    char range[32];
+    std::snprintf(range, sizeof range, "%.1f-%.1f", lo, hi);
+    std::printf("%7d %6d %12.2f %8.1f %14s %6.0f %12.1f %12.2f %12.2f %12.2f %7d %6.2f\n", n, runs[0].procs,
+                med(&BenchFigures::discovery), med(&BenchFigures::ticks_per_s), range, med(&BenchFigures::cpu),
+                med(&BenchFigures::rss), med(&BenchFigures::msgs), med(&BenchFigures::neighbours),
+                med(&BenchFigures::samples), hovers, load);
     std::fflush(stdout);
-    fs::remove_all(d);
   }
   std::printf("# discovery_s: start of the world until every agent and the relay matched; ticks/s: lockstep ticks\n"
-              "# after that; cpu%%: CPU of all processes over wall time x cores; rss_mb/proc: peak RSS of the\n"
-              "# largest agent process; msgs/agent/t: pheromone messages delivered per agent per tick (next to the\n"
-              "# mean number of radio neighbours); samples/p/t: DDS Delivery samples per agent process per tick;\n"
-              "# hovers: moves that missed the lockstep deadline (0 means the run is the deterministic one).\n");
+              "# after that (median; ticks/s_range: slowest-fastest run); cpu%%: CPU of all processes over wall time\n"
+              "# x cores; rss_mb/proc: peak RSS of the largest agent process; msgs/agent/t: pheromone messages\n"
+              "# delivered per agent per tick (next to the mean number of radio neighbours); samples/p/t: DDS\n"
+              "# Delivery samples per agent process per tick; hovers: moves that missed the lockstep deadline, all\n"
+              "# runs (0 means every run is the deterministic one); load: 1-minute load average before the row.\n");
   return failures ? 1 : 0;
 }
 
@@ -498,6 +593,10 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--preset", b->preset, "maze preset")->capture_default_str();
   cmd->add_option("--timeout-ms", b->timeout_ms, "lockstep timeout")->capture_default_str();
   cmd->add_option("--heartbeat-ms", b->heartbeat_ms, "Cyclone heartbeat interval, ms (0: the shipped config's)");
+  cmd->add_option("--domain", b->domain, "DDS domain id of every run (default: the first free one)")
+      ->check(CLI::Range(0, 230));
+  cmd->add_option("--repeat", b->repeat, "runs per team size (the row shows medians)")
+      ->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_option("--discovery", b->discovery, "star (agents discover only the world and the relay) or multicast")
       ->check(CLI::IsMember({"star", "multicast"}))->capture_default_str();
   cmd->callback([b, exit_code] { *exit_code = bench_emulation(*b); });
@@ -545,6 +644,13 @@ void add_run_command(CLI::App& app, int* exit_code) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--stall", rs->stalls, "the process of AGENT stays silent past the deadline at TICK (repeatable)")
       ->check(agent_at_tick)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_option("--late-start", rs->late,
+                  "start the process of AGENT MS milliseconds after the others (AGENT@MS; repeatable): it must "
+                  "still be matched within --startup-ms")
+      ->check([](const std::string& v) -> std::string {
+        return parse_agent_at_tick(v) ? "" : "expected AGENT@MS (whole numbers, AGENT < 65536, MS >= 1), got '" + v + "'";
+      })
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--json", rs->json, "write the result JSON to FILE, or - for stdout");
   cmd->add_option("--svg", rs->svg, "draw the final state to FILE");

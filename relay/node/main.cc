@@ -106,7 +106,9 @@ int run(const ProcessOptions& opt, int per_process) {
 
   // A writer delivers only to readers it has matched itself: wait until the
   // world and every agent process can hear the orders before saying ready.
-  const auto startup = std::chrono::milliseconds(opt.startup_ms);
+  // Two seconds past the world's own deadline: when a process never comes,
+  // the world (which knows which) is the one that says so.
+  const auto startup = std::chrono::milliseconds(opt.startup_ms + 2000);
   if (!orders.wait_for_readers(static_cast<uint32_t>(opt.processes) + 1, startup) ||
       !ticks.wait_for_writers(1, startup) || !home_in.wait_for_writers(static_cast<uint32_t>(opt.processes), startup))
     throw std::runtime_error("the world and the agents were not all matched within --startup-ms");

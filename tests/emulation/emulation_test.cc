@@ -402,6 +402,73 @@ TEST(Emulation, FaultsOutsideTheRunAreRefusedBeforeAnythingStarts) {
 // since lockstep runs equal in-process ones field for field, the same
 // experiment must give the same runs.csv, byte for byte, failed runs
 // included.
+// With star discovery the agent processes ask the world and the relay,
+// which start first; one that starts late (here 3 s after the others) is
+// still matched before tick 0, and the run is the deterministic one.
+// Domain 172.
+TEST(Emulation, AnAgentProcessThatStartsLateIsStillMatchedBeforeTickZero) {
+  const std::string maze = write_file("late_maze.txt", kUMaze);
+  const std::vector<std::string> flags = {"--maze", maze, "--agents", "10", "--walls", "impenetrable"};
+  json run;
+  std::vector<std::string> late = flags;
+  late.insert(late.end(), {"--late-start", "4@3000"});
+  ASSERT_EQ(run_emulation(late, 172, run), 0);
+  expect_same(run_sim(flags), run);
+}
+
+// One that never comes in time ends the run with the world's reason, not
+// the relay's (which waits for the agents too). Domain 173.
+TEST(Emulation, AnAgentProcessThatComesTooLateEndsTheRunWithAClearError) {
+  const std::string maze = write_file("too_late_maze.txt", kUMaze);
+  json run;
+  std::string log;
+  EXPECT_EQ(run_emulation({"--maze", maze, "--agents", "6", "--late-start", "2@6000", "--startup-ms", "1500"}, 173,
+                          run, &log),
+            2);
+  EXPECT_NE(log.find("antsar run: error: the world-server failed (exit 2): only 5 of 6 agents ready within "
+                     "--startup-ms; see /tmp/antsar-run-"),
+            std::string::npos)
+      << log;
+  const std::string kept = "run folder kept: ";  // the logs of a failed run are kept, and named
+  const size_t at = log.find(kept);
+  ASSERT_NE(at, std::string::npos) << log;
+  const std::string folder = log.substr(at + kept.size(), log.find('\n', at) - at - kept.size());
+  if (folder.rfind("/tmp/antsar-run-", 0) == 0) fs::remove_all(folder);
+}
+
+// bench-emulation: a row of medians per team size, with the load beside it.
+// Domain 174.
+TEST(Emulation, BenchEmulationPrintsMediansOfItsRunsAndTheLoad) {
+  const std::string out = temp("bench-emulation.txt");
+  test::Proc p = test::start({bin("antsar"), "bench-emulation", "--agents", "3", "--ticks", "15", "--repeat", "2",
+                              "--domain", "174"},
+                             out);
+  ASSERT_EQ(test::wait_for(p, std::chrono::seconds(120)), 0) << test::slurp(out);
+  EXPECT_TRUE(test::none_left(174));
+  std::istringstream lines(test::slurp(out));
+  std::string line, header, row;
+  while (std::getline(lines, line)) {
+    if (line.find("median of 2 run(s) per row") != std::string::npos) header = line;
+    if (line.rfind("      3      3 ", 0) == 0) row = line;
+  }
+  EXPECT_FALSE(header.empty()) << test::slurp(out);
+  ASSERT_FALSE(row.empty()) << test::slurp(out);
+  std::istringstream fields(row);
+  int agents, procs, hovers;
+  double discovery, ticks, cpu, rss, msgs, neighbours, samples, load;
+  std::string range;
+  fields >> agents >> procs >> discovery >> ticks >> range >> cpu >> rss >> msgs >> neighbours >> samples >> hovers >>
+      load;
+  ASSERT_TRUE(fields) << row;
+  EXPECT_GT(discovery, 0);
+  EXPECT_GT(ticks, 0);
+  EXPECT_EQ(hovers, 0);
+  EXPECT_GE(load, 0);
+  const double lo = std::stod(range.substr(0, range.find('-'))), hi = std::stod(range.substr(range.find('-') + 1));
+  EXPECT_LE(lo, ticks);
+  EXPECT_GE(hi, ticks);
+}
+
 TEST(SweepOverDds, RunsCsvEqualsTheInProcessSweep) {
   const int domain = 189;
   const std::string maze = write_file("sweep-umaze.txt", kUMaze);

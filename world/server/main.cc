@@ -238,8 +238,9 @@ void WorldServer::await_ready() {
     const int ready = static_cast<int>(std::count(ready_.begin(), ready_.end(), true));
     if (ready == n() && relay_ready_) break;
     if (Clk::now() > deadline)
-      throw std::runtime_error("only " + std::to_string(ready) + " of " + std::to_string(n()) + " agents" +
-                               (relay_ready_ ? "" : " and no relay") + " ready within --startup-ms");
+      throw std::runtime_error(ready < n() ? "only " + std::to_string(ready) + " of " + std::to_string(n()) +
+                                                 " agents ready within --startup-ms"
+                                           : std::string("every agent but not the relay ready within --startup-ms"));
     if (out_.progress) progress(0, Phase::Search, false);
     status_.wait_until(std::min(deadline, after_ms(200)));
     watch_parent(opt_.parent_pid);
