@@ -510,9 +510,9 @@ std::optional<BenchFigures> bench_once(const BenchSettings& b, int n, int& code)
   code = run_emulation(s, rs);
   std::ifstream in(rs.json);
   nlohmann::json j;
-  const bool ok = code <= 1 && in && (in >> j) && j.contains("emulation");
+  const bool ok = code <= 1 && in && (in >> j) && j.contains("emulation") && j["emulation"].contains("processes");
   fs::remove_all(d);
-  if (!ok) return std::nullopt;
+  if (!ok) return std::nullopt;  // e.g. the relay died: a result without the emulation's figures
   const auto& e = j["emulation"];
   const double ticks = j["ticks"].get<double>();
   BenchFigures f;
