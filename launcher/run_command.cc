@@ -322,15 +322,6 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   // the agent processes ask, and an agent that asks before a hub is there
   // would wait for its next periodic announcement.
   bool started_all = false;
-  // Agent processes started late (--late-start), when their time comes.
-  struct Deferred {
-    Clock::time_point at;
-    std::string name;
-    std::vector<std::string> args;
-    std::string log;
-    int first, last;
-  };
-  std::vector<Deferred> later;
   const auto stage = [&](const std::string& name, std::vector<std::string> args, const std::string& log) {
     const std::string ready = dir + "/" + name + ".ready";
     args.insert(args.end(), {"--ready-file", ready});
@@ -340,6 +331,15 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   if (stage("world", with("antsar-world", wargs), rs.quiet ? logs + "/world.log" : "") &&
       stage("relay", with("antsar-relay", {"--agents-per-process", std::to_string(per)}), logs + "/relay.log"))
     started_all = true;
+  // Agent processes started late (--late-start), when their time comes.
+  struct Deferred {
+    Clock::time_point at;
+    std::string name;
+    std::vector<std::string> args;
+    std::string log;
+    int first, last;
+  };
+  std::vector<Deferred> later;
   for (int p = 0; started_all && p < processes; ++p) {
     const int first = p * per, last = std::min(agents, first + per) - 1;
     std::vector<std::string> a = {"--ids", std::to_string(first) + "-" + std::to_string(last), "--loss",

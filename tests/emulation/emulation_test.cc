@@ -402,6 +402,19 @@ TEST(Emulation, FaultsOutsideTheRunAreRefusedBeforeAnythingStarts) {
 // since lockstep runs equal in-process ones field for field, the same
 // experiment must give the same runs.csv, byte for byte, failed runs
 // included.
+// 100 agent processes with star discovery (the default): every process
+// matched, and the run field for field the in-process engine's (60 ticks,
+// to keep it short). Domain 152.
+TEST(Emulation, HundredProcessesWithStarDiscoveryEqualTheEngine) {
+  const std::vector<std::string> flags = {"--preset", "M1", "--agents", "100", "--walls", "penetrable", "--max-ticks", "60"};
+  json run;
+  ASSERT_LE(run_emulation(flags, 152, run), 1);  // 1: max_ticks reached, an ordinary result
+  ASSERT_TRUE(run.contains("emulation"));
+  EXPECT_EQ(run["emulation"]["processes"].get<int>(), 100);
+  EXPECT_EQ(run["emulation"]["hovers"].get<int>(), 0);
+  expect_same(run_sim(flags), run);
+}
+
 // With star discovery the agent processes ask the world and the relay,
 // which start first; one that starts late (here 3 s after the others) is
 // still matched before tick 0, and the run is the deterministic one.
