@@ -45,6 +45,23 @@ struct Inbound {
   std::vector<PheromoneEntry> entries;
 };
 
+// One tick's view of the hosted agents, owned (a sample's storage is only
+// lent while it is read).
+struct ViewAgent {
+  uint16_t id;
+  Cell pos;
+  uint8_t done, open_mask;
+  double rssi;
+  bool on_target, alive, sharing;
+  std::vector<uint16_t> neighbours, newcomers;
+};
+struct View {
+  int64_t tick = 0;
+  uint8_t phase = 0;
+  bool reports_due = false;
+  std::vector<ViewAgent> agents;
+};
+
 struct Delayed {
   Clk::time_point when;
   int receiver;
@@ -56,8 +73,8 @@ class AgentNode {
   AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, const Faults& f, int64_t crash_at,
             int64_t stall_at)
       : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
-        p_(make_participant(opt, Role::Agent)), setup_t_(p_), tick_t_(p_), orders_t_(p_), move_t_(p_),
-        status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_, tick_qos(first)), orders_(p_, orders_t_),
+        p_(make_participant(opt, Role::Agent)), setup_t_(p_), orders_t_(p_), move_t_(p_),
+        status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_), orders_(p_, orders_t_),
         delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)), pher_out_(p_, delivery_t_, to_medium_qos()),
         moves_(p_, move_t_), status_(p_, status_t_), reports_(p_, report_t_), home_out_(p_, home_t_) {}
 
@@ -69,14 +86,15 @@ class AgentNode {
   // partitions filter at the source, so no process is sent another's traffic.
   static dds::Qos to_medium_qos() { return dds::topic_qos::pheromone().partition(kMediumPartition); }
   static dds::Qos delivery_qos(int first) { return dds::topic_qos::delivery().partition(delivery_partition(first)); }
-  // The world's ticks come likewise, each holding this process's agents only.
-  static dds::Qos tick_qos(int first) { return dds::topic_qos::tick().partition(delivery_partition(first)); }
+  // The world's ticks come the same way (Delivery.view), each with this
+  // process's agents only.
   bool hosts(int id) const { return id >= first_ && id < first_ + count_; }
   Hosted& agent(int id) { return *team_[id - first_]; }
   void await_setup();
   void await_peers();
   void write_status(bool force);
-  void on_tick(const antsar_WorldTick& t);
+  void on_tick(const View& t);
+  void take_view(const antsar_Delivery& d);
   void send_pheromones(int64_t tick);
   void receive_pheromones(int64_t tick);
   void take_pheromones();
@@ -97,14 +115,12 @@ class AgentNode {
   int64_t crash_at_, stall_at_;
   dds::Participant p_;
   dds::Topic<antsar_Setup> setup_t_;
-  dds::Topic<antsar_WorldTick> tick_t_;
   dds::Topic<antsar_Orders> orders_t_;
   dds::Topic<antsar_Move> move_t_;
   dds::Topic<antsar_AgentStatus> status_t_;
   dds::Topic<antsar_AgentReport> report_t_;
   dds::Topic<antsar_HomeReports> home_t_;
   dds::Reader<antsar_Setup> setup_;
-  dds::Reader<antsar_WorldTick> ticks_;
   dds::Reader<antsar_Orders> orders_;
   dds::Topic<antsar_Delivery> delivery_t_;
   dds::Reader<antsar_Delivery> deliveries_;
@@ -118,6 +134,7 @@ class AgentNode {
   int width_ = 0, height_ = 0;
   std::vector<std::unique_ptr<Hosted>> team_;
   std::map<int64_t, std::vector<Inbound>> inbox_;
+  std::deque<View> views_;  // ticks taken, not yet acted on
   std::deque<Delayed> delayed_;
   std::map<int64_t, OrdersMsg> orders_in_;
   int64_t tick_ = -1;
@@ -154,7 +171,7 @@ void AgentNode::await_setup() {
 void AgentNode::await_peers() {
   const auto timeout = std::chrono::milliseconds(opt_.startup_ms);
   if (!pher_out_.wait_for_readers(1, timeout) || !deliveries_.wait_for_writers(1, timeout) ||
-      !ticks_.wait_for_writers(1, timeout) || !moves_.wait_for_readers(1, timeout) ||
+      !moves_.wait_for_readers(1, timeout) ||
       !orders_.wait_for_writers(1, timeout) || !home_out_.wait_for_readers(1, timeout))
     throw std::runtime_error("peers not matched within --startup-ms");
 }
@@ -179,6 +196,10 @@ void AgentNode::write_status(bool force) {
 // cannot exist yet, cells outside the map, or more entries than cells.
 void AgentNode::take_pheromones() {
   deliveries_.take([&](const antsar_Delivery& d, const dds::SampleInfo&) {
+    if (d.view._length > 0) {
+      take_view(d);
+      return;
+    }
     // A delivery is taken whole or not at all: one malformed message (an
     // unknown id, a tick that cannot exist yet, a cell outside the map, a
     // sequence longer than the map) drops it, counted and logged.
@@ -432,19 +453,41 @@ void AgentNode::send_home_reports(int64_t tick) {
   home_out_.write(m);
 }
 
-void AgentNode::on_tick(const antsar_WorldTick& t) {
+// A tick's view, checked whole (a hostile or corrupt one is dropped, never
+// half applied) and kept until the main loop acts on it.
+void AgentNode::take_view(const antsar_Delivery& d) {
+  const antsar_WorldTick& t = d.view._buffer[0];
+  const int64_t last = views_.empty() ? tick_ : views_.back().tick;
+  if (d.run != opt_.run || t.run != opt_.run || t.tick <= last || done_) return;
+  View v;
+  v.tick = t.tick;
+  v.phase = t.phase;
+  v.reports_due = t.reports_due;
+  if (t.phase != static_cast<uint8_t>(Phase::Done)) {
+    if (d.view._length != 1 || d.first != first_ || !emu::valid_world_tick(t, first_, count_, s_.agents, width_, height_)) {
+      ++rejected_;
+      spdlog::warn("agents {}+: dropped a malformed world tick (tick {})", first_, t.tick);
+      return;
+    }
+    for (const auto& a : dds::view(t.agents))
+      v.agents.push_back({a.id, Cell{a.x, a.y}, a.done, a.open_mask, a.rssi, a.on_target, a.alive, a.sharing,
+                          dds::to_vector(a.neighbours), dds::to_vector(a.newcomers)});
+  }
+  views_.push_back(std::move(v));
+}
+
+void AgentNode::on_tick(const View& t) {
   tick_ = t.tick;
-  for (const auto& a : dds::view(t.agents)) {
-    if (!hosts(a.id)) continue;
-    Hosted& h = agent(a.id);
-    h.sense.pos = {a.x, a.y};
+  for (const ViewAgent& a : t.agents) {
+    Hosted& h = agent(a.id);  // take_view(): only hosted ids
+    h.sense.pos = a.pos;
     h.sense.open_mask = a.open_mask;
     h.sense.rssi = a.rssi;
     h.sense.on_target = a.on_target;
-    h.neighbours.assign(a.neighbours._buffer, a.neighbours._buffer + a.neighbours._length);
-    h.newcomers.assign(a.newcomers._buffer, a.newcomers._buffer + a.newcomers._length);
+    h.neighbours.assign(a.neighbours.begin(), a.neighbours.end());
+    h.newcomers.assign(a.newcomers.begin(), a.newcomers.end());
     if (t.tick > 0 && h.alive) {
-      const auto done = static_cast<Dir>(a.done);  // valid(): 0..4
+      const auto done = static_cast<Dir>(a.done);  // valid_world_tick(): 0..4
       h.ctrl.moved(done, h.sense.pos, static_cast<uint32_t>(t.tick));
     }
   }
@@ -484,46 +527,39 @@ int AgentNode::run() {
   auto deadline = after_ms(opt_.startup_ms);
   while (!done_) {
     watch_parent(opt_.parent_pid);
-    if (!ticks_.wait_until(std::min(deadline, after_ms(200)))) {
-      if (Clk::now() > deadline) throw std::runtime_error("the world went silent");
-      take_pheromones();
+    take_pheromones();  // also takes the ticks' views
+    if (views_.empty()) {
+      if (!deliveries_.wait_until(std::min(deadline, after_ms(200))) && Clk::now() > deadline)
+        throw std::runtime_error("the world went silent");
       continue;
     }
     deadline = after_ms(std::max(opt_.timeout_ms * 4, 30000));
-    bool world_done = false;
-    ticks_.take([&](const antsar_WorldTick& t, const dds::SampleInfo&) {
-      if (t.run != opt_.run || t.tick <= tick_ || done_) return;
-      if (t.phase == static_cast<uint8_t>(Phase::Done)) {
-        world_done = true;
-        return;
-      }
-      if (!emu::valid_world_tick(t, first_, count_, s_.agents, width_, height_)) {
-        ++rejected_;
-        spdlog::warn("agents {}+: dropped a malformed world tick (tick {})", first_, t.tick);
-        return;
-      }
-      on_tick(t);
-      if (tick_ > 0) {
-        send_pheromones(tick_);
-        receive_pheromones(tick_);
-        merge_delayed(tick_, false);
-        if (t.reports_due) send_home_reports(tick_);
-        await_orders(tick_);
-      }
-      if (crash_at_ >= 0 && tick_ >= crash_at_) {
-        std::fprintf(stderr, "antsar-agent %d: crashing at tick %lld as told (--crash-at-tick)\n", first_,
-                     static_cast<long long>(tick_));
-        std::fflush(stderr);
-        raise(SIGKILL);
-      }
-      if (stall_at_ >= 0 && tick_ == stall_at_) {
-        // Fault injection: stay silent past the world's deadline once.
-        std::this_thread::sleep_for(std::chrono::milliseconds(opt_.timeout_ms + 500));
-      }
-      if (!done_) send_moves(tick_ + 1);
-      write_status(false);
-    });
-    if (world_done) done_ = true;
+    const View t = std::move(views_.front());
+    views_.pop_front();
+    if (t.phase == static_cast<uint8_t>(Phase::Done)) {
+      done_ = true;
+      break;
+    }
+    on_tick(t);
+    if (tick_ > 0) {
+      send_pheromones(tick_);
+      receive_pheromones(tick_);
+      merge_delayed(tick_, false);
+      if (t.reports_due) send_home_reports(tick_);
+      await_orders(tick_);
+    }
+    if (crash_at_ >= 0 && tick_ >= crash_at_) {
+      std::fprintf(stderr, "antsar-agent %d: crashing at tick %lld as told (--crash-at-tick)\n", first_,
+                   static_cast<long long>(tick_));
+      std::fflush(stderr);
+      raise(SIGKILL);
+    }
+    if (stall_at_ >= 0 && tick_ == stall_at_) {
+      // Fault injection: stay silent past the world's deadline once.
+      std::this_thread::sleep_for(std::chrono::milliseconds(opt_.timeout_ms + 500));
+    }
+    if (!done_) send_moves(tick_ + 1);
+    write_status(false);
   }
   report();
   return 0;

@@ -29,7 +29,6 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
   dds::Topic<antsar_HomeReports> home_t(p);
   dds::Writer<antsar_HomeReports> to_relay(p, home_t);
   dds::Writer<antsar_WorldTick> forged_ticks(p, tick_t);  // to the relay
-  dds::Writer<antsar_WorldTick> forged_slices(p, tick_t, dds::topic_qos::tick().partition(emu::delivery_partition(0)));
   dds::Reader<antsar_WorldTick> ticks(p, tick_t);
   // An agent process sends the medium one batch (a Delivery) a tick.
   dds::Writer<antsar_Delivery> to_medium(p, del_t, dds::topic_qos::pheromone().partition(emu::kMediumPartition));
@@ -71,11 +70,18 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
       t.tick = seen.back() + 1;
       dds::borrow(t.agents, bad);
       forged_ticks.write(t);
-      // And agent 0's own view as its process is sent it (kind 3: agent 1's).
+      // And agent 0's own view as its process is sent it, in its Delivery
+      // stream (kind 3: agent 1's).
       std::vector<antsar_AgentTick> mine = {bad[0]};
       if (kind == 3) mine[0].id = 1;
       dds::borrow(t.agents, mine);
-      forged_slices.write(t);
+      std::vector<antsar_WorldTick> view = {t};
+      antsar_Delivery d{};
+      d.run = run;
+      d.tick = t.tick;
+      d.first = 0;
+      dds::borrow(d.view, view);
+      to_a0.write(d);
     }
     for (int32_t tick : seen) {
       ++ticks_seen;

@@ -63,10 +63,8 @@ class WorldServer {
         move_(s.agents, Dir::Stay), have_move_(s.agents, false), last_energy_(s.agents, 0.0),
         reports_in_(s.agents), last_heard_(s.agents, Clk::now()), suspect_(s.agents, false), gone_(s.agents, false),
         pher_in_(p_, delivery_t_, dds::topic_qos::pheromone().partition(kMediumPartition)) {
-    for (int first = 0; first < n(); first += out_.per_process) {
+    for (int first = 0; first < n(); first += out_.per_process)
       deliver_.emplace_back(p_, delivery_t_, dds::topic_qos::delivery().partition(delivery_partition(first)));
-      slices_.emplace_back(p_, tick_t_, dds::topic_qos::tick().partition(delivery_partition(first)));
-    }
   }
 
   int run();
@@ -130,10 +128,9 @@ class WorldServer {
   static constexpr double kSilenceMs = 1000;
   // The medium: pheromone messages in, one Delivery per agent process out.
   dds::Reader<antsar_Delivery> pher_in_;  // the agent processes' batches of messages, in the medium partition
+  // Per agent process, in its partition: each tick's view of its agents
+  // (ticks_ carries every agent, to the relay) and each tick's delivery.
   std::vector<dds::Writer<antsar_Delivery>> deliver_;
-  // Per agent process, in its partition: each tick with its agents only
-  // (ticks_ carries every agent, to the relay).
-  std::vector<dds::Writer<antsar_WorldTick>> slices_;
   uint64_t medium_in_ = 0, medium_out_ = 0, medium_bad_ = 0, deliveries_ = 0;
   uint64_t medium_missing_ = 0, medium_unexpected_ = 0;  // expected but not there in time / not expected
   double neighbour_sum_ = 0, sharing_sum_ = 0;
@@ -255,7 +252,6 @@ void WorldServer::await_ready() {
   bool matched = ticks_.wait_for_readers(1, left()) && moves_.wait_for_writers(procs, left()) &&
                  pher_in_.wait_for_writers(procs, left());
   for (auto& w : deliver_) matched = matched && w.wait_for_readers(1, left());
-  for (auto& w : slices_) matched = matched && w.wait_for_readers(1, left());
   if (!matched) throw std::runtime_error("agent endpoints not all matched within --startup-ms");
   const double secs = std::chrono::duration<double>(Clk::now() - start_).count();
   spdlog::info("antsar-world: {} agents in {} processes and the relay matched in {:.2f} s", n(), deliver_.size(), secs);
@@ -323,14 +319,21 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
   // Each agent process is sent its own agents' views: a tick's size and
   // decoding cost per process do not grow with the team.
   const int per = out_.per_process;
-  for (size_t p = 0; p < slices_.size(); ++p) {
+  for (size_t p = 0; p < deliver_.size(); ++p) {
     antsar_WorldTick slice = t;
     if (phase != Phase::Done) {
       const size_t first = p * static_cast<size_t>(per), count = std::min<size_t>(per, views.size() - first);
       slice.agents._buffer = views.data() + first;
       slice.agents._length = slice.agents._maximum = static_cast<uint32_t>(count);
     }
-    slices_[p].write(slice);
+    antsar_Delivery d{};
+    d.run = opt_.run;
+    d.tick = t.tick;
+    d.first = static_cast<uint16_t>(p * static_cast<size_t>(per));
+    d.view._buffer = &slice;
+    d.view._length = d.view._maximum = 1;
+    d.view._release = false;
+    deliver_[p].write(d);
   }
 }
 
