@@ -85,9 +85,9 @@ class AgentNode {
   // come back as one Delivery per tick in this process's own partition:
   // partitions filter at the source, so no process is sent another's traffic.
   static dds::Qos to_medium_qos() { return dds::topic_qos::pheromone().partition(kMediumPartition); }
-  static dds::Qos delivery_qos(int first) { return dds::topic_qos::delivery().partition(delivery_partition(first)); }
   // The world's ticks come the same way (Delivery.view), each with this
   // process's agents only.
+  static dds::Qos delivery_qos(int first) { return dds::topic_qos::delivery().partition(delivery_partition(first)); }
   bool hosts(int id) const { return id >= first_ && id < first_ + count_; }
   Hosted& agent(int id) { return *team_[id - first_]; }
   void await_setup();
