@@ -10,7 +10,7 @@
 // then the parent SIGKILLs and reaps each child by pid.
 //
 //   antsar_dds_probe [-n 10,50,100] [--domain 200] [--timeout 120]
-//                    [--config FILE] [--unicast] [--internal XML]
+//                    [--config FILE] [--unicast | --star] [--internal XML]
 //                    [--domain-xml XML] [--loss PERMILLE] [--hb "100 ms"]
 //                    [--print-config]
 //   antsar_dds_probe --rtt K [--loss PERMILLE] [--hb "100 ms"] [--domain D]
@@ -32,6 +32,10 @@
 // defaults otherwise (delivery queue 256, heartbeat 100 ms) 9.7-11.3 s
 // with 4-5e5 receive-buffer drops per run; --unicast (peers 127.0.0.1,
 // otherwise tuned) 7.0 s; MultipleReceiveThreads true 30-60 % slower.
+// --star (what antsar run uses: child 0 the hub, the others ask only its
+// port and never discover each other), 2026-12-16: N = 10, 50, 100 all
+// matched in 0.10, 0.63, 1.32 s; the same hour all-to-all multicast took
+// 19.8 s for 100 (children are forked, not exec'd: no start-up cost here).
 // --rtt 300 --loss 100: mean 177 ms / p90 1 s at heartbeat 500 ms,
 // 16 ms / p90 0.1 s at 50 ms (what config_xml(loss > 0) uses); 0.05 ms
 // without loss.
@@ -118,8 +122,10 @@ std::string unicast_variant(std::string xml, int n) {
   return xml;
 }
 
+// A child matches `n` readers and writers (its own included), then reports;
+// ready_fd >= 0 (a star's hub): one byte there once its participant exists.
 [[noreturn]] void child_main(int index, int n, dds_domainid_t domain, const std::string& xml,
-                             int go_fd, int report_fd, double timeout_s) {
+                             int go_fd, int report_fd, double timeout_s, int ready_fd = -1) {
   Report r{};
   r.index = index;
   char c;
@@ -129,6 +135,10 @@ std::string unicast_variant(std::string xml, int n) {
   r.start_ns = mono_ns();
   try {
     Participant p(domain, xml);
+    if (ready_fd >= 0) {
+      (void)!write(ready_fd, "r", 1);
+      close(ready_fd);
+    }
     Topic<antsar_Command> t(p, "antsar_probe");
     const Qos q = Qos().reliable().keep_last(1);
     Writer<antsar_Command> w(p, t, q);
@@ -168,12 +178,38 @@ struct Row {
   int threads = 0;
 };
 
-Row run(int n, dds_domainid_t domain, const std::string& xml, double timeout_s) {
+// hub_xml non-empty: star discovery, child 0 the hub (started first and
+// waited for), the others asking only it; the hub must match all n, each
+// other child 2 (itself and the hub).
+Row run(int n, dds_domainid_t domain, const std::string& xml, double timeout_s, const std::string& hub_xml = "") {
   int go[2], rep[2];
   if (pipe(go) != 0 || pipe(rep) != 0) throw std::runtime_error("pipe");
   std::vector<pid_t> pids;
   std::fflush(nullptr);
-  for (int i = 0; i < n; ++i) {
+  const bool star = !hub_xml.empty();
+  if (star) {
+    int hub_go[2], ready[2];
+    if (pipe(hub_go) != 0 || pipe(ready) != 0) throw std::runtime_error("pipe");
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork");
+    if (pid == 0) {
+      close(hub_go[1]);
+      close(ready[0]);
+      close(go[0]);
+      close(go[1]);
+      close(rep[0]);
+      child_main(0, n, domain, hub_xml, hub_go[0], rep[1], timeout_s, ready[1]);
+    }
+    pids.push_back(pid);
+    close(hub_go[0]);
+    close(hub_go[1]);  // the hub starts now
+    close(ready[1]);
+    pollfd pfd{ready[0], POLLIN, 0};
+    char c;
+    if (poll(&pfd, 1, 10000) <= 0 || read(ready[0], &c, 1) != 1) std::fprintf(stderr, "probe: the hub did not start\n");
+    close(ready[0]);
+  }
+  for (int i = star ? 1 : 0; i < n; ++i) {
     const pid_t pid = fork();
     if (pid < 0) {
       std::perror("fork");
@@ -182,7 +218,7 @@ Row run(int n, dds_domainid_t domain, const std::string& xml, double timeout_s) 
     if (pid == 0) {
       close(go[1]);
       close(rep[0]);
-      child_main(i, n, domain, xml, go[0], rep[1], timeout_s);
+      child_main(i, star ? 2 : n, domain, xml, go[0], rep[1], timeout_s);
     }
     pids.push_back(pid);
   }
@@ -320,7 +356,7 @@ int rtt(int k, dds_domainid_t domain, const std::string& xml) {
 void usage() {
   std::fprintf(stderr,
                "usage: antsar_dds_probe [-n 10,50,100] [--domain 200] [--timeout 120]\n"
-               "       [--config FILE] [--unicast] [--internal XML] [--domain-xml XML]\n"
+               "       [--config FILE] [--unicast | --star] [--internal XML] [--domain-xml XML]\n"
                "       [--loss PERMILLE] [--hb \"100 ms\"] [--print-config]\n"
                "       antsar_dds_probe --rtt K [--loss PERMILLE] [--hb \"100 ms\"] [--domain D]\n");
 }
@@ -333,7 +369,7 @@ int main(int argc, char** argv) {
   bool domain_given = false;
   double timeout_s = 120;
   std::string config_file, internal, domain_xml, hb;
-  bool unicast = false, print_config = false;
+  bool unicast = false, print_config = false, star = false;
   int loss = 0, rtt_rounds = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -349,6 +385,7 @@ int main(int argc, char** argv) {
     else if (a == "--timeout") timeout_s = std::stod(next());
     else if (a == "--config") config_file = next();
     else if (a == "--unicast") unicast = true;
+    else if (a == "--star") star = true;
     else if (a == "--internal") internal = next();
     else if (a == "--domain-xml") domain_xml = next();
     else if (a == "--print-config") print_config = true;
@@ -374,7 +411,7 @@ int main(int argc, char** argv) {
   if (unicast && !domain_given) domain = 60;
   std::printf("# antsar_dds_probe: %u cores, config %s%s\n", std::thread::hardware_concurrency(),
               config_file.empty() ? "embedded idl/cyclonedds.xml" : config_file.c_str(),
-              unicast ? " (unicast variant)" : "");
+              unicast ? " (unicast variant)" : star ? " (star: child 0 the hub, the others ask only it)" : "");
   std::printf("%6s %10s %10s %10s %10s %8s %8s\n", "N", "all_s", "median_s", "rss_mb", "rss_max", "threads",
               "matched");
   std::fflush(stdout);
@@ -396,9 +433,23 @@ int main(int argc, char** argv) {
       xml = antsar::dds::config_xml(o);
     }
     if (unicast) xml = unicast_variant(xml, n);
+    std::string hub_xml;
+    if (star) {  // what antsar run uses: idl/config.h, Discovery::Star
+      ConfigOptions o;
+      o.extra_internal_xml = internal;
+      o.extra_domain_xml = domain_xml;
+      o.permille_loss = loss;
+      o.heartbeat_interval = hb;
+      o.discovery = antsar::dds::Discovery::Star;
+      o.hubs = 1;
+      o.hub_index = 0;
+      hub_xml = antsar::dds::config_xml(o);
+      o.hub_index = -1;
+      xml = antsar::dds::config_xml(o);
+    }
     if (print_config && k == 0) std::printf("%s\n", xml.c_str());
     // A fresh domain id per run: no stale peers from the previous one.
-    const Row row = run(n, domain + static_cast<dds_domainid_t>(k), xml, timeout_s);
+    const Row row = run(n, domain + static_cast<dds_domainid_t>(k), xml, timeout_s, hub_xml);
     char all[32];
     if (row.all_s >= 0)
       std::snprintf(all, sizeof all, "%.2f", row.all_s);
