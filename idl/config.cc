@@ -42,6 +42,15 @@ std::string xml_escape(const std::string& s) {
   return r;
 }
 
+// Replaces the text of the first <element>...</element> in xml.
+void set_element(std::string& xml, const std::string& element, const std::string& value) {
+  const std::string open = "<" + element + ">", close = "</" + element + ">";
+  const auto b = xml.find(open);
+  const auto e = b == std::string::npos ? b : xml.find(close, b);
+  if (e == std::string::npos) throw std::logic_error("antsar cyclonedds.xml lacks " + element);
+  xml.replace(b + open.size(), e - b - open.size(), value);
+}
+
 bool is_ipv4(const std::string& s) {
   in_addr a{};
   return inet_pton(AF_INET, s.c_str(), &a) == 1;
@@ -55,20 +64,13 @@ void make_star(std::string& xml, const ConfigOptions& o) {
     throw std::invalid_argument("star discovery: hub index " + std::to_string(o.hub_index) + " is not within -1.." +
                                 std::to_string(o.hubs - 1));
   if (!is_ipv4(o.peer)) throw std::invalid_argument("star discovery: peer '" + o.peer + "' is not an IPv4 address");
-  const auto set = [&xml](const std::string& element, const std::string& value) {
-    const std::string open = "<" + element + ">", close = "</" + element + ">";
-    const auto b = xml.find(open);
-    const auto e = b == std::string::npos ? b : xml.find(close, b);
-    if (e == std::string::npos) throw std::logic_error("antsar cyclonedds.xml lacks " + element);
-    xml.replace(b + open.size(), e - b - open.size(), value);
-  };
-  set("AllowMulticast", "false");
+  set_element(xml, "AllowMulticast", "false");
   // A receive thread per socket, each blocking in recvmsg (one in select()
   // over every socket costs a syscall more per packet): 100 lockstep
   // processes ran at 36 vs 33 ticks/s (medians of 3 alternating runs) and
   // matched as fast.
-  set("MultipleReceiveThreads", "true");
-  set("ParticipantIndex", o.hub_index >= 0 ? std::to_string(o.hub_index) : "none");
+  set_element(xml, "MultipleReceiveThreads", "true");
+  set_element(xml, "ParticipantIndex", o.hub_index >= 0 ? std::to_string(o.hub_index) : "none");
   replace_marker(xml, kDiscoveryMarker,
                  "<Peers><Peer address=\"" + o.peer + "\"/></Peers><MaxAutoParticipantIndex>" +
                      std::to_string(o.hubs) + "</MaxAutoParticipantIndex>");  // ports of indexes 0 .. max - 1
@@ -97,13 +99,7 @@ std::string config_xml(const ConfigOptions& o) {
               xml_escape(o.trace_file) + "</OutputFile></Tracing>";
   const std::string hb =
       !o.heartbeat_interval.empty() ? o.heartbeat_interval : (o.permille_loss > 0 ? "50 ms" : "");
-  if (!hb.empty()) {
-    const std::string open = "<HeartbeatInterval>", close = "</HeartbeatInterval>";
-    const auto b = xml.find(open);
-    const auto e = b == std::string::npos ? b : xml.find(close, b);
-    if (e == std::string::npos) throw std::logic_error("antsar cyclonedds.xml lacks HeartbeatInterval");
-    xml.replace(b + open.size(), e - b - open.size(), xml_escape(hb));
-  }
+  if (!hb.empty()) set_element(xml, "HeartbeatInterval", xml_escape(hb));
   if (o.discovery == Discovery::Star) make_star(xml, o); else replace_marker(xml, kDiscoveryMarker, "");
   replace_marker(xml, kInternalMarker, internal);
   replace_marker(xml, kDomainMarker, domain);

@@ -77,17 +77,20 @@ struct Child {
     if (!done && wait4(pid, &status, flags, &usage) == pid) done = true;
     return done;
   }
+  // Whether it has ended, looked at without reaping it (the supervision
+  // loop reaps and reports it).
+  bool ended() const {
+    siginfo_t info{};
+    return done || (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid);
+  }
 };
 
 // Waits until `file` exists (the child's participant is up): false if the
 // child ended first, Ctrl-C came or `ms` passed.
-bool await_ready(Child& c, const std::string& file, int ms) {
+bool await_ready(const Child& c, const std::string& file, int ms) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(ms);
   while (!fs::exists(file)) {
-    siginfo_t info{};  // ended? (looked at, not reaped: the supervision loop reaps and reports it)
-    if (waitid(P_PID, static_cast<id_t>(c.pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == c.pid)
-      return false;
-    if (g_stop || Clock::now() > deadline) return false;
+    if (c.ended() || g_stop || Clock::now() > deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return true;
@@ -232,15 +235,17 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   (void)scenario_grid(scenario);  // a bad maze or cell fails here, with its reason
   // Faults name agents and ticks of this run: parsed and checked once,
   // before anything starts.
-  const auto faults_of = [&](const std::vector<std::string>& list, const char* flag) {
+  // `unit` names the number after @: a TICK (within max_ticks) or MS.
+  const auto faults_of = [&](const std::vector<std::string>& list, const char* flag, const char* unit = "TICK") {
+    const bool ticks = std::string(unit) == "TICK";
     std::vector<AgentAtTick> out;
     for (const std::string& c : list) {
       const auto f = parse_agent_at_tick(c);
-      if (!f) throw std::invalid_argument(std::string(flag) + ": expected AGENT@TICK, got '" + c + "'");
+      if (!f) throw std::invalid_argument(std::string(flag) + ": expected AGENT@" + unit + ", got '" + c + "'");
       if (f->agent >= scenario.agents)
         throw std::invalid_argument(std::string(flag) + " " + c + ": no agent " + std::to_string(f->agent) + " in a team of " +
                                     std::to_string(scenario.agents) + " (ids 0.." + std::to_string(scenario.agents - 1) + ")");
-      if (f->tick > scenario.max_ticks)
+      if (ticks && f->tick > scenario.max_ticks)
         throw std::invalid_argument(std::string(flag) + " " + c + ": tick " + std::to_string(f->tick) +
                                     " is past max_ticks " + std::to_string(scenario.max_ticks));
       out.push_back(*f);
@@ -248,15 +253,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     return out;
   };
   const std::vector<AgentAtTick> crashes = faults_of(rs.crashes, "--crash"), stalls = faults_of(rs.stalls, "--stall");
-  std::vector<AgentAtTick> late;  // (agent, milliseconds)
-  for (const std::string& c : rs.late) {
-    const auto f = parse_agent_at_tick(c);
-    if (!f) throw std::invalid_argument("--late-start: expected AGENT@MS, got '" + c + "'");
-    if (f->agent >= scenario.agents)
-      throw std::invalid_argument("--late-start " + c + ": no agent " + std::to_string(f->agent) + " in a team of " +
-                                  std::to_string(scenario.agents));
-    late.push_back(*f);
-  }
+  const std::vector<AgentAtTick> late = faults_of(rs.late, "--late-start", "MS");  // (agent, milliseconds)
   const int agents = scenario.agents;
   const int per = std::max(1, rs.per_process);
   const int processes = (agents + per - 1) / per;
@@ -370,10 +367,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   bool interrupted = false, timed_out = false, relay_died = false, stuck = false;
   if (!started_all && !g_stop) {
     const Child& c = kids.back();  // the stage that did not come up
-    siginfo_t info{};
-    const bool ended =
-        waitid(P_PID, static_cast<id_t>(c.pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == c.pid;
-    if (!ended) {
+    if (!c.ended()) {
       std::fprintf(stderr, "antsar run: error: the %s did not start its DDS participant within --startup-ms (%d ms)\n",
                    c.name.c_str(), rs.startup_ms);
       stuck = true;

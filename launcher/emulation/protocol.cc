@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
-#include <fstream>
-#include <stdexcept>
 #include <sys/prctl.h>
 #include <unistd.h>
+
+#include "launcher/svg.h"  // write_text_file
 
 namespace antsar::emu {
 
@@ -55,10 +55,7 @@ dds::Participant make_participant(const ProcessOptions& o, Role role) {
   c.hub_index = role == Role::World ? 0 : role == Role::Relay ? 1 : -1;
   c.peer = o.hub_address;
   dds::Participant p(o.domain, dds::config_xml(c));
-  if (!o.ready_file.empty()) {
-    std::ofstream f(o.ready_file, std::ios::trunc);
-    if (!(f << "ready\n") || !f.flush()) throw std::runtime_error("cannot write " + o.ready_file);
-  }
+  if (!o.ready_file.empty()) write_text_file(o.ready_file, "ready\n");
   return p;
 }
 

@@ -80,9 +80,6 @@ class WorldServer {
   bool await_orders(int64_t tick);
   void collect_reports();
   void forward_pheromones(int64_t tick);
-  void take_pheromone(const antsar_Pheromone& m, int64_t tick, uint32_t cells, std::vector<Held>& held,
-                      std::vector<std::vector<int>>& deposits, std::map<std::pair<int, int>, int>& catch_up,
-                      std::set<std::pair<int, int>>& expected);
   RunResult assemble(int64_t ticks);
   void progress(int64_t tick, Phase phase, bool force);
 
@@ -320,16 +317,16 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
   // decoding cost per process do not grow with the team.
   const int per = out_.per_process;
   for (size_t p = 0; p < deliver_.size(); ++p) {
+    const size_t first = p * static_cast<size_t>(per);
     antsar_WorldTick slice = t;
     if (phase != Phase::Done) {
-      const size_t first = p * static_cast<size_t>(per), count = std::min<size_t>(per, views.size() - first);
       slice.agents._buffer = views.data() + first;
-      slice.agents._length = slice.agents._maximum = static_cast<uint32_t>(count);
+      slice.agents._length = slice.agents._maximum = static_cast<uint32_t>(std::min<size_t>(per, views.size() - first));
     }
     antsar_Delivery d{};
     d.run = opt_.run;
     d.tick = t.tick;
-    d.first = static_cast<uint16_t>(p * static_cast<size_t>(per));
+    d.first = static_cast<uint16_t>(first);
     d.view._buffer = &slice;
     d.view._length = d.view._maximum = 1;
     d.view._release = false;
@@ -369,33 +366,6 @@ bool WorldServer::await_orders(int64_t tick) {
   }
 }
 
-// One pheromone message the medium was sent: judged, held for forwarding
-// (duplicates too) and struck off what the tick expects.
-void WorldServer::take_pheromone(const antsar_Pheromone& m, int64_t tick, uint32_t cells, std::vector<Held>& held,
-                                 std::vector<std::vector<int>>& deposits, std::map<std::pair<int, int>, int>& catch_up,
-                                 std::set<std::pair<int, int>>& expected) {
-  ++medium_in_;
-  bool ok = m.tick == tick && m.sender < n() && m.entries._length <= cells &&
-            ((m.kind == dds::kPheromoneDeposit && m.receiver == dds::kBroadcast && m.entries._length == 1) ||
-             (m.kind == dds::kPheromoneCatchUp && m.receiver < n()));
-  for (const auto& e : dds::view(m.entries))
-    ok = ok && e.cell < cells && e.value >= 0.0f && !std::isinf(e.value);
-  if (!ok) {
-    if (++medium_bad_ <= 10)
-      spdlog::warn("antsar-world: medium dropped a malformed pheromone sample (sender {}, tick {}, {} entries)",
-                   m.sender, m.tick, m.entries._length);
-    return;
-  }
-  Held h{m.sender, m.receiver, m.kind, dds::to_vector(m.entries)};
-  const bool first = m.kind == dds::kPheromoneDeposit ? deposits[m.sender].empty()
-                                                      : !catch_up.count({m.sender, m.receiver});
-  if (m.kind == dds::kPheromoneDeposit) deposits[m.sender].push_back(static_cast<int>(held.size()));
-  else if (first) catch_up[{m.sender, m.receiver}] = static_cast<int>(held.size());
-  if (expected.erase({m.sender, m.kind == dds::kPheromoneDeposit ? dds::kBroadcast : m.receiver}) == 0 && first)
-    ++medium_unexpected_;
-  held.push_back(std::move(h));  // duplicates are forwarded too
-}
-
 // The radio medium over DDS: gathers this tick's pheromone messages (every
 // sharing agent's deposit when it has peers in range, a catch-up for every
 // newcomer) and sends each agent process one Delivery holding exactly what
@@ -415,6 +385,30 @@ void WorldServer::forward_pheromones(int64_t tick) {
   const auto started = Clk::now();
   const auto deadline = after_ms(lockstep ? opt_.timeout_ms : std::max(1, opt_.tick_ms / 2));
   const uint32_t cells = static_cast<uint32_t>(grid_.size());
+  // One pheromone message the medium was sent: judged, held for forwarding
+  // (duplicates too) and struck off what the tick expects.
+  const auto take_pheromone = [&](const antsar_Pheromone& m) {
+    ++medium_in_;
+    bool ok = m.tick == tick && m.sender < n() && m.entries._length <= cells &&
+              ((m.kind == dds::kPheromoneDeposit && m.receiver == dds::kBroadcast && m.entries._length == 1) ||
+               (m.kind == dds::kPheromoneCatchUp && m.receiver < n()));
+    for (const auto& e : dds::view(m.entries))
+      ok = ok && e.cell < cells && e.value >= 0.0f && !std::isinf(e.value);
+    if (!ok) {
+      if (++medium_bad_ <= 10)
+        spdlog::warn("antsar-world: medium dropped a malformed pheromone sample (sender {}, tick {}, {} entries)",
+                     m.sender, m.tick, m.entries._length);
+      return;
+    }
+    Held h{m.sender, m.receiver, m.kind, dds::to_vector(m.entries)};
+    const bool first = m.kind == dds::kPheromoneDeposit ? deposits[m.sender].empty()
+                                                        : !catch_up.count({m.sender, m.receiver});
+    if (m.kind == dds::kPheromoneDeposit) deposits[m.sender].push_back(static_cast<int>(held.size()));
+    else if (first) catch_up[{m.sender, m.receiver}] = static_cast<int>(held.size());
+    if (expected.erase({m.sender, m.kind == dds::kPheromoneDeposit ? dds::kBroadcast : m.receiver}) == 0 && first)
+      ++medium_unexpected_;
+    held.push_back(std::move(h));  // duplicates are forwarded too
+  };
   while (!expected.empty()) {
     pher_in_.take([&](const antsar_Delivery& d, const dds::SampleInfo&) {
       // One sample per agent process and tick, holding its agents' messages:
@@ -431,7 +425,7 @@ void WorldServer::forward_pheromones(int64_t tick) {
                        "messages)", d.first, d.messages._length);
         return;
       }
-      for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(m, tick, cells, held, deposits, catch_up, expected);
+      for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(m);
     });
     if (expected.empty() || Clk::now() > deadline) break;
     pher_in_.wait_until(std::min(deadline, after_ms(50)));
