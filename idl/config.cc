@@ -76,6 +76,23 @@ void make_star(std::string& xml, const ConfigOptions& o) {
                      std::to_string(o.hubs) + "</MaxAutoParticipantIndex>");  // ports of indexes 0 .. max - 1
 }
 
+// <Security> with the identity's files as file: URIs. The three plugins
+// Cyclone ships load by their default names (Debian's libddsc finds them in
+// its own folder).
+std::string security_xml(const SecurityFiles& f) {
+  const auto uri = [](const char* what, const std::string& path) {
+    if (path.empty() || path[0] != '/')
+      throw std::invalid_argument(std::string("security: the ") + what + " file must be an absolute path, got '" +
+                                  path + "'");
+    return "file:" + xml_escape(path);
+  };
+  return "<Security><Authentication><IdentityCertificate>" + uri("certificate", f.certificate) +
+         "</IdentityCertificate><IdentityCA>" + uri("identity CA", f.identity_ca) + "</IdentityCA><PrivateKey>" +
+         uri("private key", f.private_key) + "</PrivateKey></Authentication><AccessControl><PermissionsCA>" +
+         uri("permissions CA", f.identity_ca) + "</PermissionsCA><Governance>" + uri("governance", f.governance) +
+         "</Governance><Permissions>" + uri("permissions", f.permissions) + "</Permissions></AccessControl></Security>";
+}
+
 }  // namespace
 
 const char* config_template() noexcept { return detail::kConfigTemplate; }
@@ -94,6 +111,7 @@ std::string config_xml(const ConfigOptions& o) {
   if (o.permille_loss > 0)
     internal += "<Test><XmitLossiness>" + std::to_string(o.permille_loss) + "</XmitLossiness></Test>";
   std::string domain = o.extra_domain_xml;
+  if (o.security.enabled()) domain += security_xml(o.security);
   if (!o.trace_file.empty())
     domain += "<Tracing><Category>" + xml_escape(o.trace_categories) + "</Category><OutputFile>" +
               xml_escape(o.trace_file) + "</OutputFile></Tracing>";

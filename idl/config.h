@@ -19,6 +19,17 @@ namespace antsar::dds {
 // socket its own receive thread.
 enum class Discovery { Multicast, Star };
 
+// DDS Security (authentication, access control, cryptography, the plugins
+// Cyclone ships): the files of one identity, as paths. All empty: off.
+struct SecurityFiles {
+  std::string identity_ca;   // CA certificate (PEM); also the permissions CA
+  std::string certificate;   // this participant's identity certificate (PEM)
+  std::string private_key;   // its key (PEM, no passphrase)
+  std::string governance;    // signed governance document (S/MIME)
+  std::string permissions;   // signed permissions of this identity (S/MIME)
+  bool enabled() const { return !certificate.empty(); }
+};
+
 struct ConfigOptions {
   Discovery discovery = Discovery::Multicast;
   // Star: this participant's hub index (0 .. hubs-1), or -1 for one that is
@@ -41,6 +52,9 @@ struct ConfigOptions {
   // after it is repaired about one interval later: with 10 % loss a
   // request/reply round trip had p90 1 s at 500 ms, 0.1 s at 50 ms).
   std::string heartbeat_interval;
+  // If enabled: a <Security> section naming these files (the secure
+  // participant's own checks come first: launcher/security).
+  SecurityFiles security;
   // Raw XML inserted inside <Domain> (after everything else), for
   // experiments; must be well-formed Cyclone config.
   std::string extra_domain_xml;
@@ -56,7 +70,8 @@ const char* config_template() noexcept;
 // heartbeat, see ConfigOptions) when permille_loss > 0. Throws
 // std::invalid_argument unless 0 <= permille_loss <= 1000, and for a star
 // whose hub_index is not in -1 .. hubs-1, hubs not in 1..100 or a peer that
-// is not an IPv4 address.
+// is not an IPv4 address, and for security files with an empty path or one
+// that is not absolute.
 std::string config_xml(int permille_loss = 0);
 std::string config_xml(const ConfigOptions& options);
 

@@ -1,5 +1,7 @@
 #include "idl/endpoint.h"
 
+#include <cstring>
+
 #include <algorithm>
 #include <thread>
 
@@ -54,6 +56,37 @@ MatchedStatus publication_matched(dds_entity_t writer) {
   dds_publication_matched_status_t st{};
   check(dds_get_publication_matched_status(writer, &st), "dds_get_publication_matched_status");
   return {st.current_count, st.total_count};
+}
+
+std::optional<Publication> matched_publication(dds_entity_t reader, dds_instance_handle_t writer) {
+  dds_builtintopic_endpoint_t* e = dds_get_matched_publication_data(reader, writer);
+  if (!e) return std::nullopt;
+  Publication p;
+  static_assert(sizeof(e->participant_key.v) == 16);
+  std::memcpy(p.participant.data(), e->participant_key.v, 16);
+  uint32_t n = 0;
+  char** names = nullptr;
+  if (e->qos && dds_qget_partition(e->qos, &n, &names)) {
+    for (uint32_t i = 0; i < n; ++i) {
+      p.partitions.emplace_back(names[i]);
+      dds_free(names[i]);
+    }
+    dds_free(names);
+  }
+  dds_builtintopic_free_endpoint(e);
+  return p;
+}
+
+std::vector<dds_instance_handle_t> matched_publications(dds_entity_t reader) {
+  std::vector<dds_instance_handle_t> h(64);
+  while (true) {
+    const dds_return_t n = check(dds_get_matched_publications(reader, h.data(), h.size()), "dds_get_matched_publications");
+    if (static_cast<size_t>(n) <= h.size()) {
+      h.resize(static_cast<size_t>(n));
+      return h;
+    }
+    h.resize(static_cast<size_t>(n));  // more than room: ask again with enough
+  }
 }
 
 MatchedStatus subscription_matched(dds_entity_t reader) {

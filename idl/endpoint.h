@@ -9,11 +9,13 @@
 
 #include <chrono>
 #include <cstdint>
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "idl/entity.h"
 #include "idl/error.h"
@@ -56,6 +58,12 @@ struct MatchedStatus {
   uint32_t current = 0;  // matched right now
   uint32_t total = 0;    // ever matched
 };
+// A writer a reader has matched, as discovery described it.
+struct Publication {
+  std::vector<std::string> partitions;
+  std::array<uint8_t, 16> participant{};  // its participant's GUID
+};
+
 struct LivelinessStatus {
   uint32_t alive = 0;      // writers currently alive
   uint32_t not_alive = 0;  // matched writers that lost liveliness
@@ -74,6 +82,8 @@ dds_entity_t create_reader(dds_entity_t participant_or_subscriber, dds_entity_t 
 MatchedStatus publication_matched(dds_entity_t writer);
 MatchedStatus subscription_matched(dds_entity_t reader);
 LivelinessStatus liveliness_changed(dds_entity_t reader);
+std::optional<Publication> matched_publication(dds_entity_t reader, dds_instance_handle_t writer);
+std::vector<dds_instance_handle_t> matched_publications(dds_entity_t reader);
 // Polls get_matched until current >= n or the deadline passes.
 bool wait_matched(dds_entity_t e, bool writer, uint32_t n,
                   std::chrono::steady_clock::time_point deadline);
@@ -214,6 +224,14 @@ class Reader : public Entity {
     ws_.reset();
     rc_.reset();
   }
+
+  // The matched writer of handle SampleInfo::publication (nothing if it is
+  // no longer matched, or never was).
+  std::optional<Publication> publication(dds_instance_handle_t writer) const {
+    return detail::matched_publication(h_, writer);
+  }
+  // The handles of every writer matched now.
+  std::vector<dds_instance_handle_t> publications() const { return detail::matched_publications(h_); }
 
   // Takes everything available (loaned, returned before take() returns)
   // and calls f(const T&, const SampleInfo&) for each VALID sample.

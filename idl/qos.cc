@@ -93,6 +93,12 @@ Qos& Qos::partition(const std::string& name) {
   dds_qset_partition1(q(), name.c_str());
   return *this;
 }
+Qos& Qos::partitions(const std::vector<std::string>& names) {
+  std::vector<const char*> ps;
+  for (const auto& n : names) ps.push_back(n.c_str());
+  dds_qset_partition(q(), static_cast<uint32_t>(ps.size()), ps.data());
+  return *this;
+}
 Qos& Qos::autodispose(bool on) {
   dds_qset_writer_data_lifecycle(q(), on);
   return *this;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace antsar::dds {
 
@@ -55,6 +56,8 @@ class Qos {
   // A single partition name (fixed for the entity's life: Cyclone cannot
   // change it on a live entity).
   Qos& partition(const std::string& name);
+  // Several (a reader of "p*" and "relay"); names may hold * and ?.
+  Qos& partitions(const std::vector<std::string>& names);
   // Writer: dispose instances when unregistered (DDS default true).
   Qos& autodispose(bool on);
   // Destination order by source timestamp instead of reception.

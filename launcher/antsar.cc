@@ -1,4 +1,5 @@
-// antsar: the command line. Subcommands: maze, sim (in-process), run (DDS emulation), sweep.
+// antsar: the command line. Subcommands: maze, sim (in-process), run (DDS emulation), bench-emulation,
+// certs (DDS Security files), sweep.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include "launcher/engine.h"
 #include "launcher/run_command.h"
 #include "launcher/scenario_options.h"
+#include "launcher/security/certs_command.h"
 #include "launcher/svg.h"
 #ifdef ANTSAR_HAVE_SWEEP
 #include "launcher/sweep/sweep_command.h"
@@ -109,6 +111,7 @@ int main(int argc, char** argv) {
 
   add_run_command(app, &sim_exit);
   add_bench_command(app, &sim_exit);
+  security::add_certs_command(app, &sim_exit);
 #ifdef ANTSAR_HAVE_SWEEP
   add_sweep_command(app);
 #endif

@@ -26,6 +26,8 @@
 
 #include "launcher/child_process.h"
 #include "launcher/scenario_options.h"
+#include "launcher/security/pki.h"
+#include "launcher/security/policy.h"
 #include "launcher/svg.h"
 
 namespace antsar {
@@ -56,6 +58,7 @@ struct RunSettings {
   int wall_timeout_s = 0;
   int heartbeat_ms = 0;
   std::string discovery = "star";
+  std::string secure;  // DDS Security: the folder antsar certs wrote
 };
 
 // A fault's target: AGENT@TICK.
@@ -73,6 +76,7 @@ struct Child {
   int status = 0;
   bool done = false;
   rusage usage{};
+  std::string log;  // where its output goes ("": our stderr)
   bool reap(int flags) {
     if (!done && wait4(pid, &status, flags, &usage) == pid) done = true;
     return done;
@@ -262,6 +266,25 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   // agents in 30 processes: 1.5 -> 4.7 ticks/s), while one process per agent
   // discovers faster with the shipped 500 ms (100 processes: 5.8 vs 9.3 s).
   const int heartbeat_ms = rs.heartbeat_ms > 0 ? rs.heartbeat_ms : (per > 1 ? 50 : 0);
+  // Every identity the run needs, checked before anything starts: a bad one
+  // names its process, file and reason, and nothing runs.
+  std::string secure_dir;
+  if (!rs.secure.empty()) {
+    secure_dir = fs::absolute(rs.secure).string();
+    const auto now = static_cast<int64_t>(std::time(nullptr));
+    const auto check = [&](const std::string& process, const std::string& identity) {
+      try {
+        security::check_files(security::files_of(secure_dir, identity), now);
+      } catch (const security::PkiError& e) {
+        throw std::invalid_argument("--secure: the " + process + " cannot join: " + e.what());
+      }
+    };
+    check("world", "world");
+    check("relay", "relay");
+    for (int first = 0; first < agents; first += per)
+      check("agent process " + std::to_string(first) + "-" + std::to_string(std::min(agents, first + per) - 1),
+            security::agent_identity_in(secure_dir, first));
+  }
   const pid_t me = getpid();
   DomainClaim claim;
   claim_domain(claim, rs.domain);
@@ -288,6 +311,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
                                      "--dds-loss", std::to_string(rs.dds_loss), "--parent-pid", std::to_string(me),
                                      "--processes", std::to_string(processes), "--heartbeat-ms",
                                      std::to_string(heartbeat_ms), "--discovery", rs.discovery};
+  if (!secure_dir.empty()) common.insert(common.end(), {"--secure", secure_dir});
   auto with = [&](std::string exe, std::vector<std::string> extra) {
     std::vector<std::string> a = {bin + "/" + exe};
     a.insert(a.end(), common.begin(), common.end());
@@ -323,6 +347,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     const std::string ready = dir + "/" + name + ".ready";
     args.insert(args.end(), {"--ready-file", ready});
     kids.push_back({name, spawn(args, log)});
+    kids.back().log = log;
     return await_ready(kids.back(), ready, rs.startup_ms);
   };
   if (stage("world", with("antsar-world", wargs), rs.quiet ? logs + "/world.log" : "") &&
@@ -356,7 +381,10 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     Deferred d{Clock::now() + std::chrono::milliseconds(delay_ms), "agents " + std::to_string(first) + "-" +
                std::to_string(last), with("antsar-agent", a), logs + "/agents-" + std::to_string(p) + ".log", first, last};
     if (delay_ms > 0) later.push_back(std::move(d));
-    else kids.push_back({d.name, spawn(d.args, d.log), first, last});
+    else {
+      kids.push_back({d.name, spawn(d.args, d.log), first, last});
+      kids.back().log = d.log;
+    }
   }
   if (!rs.quiet)
     std::fprintf(stderr, "antsar run: %d agents in %d processes, world, relay; domain %d; logs in %s\n", agents,
@@ -365,6 +393,15 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   const auto started = Clock::now();
   int world_status = -1, relay_status = -1;
   bool interrupted = false, timed_out = false, relay_died = false, stuck = false;
+  // A secured process that refused its identity: the run does not start.
+  std::string refused;
+  const auto refused_why = [&](const Child& c) {
+    std::ifstream log(c.log);
+    std::string why;
+    for (std::string line; std::getline(log, line);)
+      if (line.find("refused: ") != std::string::npos) why = line.substr(line.find("refused: ") + 9);
+    return "the " + c.name + " refused to start" + (why.empty() ? " (see its output above)" : ": " + why);
+  };
   if (!started_all && !g_stop) {
     const Child& c = kids.back();  // the stage that did not come up
     if (!c.ended()) {
@@ -373,10 +410,11 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
       stuck = true;
     }
   }
-  while (world_status < 0 && !relay_died && !stuck) {
+  while (world_status < 0 && !relay_died && !stuck && refused.empty()) {
     std::erase_if(later, [&](const Deferred& d) {
       if (Clock::now() < d.at) return false;
       kids.push_back({d.name, spawn(d.args, d.log), d.first, d.last});
+      kids.back().log = d.log;
       return true;
     });
     if (g_stop) {
@@ -390,6 +428,10 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     for (auto& c : kids) {
       if (c.done || !c.reap(WNOHANG)) continue;
       const bool clean = WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
+      if (WIFEXITED(c.status) && WEXITSTATUS(c.status) == security::kRefusedExit) {
+        refused = refused_why(c);
+        break;
+      }
       if (c.name == "world") {
         world_status = c.status;
       } else if (c.name == "relay" && !clean) {
@@ -410,7 +452,10 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   // Give the others a moment to finish their reports, then end them all.
   end_children(kids, std::chrono::milliseconds(world_status >= 0 ? 3000 : 500));
   int code;
-  if (relay_died) {
+  if (!refused.empty()) {
+    std::fprintf(stderr, "antsar run: error: %s; every process ended\n", refused.c_str());
+    code = 2;
+  } else if (relay_died) {
     // A result that says what happened, and the logs kept.
     std::fprintf(stderr, "antsar run: the relay died (%s); the run ends: relay died\n", describe(relay_status).c_str());
     nlohmann::json j = {{"ok", false},
@@ -657,6 +702,10 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--heartbeat-ms", rs->heartbeat_ms,
                   "Cyclone heartbeat interval, ms (0: 500 ms with one agent per process, else 50 ms)")
       ->check(CLI::Range(0, 60000));
+  cmd->add_option("--secure", rs->secure,
+                  "DDS Security for every process: authentication, access control and encryption with the "
+                  "identities in DIR (make them with antsar certs DIR)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_flag("--quiet,-q", rs->quiet, "no progress, no summary");
   cmd->callback([opts, rs, exit_code] {
     Scenario s = opts->resolve();

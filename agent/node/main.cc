@@ -73,18 +73,24 @@ class AgentNode {
   AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, const Faults& f, int64_t crash_at,
             int64_t stall_at)
       : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
-        p_(make_participant(opt, Role::Agent)), setup_t_(p_), orders_t_(p_), move_t_(p_),
+        p_(make_participant(opt, Role::Agent, first)), setup_t_(p_), orders_t_(p_), move_t_(p_),
         status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_), orders_(p_, orders_t_),
-        delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)), pher_out_(p_, delivery_t_, to_medium_qos()),
-        moves_(p_, move_t_), status_(p_, status_t_), reports_(p_, report_t_), home_out_(p_, home_t_) {}
+        delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)),
+        pher_out_(p_, delivery_t_, mine(dds::topic_qos::pheromone())), moves_(p_, move_t_, mine(dds::topic_qos::move())),
+        status_(p_, status_t_, mine(dds::topic_qos::agent_status())),
+        reports_(p_, report_t_, mine(dds::topic_qos::agent_report())),
+        home_out_(p_, home_t_, mine(dds::topic_qos::home_reports())) {}
 
   int run();
 
  private:
+  // Everything this process writes goes into its own partition, so a reader
+  // knows whose it is (and a secured run lets it write nowhere else).
   // Pheromone messages go to the medium (in the world-server) only, and
-  // come back as one Delivery per tick in this process's own partition:
-  // partitions filter at the source, so no process is sent another's traffic.
-  static dds::Qos to_medium_qos() { return dds::topic_qos::pheromone().partition(kMediumPartition); }
+  // come back as one Delivery per tick in this process's own delivery
+  // partition: partitions filter at the source, so no process is sent
+  // another's traffic.
+  dds::Qos mine(dds::Qos q) const { return q.partition(sender_partition(first_)); }
   // The world's ticks come the same way (Delivery.view), each with this
   // process's agents only.
   static dds::Qos delivery_qos(int first) { return dds::topic_qos::delivery().partition(delivery_partition(first)); }
@@ -606,7 +612,6 @@ int main(int argc, char** argv) {
     AgentNode node(opt, s, first, count, faults, crash_at, stall_at);
     return node.run();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "antsar-agent: error: %s\n", e.what());
-    return 2;
+    return exit_on("antsar-agent", e);
   }
 }

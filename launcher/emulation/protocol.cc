@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <csignal>
+#include <ctime>
+#include <filesystem>
 #include <cstdlib>
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include "launcher/security/policy.h"
+#include "launcher/security/pki.h"
 #include "launcher/svg.h"  // write_text_file
 
 namespace antsar::emu {
@@ -36,6 +40,7 @@ void ProcessOptions::add_to(CLI::App& app) {
           std::map<std::string, dds::Discovery>{{"star", dds::Discovery::Star}, {"multicast", dds::Discovery::Multicast}}));
   app.add_option("--hub-address", hub_address, "star: the IPv4 address the world and the relay are asked at");
   app.add_option("--ready-file", ready_file, "write this file once the DDS participant exists");
+  app.add_option("--secure", secure_dir, "DDS Security: the folder antsar certs wrote (this role's identity in it)");
 }
 
 Scenario ProcessOptions::scenario() const { return load_scenario(scenario_file); }
@@ -46,7 +51,32 @@ void watch_parent(int parent_pid) {
   if (getppid() != parent_pid) std::_Exit(3);
 }
 
-dds::Participant make_participant(const ProcessOptions& o, Role role) {
+namespace {
+
+// The identity's files, checked; throws Refused.
+dds::SecurityFiles security_files(const std::string& dir, Role role, int first_id) {
+  namespace sec = antsar::security;
+  const std::string who = role == Role::World   ? "world"
+                          : role == Role::Relay ? "relay"
+                                                : sec::agent_identity_in(dir, first_id);
+  const sec::IdentityFiles f = sec::files_of(std::filesystem::absolute(dir).string(), who);
+  try {
+    sec::check_files(f, static_cast<int64_t>(std::time(nullptr)));
+  } catch (const sec::PkiError& e) {
+    throw Refused(e.what());
+  }
+  return {f.ca, f.cert, f.key, f.governance, f.permissions};
+}
+
+}  // namespace
+
+int exit_on(const char* program, const std::exception& e) {
+  const bool refused = dynamic_cast<const Refused*>(&e) != nullptr;
+  std::fprintf(stderr, "%s: %s: %s\n", program, refused ? "refused" : "error", e.what());
+  return refused ? kRefusedExit : 2;
+}
+
+dds::Participant make_participant(const ProcessOptions& o, Role role, int first_id) {
   dds::ConfigOptions c;
   c.permille_loss = o.dds_loss;
   if (o.heartbeat_ms > 0) c.heartbeat_interval = std::to_string(o.heartbeat_ms) + " ms";
@@ -54,9 +84,31 @@ dds::Participant make_participant(const ProcessOptions& o, Role role) {
   c.hubs = 2;
   c.hub_index = role == Role::World ? 0 : role == Role::Relay ? 1 : -1;
   c.peer = o.hub_address;
+  if (!o.secure_dir.empty()) {
+    c.security = security_files(o.secure_dir, role, first_id);
+    try {
+      dds::Participant p(o.domain, dds::config_xml(c));
+      if (!o.ready_file.empty()) write_text_file(o.ready_file, "ready\n");
+      return p;
+    } catch (const dds::Error& e) {
+      // What our checks do not see (a permissions subject that is not the
+      // certificate's, a document Cyclone cannot parse): Cyclone's log has
+      // the detail.
+      throw Refused(c.security.permissions + ": Cyclone refused the secured participant (" + e.what() + ")");
+    }
+  }
   dds::Participant p(o.domain, dds::config_xml(c));
   if (!o.ready_file.empty()) write_text_file(o.ready_file, "ready\n");
   return p;
+}
+
+std::optional<int> Senders::judge(const dds::Publication& p) {
+  if (p.partitions.size() != 1) return std::nullopt;
+  const std::optional<int> first = sender_of(p.partitions[0]);
+  if (!first) return std::nullopt;
+  const auto [it, fresh] = owner_.emplace(*first, p.participant);
+  if (!fresh && it->second != p.participant) return std::nullopt;
+  return first;
 }
 
 OrdersMsg orders_from_idl(const antsar_Orders& m) {

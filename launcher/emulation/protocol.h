@@ -6,22 +6,24 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <array>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "idl/dds.h"
 #include "idl/topics.h"
+#include "launcher/emulation/partitions.h"
 #include "launcher/mission.h"
+#include "launcher/security/policy.h"
 #include "launcher/scenario.h"
 
 namespace antsar::emu {
 
 inline constexpr uint16_t kRelayStatusId = 0xFFFE;  // AgentStatus id the relay uses when ready
-// Partitions of the medium: agents write Pheromone into kMediumPartition;
-// the medium writes each agent process's Delivery into its own partition.
-inline constexpr const char* kMediumPartition = "medium";
-inline std::string delivery_partition(int first_id) { return "a" + std::to_string(first_id); }
 
 enum class Clock { Lockstep, Free };
 
@@ -43,6 +45,9 @@ struct ProcessOptions {
   dds::Discovery discovery = dds::Discovery::Star;
   std::string hub_address = "127.0.0.1";  // star: where the hubs are asked
   std::string ready_file;      // written once the process's participant exists
+  // DDS Security: the folder antsar certs wrote (empty: off). Each process
+  // takes its own identity's files from it (launcher/security/policy.h).
+  std::string secure_dir;
 
   void add_to(CLI::App& app);
   // Lockstep: how long to wait for a tick's orders, or for what precedes
@@ -62,7 +67,54 @@ enum class Role { World, Relay, Agent };
 
 // The participant of one process, on the project's loopback-only config;
 // then writes o.ready_file (if named), so a launcher can start what needs it.
-dds::Participant make_participant(const ProcessOptions& o, Role role);
+// With o.secure_dir: secured with the identity of the role (an agent
+// process: that of its first id), whose files are checked first; throws
+// Refused naming the file and the reason if they are bad or Cyclone
+// refuses them.
+dds::Participant make_participant(const ProcessOptions& o, Role role, int first_id = 0);
+
+// A secured process refused to start (bad or missing certificate, key or
+// document): it exits with kRefusedExit before it takes part in the run.
+class Refused : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+using security::kRefusedExit;
+// A process main's last word on an exception: prints "<program>: error:
+// <what>" (or "refused:") to stderr and returns the exit code (2, or
+// kRefusedExit for Refused).
+int exit_on(const char* program, const std::exception& e);
+
+// Which agent process wrote a sample: the first id its writer's partition
+// names (pF, see partitions.h), as long as every writer in that partition
+// belongs to the participant first seen writing there. A writer in no
+// sender partition, or of a second participant in a partition another one
+// holds, is nobody (nullopt): the caller drops its samples and counts them.
+// (Under DDS Security only agent-F's identity may write in pF; the pin
+// also keeps out a second holder of that identity.)
+class Senders {
+ public:
+  template <class T>
+  std::optional<int> of(const dds::Reader<T>& reader, dds_instance_handle_t writer) {
+    if (auto it = known_.find(writer); it != known_.end()) return it->second;
+    const std::optional<dds::Publication> p = reader.publication(writer);
+    if (!p) return std::nullopt;  // not matched (yet): ask again next time
+    return known_.emplace(writer, judge(*p)).first->second;
+  }
+  // Judges every writer `reader` matches now that it has not seen: a
+  // sample may be taken after its writer is gone (an agent's last report),
+  // when it can no longer be asked about. Call it each tick.
+  template <class T>
+  void learn(const dds::Reader<T>& reader) {
+    for (dds_instance_handle_t h : reader.publications())
+      if (!known_.count(h)) (void)of(reader, h);
+  }
+
+ private:
+  std::optional<int> judge(const dds::Publication& p);
+  std::unordered_map<dds_instance_handle_t, std::optional<int>> known_;
+  std::map<int, std::array<uint8_t, 16>> owner_;
+};
 
 // Orders <-> IDL.
 struct OrdersMsg {

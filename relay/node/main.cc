@@ -60,7 +60,7 @@ void publish(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mi
 // deadline passes. Returns how many of those have no report of `tick`.
 int await_reports(dds::Reader<antsar_HomeReports>& in, ReportTable& table, const Mission& mission,
                   const std::vector<bool>& alive, const ProcessOptions& opt, const Scenario& s, const Grid& grid,
-                  int64_t tick, uint64_t& bad) {
+                  int64_t tick, Senders& senders, uint64_t& bad) {
   const bool lockstep = opt.clock == Clock::Lockstep;
   // Agents report after the tick's pheromone exchange, which may itself wait
   // timeout_ms: give them as long as the world gives the relay.
@@ -74,10 +74,12 @@ int await_reports(dds::Reader<antsar_HomeReports>& in, ReportTable& table, const
     return m;
   };
   while (true) {
-    in.take([&](const antsar_HomeReports& m, const dds::SampleInfo&) {
-      if (!table.take(m, opt.run, tick, grid.width(), grid.height()) && ++bad <= 10)
-        spdlog::warn("antsar-relay: dropped a malformed HomeReports sample (run {}, tick {}, first {}, {} entries)",
-                     m.run, m.tick, m.first, m.agents._length);
+    in.take([&](const antsar_HomeReports& m, const dds::SampleInfo& info) {
+      // Only the process of ids first.. may report for them.
+      const std::optional<int> from = senders.of(in, info.publication);
+      if ((!from || *from != m.first || !table.take(m, opt.run, tick, grid.width(), grid.height())) && ++bad <= 10)
+        spdlog::warn("antsar-relay: dropped a malformed or foreign HomeReports sample (run {}, tick {}, first {}, {} "
+                     "entries)", m.run, m.tick, m.first, m.agents._length);
     });
     const int left = missing();
     if (left == 0 || Clk::now() >= deadline) return left;
@@ -100,9 +102,10 @@ int run(const ProcessOptions& opt, int per_process) {
   dds::Topic<antsar_AgentStatus> status_topic(p);
   dds::Topic<antsar_HomeReports> reports_topic(p);
   dds::Reader<antsar_WorldTick> ticks(p, tick_topic);
-  dds::Reader<antsar_HomeReports> home_in(p, reports_topic);
+  dds::Reader<antsar_HomeReports> home_in(p, reports_topic, dds::topic_qos::home_reports().partition(kAnySender));
   dds::Writer<antsar_Orders> orders(p, orders_topic);
-  dds::Writer<antsar_AgentStatus> status(p, status_topic);
+  dds::Writer<antsar_AgentStatus> status(p, status_topic, dds::topic_qos::agent_status().partition(kRelayPartition));
+  Senders senders;  // whose HomeReports are whose
 
   // A writer delivers only to readers it has matched itself: wait until the
   // world and every agent process can hear the orders before saying ready.
@@ -147,9 +150,10 @@ int run(const ProcessOptions& opt, int per_process) {
         alive[a.id] = a.alive;
       }
       last = t.tick;
+      senders.learn(home_in);
       if (mission.wants_reports(pos, alive)) {
         const int missing =
-            await_reports(home_in, reports, mission, alive, opt, s, grid, t.tick, counters.bad_reports);
+            await_reports(home_in, reports, mission, alive, opt, s, grid, t.tick, senders, counters.bad_reports);
         if (missing > 0) {
           counters.missing_reports += static_cast<uint64_t>(missing);
           spdlog::warn("antsar-relay: tick {}: {} agents' reports missing (taken as no way home)", t.tick, missing);
@@ -183,7 +187,6 @@ int main(int argc, char** argv) {
     watch_parent(opt.parent_pid);
     return run(opt, per_process);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "antsar-relay: error: %s\n", e.what());
-    return 2;
+    return exit_on("antsar-relay", e);
   }
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -27,11 +28,16 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
   dds::Topic<antsar_WorldTick> tick_t(p);
   dds::Topic<antsar_Delivery> del_t(p);
   dds::Topic<antsar_HomeReports> home_t(p);
-  dds::Writer<antsar_HomeReports> to_relay(p, home_t);
+  // Into agent process 0's partition: the relay takes reports only from
+  // that process's own participant.
+  dds::Writer<antsar_HomeReports> to_relay(p, home_t, dds::topic_qos::home_reports().partition(emu::sender_partition(0)));
   dds::Writer<antsar_WorldTick> forged_ticks(p, tick_t);  // to the relay
   dds::Reader<antsar_WorldTick> ticks(p, tick_t);
-  // An agent process sends the medium one batch (a Delivery) a tick.
-  dds::Writer<antsar_Delivery> to_medium(p, del_t, dds::topic_qos::pheromone().partition(emu::kMediumPartition));
+  // An agent process sends the medium one batch (a Delivery) a tick, in its
+  // own partition: here those of processes 0..9 (and of none).
+  std::map<int, dds::Writer<antsar_Delivery>> to_medium;
+  for (int first : {0, 1, 2, 3, 4, 9999})
+    to_medium.emplace(first, dds::Writer<antsar_Delivery>(p, del_t, dds::topic_qos::pheromone().partition(emu::sender_partition(first))));
   dds::Writer<antsar_Delivery> to_a0(p, del_t, dds::topic_qos::delivery().partition(emu::delivery_partition(0)));
   dds::Writer<antsar_Delivery> to_a1(p, del_t, dds::topic_qos::delivery().partition(emu::delivery_partition(1)));
   std::vector<antsar_PheromoneEntry> bad_cell = {{1u << 30, 5.0f}};
@@ -109,7 +115,7 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
         d.tick = tick;
         d.first = m.sender == 5 ? 0 : m.sender;
         dds::borrow(d.messages, one);
-        to_medium.write(d);
+        to_medium.at(d.first).write(d);
       }
       // Straight to agent processes: deliveries with the same faults inside,
       // a wrong first id, and a tick from the future.
@@ -186,6 +192,9 @@ TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
   EXPECT_GT(e["medium_samples_rejected"].get<int>(), 0);
   EXPECT_GT(e["pheromone_samples_rejected"].get<int>(), 0);
   EXPECT_GT(e["relay_reports_rejected"].get<int>(), 0);
+  // Batches in the partitions of processes that exist, from a participant
+  // that is not theirs.
+  EXPECT_GT(e["foreign_samples_dropped"].get<int>(), 0);
   EXPECT_EQ(e["relay_reports_missing"].get<int>(), 0);
   run.erase("emulation");
 

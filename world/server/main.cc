@@ -57,12 +57,15 @@ class WorldServer {
       : opt_(opt), s_(s), out_(out), grid_(scenario_grid(s)), links_(grid_, s.radio),
         beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents), medium_(links_, s.agents),
         p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
-        report_t_(p_), result_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_), moves_(p_, move_t_),
-        status_(p_, status_t_), orders_(p_, orders_t_), reports_(p_, report_t_), results_(p_, result_t_),
+        report_t_(p_), result_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_),
+        moves_(p_, move_t_, dds::topic_qos::move().partition(kAnySender)),
+        status_(p_, status_t_, dds::topic_qos::agent_status().partitions({kAnySender, kRelayPartition})),
+        orders_(p_, orders_t_), reports_(p_, report_t_, dds::topic_qos::agent_report().partition(kAnySender)),
+        results_(p_, result_t_),
         alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
         move_(s.agents, Dir::Stay), have_move_(s.agents, false), last_energy_(s.agents, 0.0),
         reports_in_(s.agents), last_heard_(s.agents, Clk::now()), suspect_(s.agents, false), gone_(s.agents, false),
-        pher_in_(p_, delivery_t_, dds::topic_qos::pheromone().partition(kMediumPartition)) {
+        pher_in_(p_, delivery_t_, dds::topic_qos::pheromone().partition(kAnySender)) {
     for (int first = 0; first < n(); first += out_.per_process)
       deliver_.emplace_back(p_, delivery_t_, dds::topic_qos::delivery().partition(delivery_partition(first)));
   }
@@ -138,6 +141,21 @@ class WorldServer {
   double coverage_at_disc_ = 0;
   std::vector<Cell> route_cells_;
   uint64_t hovers_ = 0, bad_moves_ = 0, bad_orders_ = 0;
+  // Samples from a writer that is no agent process's, or whose ids are not
+  // its process's (see Senders): dropped whole.
+  Senders senders_;
+  uint64_t foreign_ = 0;
+  // Whether a valid sample of `reader` naming agent ids lo..hi came from the
+  // process that hosts them; counts it in foreign_ if not.
+  template <class T>
+  bool from_owner(const dds::Reader<T>& reader, const dds::SampleInfo& info, int lo, int hi) {
+    const std::optional<int> f = senders_.of(reader, info.publication);
+    const int per = out_.per_process;
+    if (f && *f % per == 0 && lo >= *f && hi < *f + per) return true;
+    if (++foreign_ <= 10)
+      spdlog::warn("antsar-world: dropped a sample for agents {}..{} from a writer that is not their process's", lo, hi);
+    return false;
+  }
   double discovery_seconds_ = 0;
   Clk::time_point start_ = Clk::now(), last_progress_{}, run_start_{};
   int64_t ticks_at_start_ = 0;
@@ -192,6 +210,7 @@ void WorldServer::poll_status() {
       return;
     }
     if (st.id >= n()) return;
+    if (info.valid && !from_owner(status_, info, st.id, st.id)) return;
     if (info.instance_state == dds::InstanceState::kAlive) {
       if (info.valid) {
         ready_[st.id] = true;
@@ -257,15 +276,21 @@ void WorldServer::await_ready() {
 
 void WorldServer::collect_moves(int64_t tick) {
   std::fill(have_move_.begin(), have_move_.end(), false);
+  // Whose writers are whose, while they are all there to be asked.
+  senders_.learn(moves_);
+  senders_.learn(status_);
+  senders_.learn(reports_);
+  senders_.learn(pher_in_);
   const bool lockstep = opt_.clock == Clock::Lockstep;
   const auto tick_start = Clk::now();
   const auto deadline = after_ms(lockstep ? opt_.timeout_ms : opt_.tick_ms);
   while (true) {
-    moves_.take([&](const antsar_Move& m, const dds::SampleInfo&) {
+    moves_.take([&](const antsar_Move& m, const dds::SampleInfo& info) {
       if (m.id >= n() || m.dir > 4) {
         ++bad_moves_;
         return;
       }
+      if (!from_owner(moves_, info, m.id, m.id)) return;
       last_energy_[m.id] = m.energy;
       last_heard_[m.id] = Clk::now();
       suspect_[m.id] = false;
@@ -410,7 +435,7 @@ void WorldServer::forward_pheromones(int64_t tick) {
     held.push_back(std::move(h));  // duplicates are forwarded too
   };
   while (!expected.empty()) {
-    pher_in_.take([&](const antsar_Delivery& d, const dds::SampleInfo&) {
+    pher_in_.take([&](const antsar_Delivery& d, const dds::SampleInfo& info) {
       // One sample per agent process and tick, holding its agents' messages:
       // a batch from a process that may not send for those agents is
       // dropped whole; otherwise each message is judged on its own.
@@ -418,6 +443,10 @@ void WorldServer::forward_pheromones(int64_t tick) {
       bool senders_ok = d.run == opt_.run && d.first < n() && d.first % per == 0;
       for (const antsar_Pheromone& m : dds::view(d.messages))
         senders_ok = senders_ok && m.sender >= d.first && m.sender < d.first + per;
+      if (senders_ok && !from_owner(pher_in_, info, d.first, d.first)) {
+        medium_in_ += d.messages._length;
+        return;
+      }
       if (!senders_ok) {
         medium_in_ += d.messages._length;
         if (++medium_bad_ <= 10)
@@ -478,8 +507,8 @@ void WorldServer::forward_pheromones(int64_t tick) {
 void WorldServer::collect_reports() {
   const auto deadline = after_ms(std::max(opt_.timeout_ms * 2, 10000));
   while (Clk::now() < deadline) {
-    reports_.take([&](const antsar_AgentReport& r, const dds::SampleInfo&) {
-      if (r.id >= n() || r.run != opt_.run) return;
+    reports_.take([&](const antsar_AgentReport& r, const dds::SampleInfo& info) {
+      if (r.id >= n() || r.run != opt_.run || !from_owner(reports_, info, r.id, r.id)) return;
       Report& rep = reports_in_[r.id];
       rep.have = true;
       rep.r = r;
@@ -600,6 +629,7 @@ RunResult WorldServer::assemble(int64_t ticks) {
   e["ticks_per_second"] = wall > 0 ? ticks / wall : 0.0;
   e["hovers"] = hovers_;
   e["bad_moves"] = bad_moves_;
+  e["foreign_samples_dropped"] = foreign_;
   e["bad_orders"] = bad_orders_;
   e["relay_reports_rejected"] = last_orders_.reports_rejected;
   e["relay_reports_missing"] = last_orders_.reports_missing;
@@ -716,7 +746,6 @@ int main(int argc, char** argv) {
     WorldServer w(opt, s, out);
     return w.run();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "antsar-world: error: %s\n", e.what());
-    return 2;
+    return exit_on("antsar-world", e);
   }
 }
