@@ -31,6 +31,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ANTSAR_DDS_XML_
 configure_file(config_xml.cc.in ${CMAKE_CURRENT_BINARY_DIR}/config_xml.cc @ONLY)
 
 add_library(antsar_dds STATIC
+  bind.cc
   error.cc
   entity.cc
   qos.cc

@@ -107,6 +107,16 @@ std::string config_xml(const ConfigOptions& o) {
   if (o.permille_loss < 0 || o.permille_loss > 1000)
     throw std::invalid_argument("permille_loss must be within 0..1000");
   std::string xml = detail::kConfigTemplate;
+  if (o.interface_name != "lo") {
+    const bool ok = !o.interface_name.empty() && o.interface_name.size() <= 15 &&
+                    o.interface_name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") ==
+                        std::string::npos;
+    if (!ok) throw std::invalid_argument("interface name '" + o.interface_name + "' is not a network interface name");
+    const std::string lo = "<NetworkInterface name=\"lo\"";
+    const auto at = xml.find(lo);
+    if (at == std::string::npos) throw std::logic_error("antsar cyclonedds.xml lacks the lo interface");
+    xml.replace(at, lo.size(), "<NetworkInterface name=\"" + o.interface_name + "\"");
+  }
   std::string internal = o.extra_internal_xml;
   if (o.permille_loss > 0)
     internal += "<Test><XmitLossiness>" + std::to_string(o.permille_loss) + "</XmitLossiness></Test>";

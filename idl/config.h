@@ -31,6 +31,9 @@ struct SecurityFiles {
 };
 
 struct ConfigOptions {
+  // The one network interface (the template's "lo"). Another name is for
+  // the tests' own network namespaces (and, later, for runs across hosts).
+  std::string interface_name = "lo";
   Discovery discovery = Discovery::Multicast;
   // Star: this participant's hub index (0 .. hubs-1), or -1 for one that is
   // not a hub. Every participant asks the ports of indexes 0 .. hubs-1.
@@ -70,7 +73,8 @@ const char* config_template() noexcept;
 // heartbeat, see ConfigOptions) when permille_loss > 0. Throws
 // std::invalid_argument unless 0 <= permille_loss <= 1000, and for a star
 // whose hub_index is not in -1 .. hubs-1, hubs not in 1..100 or a peer that
-// is not an IPv4 address, and for security files with an empty path or one
+// is not an IPv4 address, an interface name that is not 1-15 letters,
+// digits or ._-, and for security files with an empty path or one
 // that is not absolute.
 std::string config_xml(int permille_loss = 0);
 std::string config_xml(const ConfigOptions& options);

@@ -8,6 +8,7 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include "idl/bind.h"
 #include "launcher/security/policy.h"
 #include "launcher/security/pki.h"
 #include "launcher/svg.h"  // write_text_file
@@ -77,6 +78,9 @@ int exit_on(const char* program, const std::exception& e) {
 }
 
 dds::Participant make_participant(const ProcessOptions& o, Role role, int first_id) {
+  // Every unicast socket on the interface's own address (loopback), not on
+  // 0.0.0.0 where any interface of the host reaches it (idl/bind.h).
+  dds::bind_unicast_to("127.0.0.1");
   dds::ConfigOptions c;
   c.permille_loss = o.dds_loss;
   if (o.heartbeat_ms > 0) c.heartbeat_interval = std::to_string(o.heartbeat_ms) + " ms";

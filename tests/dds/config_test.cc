@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "idl/bind.h"
 #include "tests/dds/dds_test_util.h"
 
 namespace antsar::dds {
@@ -285,6 +286,43 @@ TEST(DdsConfig, StarLeavesDiscoverTheHubAndNeverEachOther) {
   const int sa = a.wait(), sb = b.wait();
   EXPECT_TRUE(WIFEXITED(sa) && WEXITSTATUS(sa) == 0) << sa;
   EXPECT_TRUE(WIFEXITED(sb) && WEXITSTATUS(sb) == 0) << sb;
+}
+
+}  // namespace
+}  // namespace antsar::dds
+
+namespace antsar::dds {
+namespace {
+
+TEST(DdsConfig, SecurityNamesTheIdentitysFilesAsFileUris) {
+  ConfigOptions o;
+  EXPECT_EQ(config_xml(o).find("<Security>"), std::string::npos);  // off unless asked
+  o.security = {"/c/ca.pem", "/c/me.pem", "/c/me.key", "/c/gov.p7s", "/c/perm.p7s"};
+  const std::string xml = config_xml(o);
+  for (const char* part : {"<IdentityCertificate>file:/c/me.pem</IdentityCertificate>",
+                           "<IdentityCA>file:/c/ca.pem</IdentityCA>", "<PrivateKey>file:/c/me.key</PrivateKey>",
+                           "<PermissionsCA>file:/c/ca.pem</PermissionsCA>", "<Governance>file:/c/gov.p7s</Governance>",
+                           "<Permissions>file:/c/perm.p7s</Permissions>"})
+    EXPECT_NE(xml.find(part), std::string::npos) << part;
+  o.security.private_key = "me.key";
+  EXPECT_THROW(config_xml(o), std::invalid_argument);
+}
+
+TEST(DdsConfig, AnotherInterfaceIsNamedOnlyWhenAskedAndMustBeAName) {
+  ConfigOptions o;
+  EXPECT_NE(config_xml(o).find("<NetworkInterface name=\"lo\""), std::string::npos);
+  o.interface_name = "v1";
+  EXPECT_NE(config_xml(o).find("<NetworkInterface name=\"v1\""), std::string::npos);
+  EXPECT_EQ(config_xml(o).find("name=\"lo\""), std::string::npos);
+  for (const char* bad : {"", "eth0\"/><x", "a-name-far-too-long"}) {
+    o.interface_name = bad;
+    EXPECT_THROW(config_xml(o), std::invalid_argument) << bad;
+  }
+}
+
+TEST(DdsConfig, BindUnicastToTakesOnlyAnIpv4Address) {
+  EXPECT_THROW(bind_unicast_to("localhost"), std::invalid_argument);
+  EXPECT_EQ(bound_unicast_address(), 0u);  // nothing changed: dds_tests' own sockets stay as Cyclone makes them
 }
 
 }  // namespace

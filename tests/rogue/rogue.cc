@@ -11,7 +11,14 @@
 // It prints one JSON object: for each attempt whether the entity could be
 // created ("refused" if DDS Security said no), how many samples it heard,
 // how many it wrote and how many readers its writers ever matched.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -100,28 +107,61 @@ struct Forger {
   }
 };
 
+// Sends one datagram to address:port from a connected UDP socket and waits
+// for the answer the kernel gives: "refused" (ICMP port unreachable: no
+// socket there takes it) or "delivered" (some socket took it, silently).
+std::string knock(const std::string& address, int port) {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(static_cast<uint16_t>(port));
+  inet_pton(AF_INET, address.c_str(), &to.sin_addr);
+  std::string verdict = "delivered";
+  if (connect(fd, reinterpret_cast<sockaddr*>(&to), sizeof to) != 0) verdict = "unreachable";
+  const char hello[] = "RTPS? not quite";
+  for (int i = 0; i < 3 && verdict == "delivered"; ++i) {
+    if (send(fd, hello, sizeof hello, 0) < 0 && errno == ECONNREFUSED) verdict = "refused";
+    pollfd p{fd, POLLIN, 0};
+    char buf[64];
+    if (poll(&p, 1, 200) > 0 && recv(fd, buf, sizeof buf, 0) < 0 && errno == ECONNREFUSED) verdict = "refused";
+  }
+  close(fd);
+  return verdict;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"antsar_rogue: a stranger on an antsar run's domain (security tests)"};
   int domain = 0, seconds = 5, as_first = 0, victim = 1;
-  std::string secure, identity;
+  std::string secure, identity, interface_name = "lo", peer = "127.0.0.1";
   app.add_option("--domain", domain, "the run's DDS domain")->required()->check(CLI::Range(0, 230));
   app.add_option("--seconds", seconds, "how long to try")->check(CLI::Range(1, 600));
   app.add_option("--secure", secure, "a certs folder (none: no certificate at all)");
   app.add_option("--identity", identity, "the identity of --secure to hold (e.g. agent-0)");
   app.add_option("--as", as_first, "the agent process whose partition it writes as its own (first id)");
   app.add_option("--victim", victim, "the agent process (first id) whose moves and pheromone it goes for");
+  bool listen_only = false;
+  app.add_flag("--listen-only", listen_only, "only read: write nothing (a control that must not disturb the run)");
+  app.add_option("--interface", interface_name, "the network interface it uses (inside a test's namespace)");
+  app.add_option("--peer", peer, "the address it asks the world's and the relay's ports at");
+  std::vector<int> knocks;
+  app.add_option("--knock", knocks, "first send one plain datagram to --peer at each of these ports")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   CLI11_PARSE(app, argc, argv);
+
+  json out;
+  for (int port : knocks) out["knock"][std::to_string(port)] = knock(peer, port);
 
   dds::ConfigOptions c;
   c.discovery = dds::Discovery::Star;
   c.hubs = 2;  // the world's and the relay's ports, like an agent process
+  c.interface_name = interface_name;
+  c.peer = peer;
   if (!secure.empty()) {
     const security::IdentityFiles f = security::files_of(secure, identity);
     c.security = {f.ca, f.cert, f.key, f.governance, f.permissions};
   }
-  json out;
   std::optional<dds::Participant> p;
   try {
     p.emplace(domain, dds::config_xml(c));
@@ -149,7 +189,7 @@ int main(int argc, char** argv) {
     victim_pheromone.poll();
     ticks.poll();
     orders_heard.poll();
-    for (int k = 0; k < 20; ++k, ++tick) {
+    for (int k = 0; k < (listen_only ? 0 : 20); ++k, ++tick) {
       antsar_Orders o{};
       o.tick = tick;
       o.phase = 3;  // done
