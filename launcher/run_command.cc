@@ -507,7 +507,26 @@ struct BenchSettings {
   std::string discovery = "star";
   int repeat = 3;
   int domain = -1;  // every run's DDS domain (-1: the first free one)
+  bool secure = false;  // DDS Security, with identities made for each row
 };
+
+// Bytes the loopback interface has carried so far (received; on lo every
+// byte sent is received once), or -1 if /proc/net/dev does not say.
+double loopback_bytes() {
+  std::ifstream f("/proc/net/dev");
+  for (std::string line; std::getline(f, line);) {
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    std::string name = line.substr(0, colon);
+    name.erase(0, name.find_first_not_of(' '));
+    if (name != "lo") continue;
+    std::istringstream in(line.substr(colon + 1));
+    double bytes = -1;
+    in >> bytes;
+    return bytes;
+  }
+  return -1;
+}
 
 // The machine's 1-minute load average (-1 if unknown): beside each row, so
 // figures from different days can be compared.
@@ -526,7 +545,7 @@ double median(std::vector<double> v) {
 // One run of the emulation for `n` agents: its figures, or nullopt (and
 // the exit code) if it failed.
 struct BenchFigures {
-  double discovery = 0, ticks_per_s = 0, cpu = 0, rss = 0, msgs = 0, neighbours = 0, samples = 0;
+  double discovery = 0, ticks_per_s = 0, cpu = 0, rss = 0, msgs = 0, neighbours = 0, samples = 0, wire = 0;
   int procs = 0, hovers = 0;
 };
 std::optional<BenchFigures> bench_once(const BenchSettings& b, int n, int& code) {
@@ -546,7 +565,16 @@ std::optional<BenchFigures> bench_once(const BenchSettings& b, int n, int& code)
   const char* d = mkdtemp(tmpl);
   if (!d) throw std::runtime_error("cannot create a folder in /tmp");
   rs.json = std::string(d) + "/result.json";
+  if (b.secure) {
+    security::CertsOptions c;
+    c.agents = n;
+    c.per_process = b.per_process;
+    security::write_certs(std::string(d) + "/certs", c, static_cast<int64_t>(std::time(nullptr)));
+    rs.secure = std::string(d) + "/certs";
+  }
+  const double lo_before = loopback_bytes();
   code = run_emulation(s, rs);
+  const double lo_bytes = loopback_bytes() - lo_before;
   std::ifstream in(rs.json);
   nlohmann::json j;
   const bool ok = code <= 1 && in && (in >> j) && j.contains("emulation") && j["emulation"].contains("processes");
@@ -564,6 +592,7 @@ std::optional<BenchFigures> bench_once(const BenchSettings& b, int n, int& code)
   f.neighbours = e["mean_radio_neighbours"].get<double>();
   f.samples = e["deliveries"].get<double>() / (f.procs * ticks);
   f.hovers = e["hovers"].get<int>();
+  f.wire = lo_before < 0 ? 0 : lo_bytes / (n * ticks);
   return f;
 }
 
@@ -571,10 +600,12 @@ std::optional<BenchFigures> bench_once(const BenchSettings& b, int n, int& code)
 // ticks and prints one table row of medians each.
 int bench_emulation(const BenchSettings& b) {
   std::printf("# antsar bench-emulation: preset %s, penetrable walls, iAA, %d lockstep ticks, %d agent(s) per process, "
-              "%s discovery, median of %d run(s) per row\n",
-              b.preset.c_str(), b.ticks, b.per_process, b.discovery.c_str(), b.repeat);
-  std::printf("%7s %6s %12s %8s %14s %6s %12s %12s %12s %12s %7s %6s\n", "agents", "procs", "discovery_s", "ticks/s",
-              "ticks/s_range", "cpu%", "rss_mb/proc", "msgs/agent/t", "neighbours", "samples/p/t", "hovers", "load");
+              "%s discovery, %s, median of %d run(s) per row\n",
+              b.preset.c_str(), b.ticks, b.per_process, b.discovery.c_str(),
+              b.secure ? "DDS Security on (authenticated, access-controlled, encrypted)" : "no DDS Security", b.repeat);
+  std::printf("%7s %6s %12s %8s %14s %6s %12s %12s %12s %12s %12s %7s %6s\n", "agents", "procs", "discovery_s",
+              "ticks/s", "ticks/s_range", "cpu%", "rss_mb/proc", "msgs/agent/t", "neighbours", "samples/p/t",
+              "lo_B/agent/t", "hovers", "load");
   std::fflush(stdout);
   int failures = 0;
   for (int n : b.agents) {
@@ -604,17 +635,19 @@ int bench_emulation(const BenchSettings& b) {
     }
     char range[32];
     std::snprintf(range, sizeof range, "%.1f-%.1f", lo, hi);
-    std::printf("%7d %6d %12.2f %8.1f %14s %6.0f %12.1f %12.2f %12.2f %12.2f %7d %6.2f\n", n, runs[0].procs,
+    std::printf("%7d %6d %12.2f %8.1f %14s %6.0f %12.1f %12.2f %12.2f %12.2f %12.0f %7d %6.2f\n", n, runs[0].procs,
                 med(&BenchFigures::discovery), med(&BenchFigures::ticks_per_s), range, med(&BenchFigures::cpu),
                 med(&BenchFigures::rss), med(&BenchFigures::msgs), med(&BenchFigures::neighbours),
-                med(&BenchFigures::samples), hovers, load);
+                med(&BenchFigures::samples), med(&BenchFigures::wire), hovers, load);
     std::fflush(stdout);
   }
   std::printf("# discovery_s: start of the world until every agent and the relay matched; ticks/s: lockstep ticks\n"
               "# after that (median; ticks/s_range: slowest-fastest run); cpu%%: CPU of all processes over wall time\n"
               "# x cores; rss_mb/proc: peak RSS of the largest agent process; msgs/agent/t: pheromone messages\n"
               "# delivered per agent per tick (next to the mean number of radio neighbours); samples/p/t: DDS\n"
-              "# Delivery samples per agent process per tick; hovers: moves that missed the lockstep deadline, all\n"
+              "# Delivery samples per agent process per tick; lo_B/agent/t: bytes the loopback interface carried\n"
+              "# during the whole run (discovery and handshakes included, and anything else on lo) per agent per\n"
+              "# tick; hovers: moves that missed the lockstep deadline, all\n"
               "# runs (0 means every run is the deterministic one); load: 1-minute load average before the row.\n");
   return failures ? 1 : 0;
 }
@@ -638,6 +671,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_option("--discovery", b->discovery, "star (agents discover only the world and the relay) or multicast")
       ->check(CLI::IsMember({"star", "multicast"}))->capture_default_str();
+  cmd->add_flag("--secure", b->secure, "DDS Security on, with identities made for each run (antsar certs)");
   cmd->callback([b, exit_code] { *exit_code = bench_emulation(*b); });
 }
 

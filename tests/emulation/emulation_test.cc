@@ -468,11 +468,12 @@ TEST(Emulation, BenchEmulationPrintsMediansOfItsRunsAndTheLoad) {
   ASSERT_FALSE(row.empty()) << test::slurp(out);
   std::istringstream fields(row);
   int agents, procs, hovers;
-  double discovery, ticks, cpu, rss, msgs, neighbours, samples, load;
+  double discovery, ticks, cpu, rss, msgs, neighbours, samples, wire, load;
   std::string range;
-  fields >> agents >> procs >> discovery >> ticks >> range >> cpu >> rss >> msgs >> neighbours >> samples >> hovers >>
-      load;
+  fields >> agents >> procs >> discovery >> ticks >> range >> cpu >> rss >> msgs >> neighbours >> samples >> wire >>
+      hovers >> load;
   ASSERT_TRUE(fields) << row;
+  EXPECT_GT(wire, 0);  // bytes on loopback per agent per tick
   EXPECT_GT(discovery, 0);
   EXPECT_GT(ticks, 0);
   EXPECT_EQ(hovers, 0);

@@ -184,5 +184,17 @@ TEST(Secure, WhatCycloneRefusesStopsTheRunWithTheProcessNamed) {
   EXPECT_TRUE(o.result.is_null());
 }
 
+TEST(Secure, BenchEmulationMeasuresSecuredRuns) {
+  const std::string out = testing::TempDir() + "sec_bench.txt";
+  test::Proc p = test::start({test::bin("antsar"), "bench-emulation", "--secure", "--agents", "3", "--ticks", "15",
+                              "--repeat", "1", "--domain", "168"},
+                             out);
+  ASSERT_EQ(test::wait_for(p, std::chrono::seconds(120)), 0) << test::slurp(out);
+  EXPECT_TRUE(test::none_left(168));
+  const std::string text = test::slurp(out);
+  EXPECT_NE(text.find("DDS Security on"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n      3      3 "), std::string::npos) << text;  // the row of 3 agents
+}
+
 }  // namespace
 }  // namespace antsar
