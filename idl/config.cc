@@ -63,7 +63,13 @@ void make_star(std::string& xml, const ConfigOptions& o) {
   if (o.hub_index < -1 || o.hub_index >= o.hubs)
     throw std::invalid_argument("star discovery: hub index " + std::to_string(o.hub_index) + " is not within -1.." +
                                 std::to_string(o.hubs - 1));
-  if (!is_ipv4(o.peer)) throw std::invalid_argument("star discovery: peer '" + o.peer + "' is not an IPv4 address");
+  const auto colon = o.peer.find(':');
+  const std::string host = o.peer.substr(0, colon), port = colon == std::string::npos ? "" : o.peer.substr(colon + 1);
+  const bool port_ok = colon == std::string::npos ||
+                       (!port.empty() && port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos &&
+                        std::stoi(port) > 0 && std::stoi(port) < 65536);
+  if (!is_ipv4(host) || !port_ok)
+    throw std::invalid_argument("star discovery: peer '" + o.peer + "' is not an IPv4 address (with an optional :port)");
   set_element(xml, "AllowMulticast", "false");
   // A receive thread per socket, each blocking in recvmsg (one in select()
   // over every socket costs a syscall more per packet): 100 lockstep

@@ -39,7 +39,8 @@ struct ConfigOptions {
   // not a hub. Every participant asks the ports of indexes 0 .. hubs-1.
   int hub_index = -1;
   int hubs = 1;
-  // Star: the address the hubs are asked at (the interface's own address).
+  // Star: the address the hubs are asked at (the interface's own address),
+  // or one ADDRESS:PORT to ask that port only.
   std::string peer = "127.0.0.1";
   // Drop this many per thousand of all outgoing packets (discovery, acks
   // and data alike; Internal/Test/XmitLossiness). 0: none. Data between

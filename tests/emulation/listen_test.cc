@@ -142,6 +142,17 @@ class Namespace : public testing::Test {
   bool made_ = false;
 };
 
+// antsar sim's result for `scenario`.
+json sim_of(const std::vector<std::string>& scenario, const std::string& name) {
+  std::vector<std::string> sargs = {test::bin("antsar"), "sim", "--json", testing::TempDir() + name + ".json", "--quiet"};
+  sargs.insert(sargs.end(), scenario.begin(), scenario.end());
+  test::Proc sim = test::start(sargs, testing::TempDir() + name + ".log");
+  test::wait_for(sim, std::chrono::seconds(60));
+  json expected = json::parse(test::slurp(testing::TempDir() + name + ".json"));
+  expected.erase("engine");
+  return expected;
+}
+
 TEST_F(Namespace, AnOutsiderOnAnotherInterfaceReachesNothingOfARun) {
   const int domain = 164;
   const std::string json_path = testing::TempDir() + "outsider.json";
@@ -198,13 +209,57 @@ TEST_F(Namespace, AnOutsiderOnAnotherInterfaceReachesNothingOfARun) {
   // And the run is what it is without anyone else.
   json result = json::parse(test::slurp(json_path));
   result.erase("emulation");
-  std::vector<std::string> sargs = {test::bin("antsar"), "sim", "--json", testing::TempDir() + "outsider_sim.json", "--quiet"};
-  sargs.insert(sargs.end(), kScenario.begin(), kScenario.end());
-  test::Proc sim = test::start(sargs, testing::TempDir() + "outsider_sim.log");
-  test::wait_for(sim, std::chrono::seconds(60));
-  json expected = json::parse(test::slurp(testing::TempDir() + "outsider_sim.json"));
-  expected.erase("engine");
-  EXPECT_EQ(expected.dump(1), result.dump(1));
+  EXPECT_EQ(sim_of(kScenario, "outsider_sim").dump(1), result.dump(1));
+}
+
+// Multicast discovery keeps the domain's group ports on 0.0.0.0, so an
+// outsider's datagram to them on another interface is delivered to the
+// run's processes; with --secure what it says there is unauthenticated and
+// refused: it hears nothing, no one hears it, the result stays. (Tried by
+// hand without --secure, the same outsider heard nothing either: the run
+// answers from sockets on 127.0.0.1. What it sends still reaches the run.)
+TEST_F(Namespace, ASecuredMulticastRunRefusesAnOutsiderAtItsGroupPorts) {
+  const int domain = 167;
+  const std::string certs = testing::TempDir() + "outsider_certs", json_path = testing::TempDir() + "outsider_mc.json";
+  std::filesystem::remove_all(certs);
+  std::filesystem::remove(json_path);
+  ASSERT_EQ(std::system((test::bin("antsar") + " certs -q --agents 2 " + certs).c_str()), 0);
+  // Two agents in M1: about 9,600 ticks, some seconds secured.
+  const std::vector<std::string> scenario = {"--preset", "M1", "--agents", "2", "--seed", "3", "--walls", "penetrable"};
+  std::vector<std::string> args = in_args();
+  for (const std::string& a : {test::bin("antsar"), std::string("run"), std::string("--domain"), std::to_string(domain),
+                               std::string("--quiet"), std::string("--json"), json_path, std::string("--wall-timeout"),
+                               std::string("100"), std::string("--discovery"), std::string("multicast"),
+                               std::string("--secure"), certs})
+    args.push_back(a);
+  args.insert(args.end(), scenario.begin(), scenario.end());
+  test::Proc run = test::start(args, testing::TempDir() + "outsider_mc.log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  const int group = 7400 + 100 * domain;  // discovery; + 1: data
+  std::vector<std::string> a = in_args();
+  for (const std::string& x :
+       {test::bin("antsar_rogue"), std::string("--domain"), std::to_string(domain), std::string("--seconds"),
+        std::string("5"), std::string("--interface"), std::string("v1"), std::string("--peer"),
+        "10.201.0.1:" + std::to_string(group), std::string("--knock"), std::to_string(group), std::string("--knock"),
+        std::to_string(group + 1)})
+    a.push_back(x);
+  test::Proc out = test::start(a, testing::TempDir() + "outsider_mc.rogue");
+  EXPECT_EQ(test::wait_for(out, std::chrono::seconds(60)), 0);
+  EXPECT_EQ(test::wait_for(run, std::chrono::seconds(120)), 1) << test::slurp(testing::TempDir() + "outsider_mc.log");
+  EXPECT_TRUE(test::none_left(domain));
+  const json outsider = json::parse(test::slurp(testing::TempDir() + "outsider_mc.rogue"));
+  // The exposure: the group ports take its datagrams ...
+  for (const auto& [port, verdict] : outsider["knock"].items()) EXPECT_EQ(verdict, "delivered") << port;
+  // ... and security is what keeps it out.
+  for (const char* r : {"read_orders", "read_ticks", "read_own_pheromone"})
+    EXPECT_EQ(outsider[r]["matched_writers"], 0) << r << ": " << outsider.dump();
+  for (const char* w : {"publish_orders", "publish_victim_moves", "flood"}) {
+    EXPECT_GT(outsider[w]["written"], 0) << w;
+    EXPECT_EQ(outsider[w]["matched_readers"], 0) << w << ": " << outsider.dump();
+  }
+  json result = json::parse(test::slurp(json_path));
+  result.erase("emulation");
+  EXPECT_EQ(sim_of(scenario, "outsider_mc_sim").dump(1), result.dump(1));
 }
 
 }  // namespace
