@@ -106,13 +106,18 @@ dds::Participant make_participant(const ProcessOptions& o, Role role, int first_
   return p;
 }
 
-std::optional<int> Senders::judge(const dds::Publication& p) {
+std::optional<Senders::Sender> Senders::judge(const dds::Publication& p) {
   if (p.partitions.size() != 1) return std::nullopt;
   const std::optional<int> first = sender_of(p.partitions[0]);
   if (!first) return std::nullopt;
-  const auto [it, fresh] = owner_.emplace(*first, p.participant);
-  if (!fresh && it->second != p.participant) return std::nullopt;
-  return first;
+  return Sender{*first, p.participant};
+}
+
+bool Senders::claim(const Sender& s) { return owner_.emplace(s.first, s.participant).first->second == s.participant; }
+
+bool Senders::holds(const Sender& s) const {
+  const auto it = owner_.find(s.first);
+  return it != owner_.end() && it->second == s.participant;
 }
 
 OrdersMsg orders_from_idl(const antsar_Orders& m) {

@@ -86,16 +86,23 @@ using security::kRefusedExit;
 int exit_on(const char* program, const std::exception& e);
 
 // Which agent process wrote a sample: the first id its writer's partition
-// names (pF, see partitions.h), as long as every writer in that partition
-// belongs to the participant first seen writing there. A writer in no
-// sender partition, or of a second participant in a partition another one
-// holds, is nobody (nullopt): the caller drops its samples and counts them.
-// (Under DDS Security only agent-F's identity may write in pF; the pin
-// also keeps out a second holder of that identity.)
+// names (pF, see partitions.h) and the writer's participant. A writer in no
+// sender partition is nobody (nullopt): the caller drops its samples and
+// counts them. (Under DDS Security only agent-F's identity may write in pF.)
+//
+// A partition may also be claimed by one participant (the world claims pF
+// for the participant whose AgentStatus it takes first, before tick 0:
+// every agent process says it is ready that way); from then on only that
+// participant's writers speak for pF, which keeps out a second participant
+// writing there, even one holding agent-F's certificate.
 class Senders {
  public:
+  struct Sender {
+    int first = -1;
+    std::array<uint8_t, 16> participant{};
+  };
   template <class T>
-  std::optional<int> of(const dds::Reader<T>& reader, dds_instance_handle_t writer) {
+  std::optional<Sender> of(const dds::Reader<T>& reader, dds_instance_handle_t writer) {
     if (auto it = known_.find(writer); it != known_.end()) return it->second;
     const std::optional<dds::Publication> p = reader.publication(writer);
     if (!p) return std::nullopt;  // not matched (yet): ask again next time
@@ -109,10 +116,15 @@ class Senders {
     for (dds_instance_handle_t h : reader.publications())
       if (!known_.count(h)) (void)of(reader, h);
   }
+  // Claims s.first for s.participant unless another participant has it;
+  // whether s's participant holds it now.
+  bool claim(const Sender& s);
+  // Whether s's participant has claimed s.first.
+  bool holds(const Sender& s) const;
 
  private:
-  std::optional<int> judge(const dds::Publication& p);
-  std::unordered_map<dds_instance_handle_t, std::optional<int>> known_;
+  static std::optional<Sender> judge(const dds::Publication& p);
+  std::unordered_map<dds_instance_handle_t, std::optional<Sender>> known_;
   std::map<int, std::array<uint8_t, 16>> owner_;
 };
 

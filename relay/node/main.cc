@@ -75,9 +75,10 @@ int await_reports(dds::Reader<antsar_HomeReports>& in, ReportTable& table, const
   };
   while (true) {
     in.take([&](const antsar_HomeReports& m, const dds::SampleInfo& info) {
-      // Only the process of ids first.. may report for them.
-      const std::optional<int> from = senders.of(in, info.publication);
-      if ((!from || *from != m.first || !table.take(m, opt.run, tick, grid.width(), grid.height())) && ++bad <= 10)
+      // Only the process of ids first.. may report for them (its writer's
+      // partition says which it is).
+      const std::optional<Senders::Sender> from = senders.of(in, info.publication);
+      if ((!from || from->first != m.first || !table.take(m, opt.run, tick, grid.width(), grid.height())) && ++bad <= 10)
         spdlog::warn("antsar-relay: dropped a malformed or foreign HomeReports sample (run {}, tick {}, first {}, {} "
                      "entries)", m.run, m.tick, m.first, m.agents._length);
     });

@@ -141,17 +141,22 @@ class WorldServer {
   double coverage_at_disc_ = 0;
   std::vector<Cell> route_cells_;
   uint64_t hovers_ = 0, bad_moves_ = 0, bad_orders_ = 0;
-  // Samples from a writer that is no agent process's, or whose ids are not
-  // its process's (see Senders): dropped whole.
+  // Samples from a writer that is no agent process's, whose ids are not
+  // its process's, or of a participant that does not hold the partition
+  // (see Senders): dropped whole.
   Senders senders_;
   uint64_t foreign_ = 0;
   // Whether a valid sample of `reader` naming agent ids lo..hi came from the
-  // process that hosts them; counts it in foreign_ if not.
+  // process that hosts them; counts it in foreign_ if not. `claim`: the
+  // sample may claim the partition for its participant (AgentStatus, the
+  // first word of every agent process).
   template <class T>
-  bool from_owner(const dds::Reader<T>& reader, const dds::SampleInfo& info, int lo, int hi) {
-    const std::optional<int> f = senders_.of(reader, info.publication);
+  bool from_owner(const dds::Reader<T>& reader, const dds::SampleInfo& info, int lo, int hi, bool claim = false) {
+    const std::optional<Senders::Sender> s = senders_.of(reader, info.publication);
     const int per = out_.per_process;
-    if (f && *f % per == 0 && lo >= *f && hi < *f + per) return true;
+    if (s && s->first % per == 0 && lo >= s->first && hi < s->first + per &&
+        (claim ? senders_.claim(*s) : senders_.holds(*s)))
+      return true;
     if (++foreign_ <= 10)
       spdlog::warn("antsar-world: dropped a sample for agents {}..{} from a writer that is not their process's", lo, hi);
     return false;
@@ -210,7 +215,7 @@ void WorldServer::poll_status() {
       return;
     }
     if (st.id >= n()) return;
-    if (info.valid && !from_owner(status_, info, st.id, st.id)) return;
+    if (info.valid && !from_owner(status_, info, st.id, st.id, /*claim=*/true)) return;
     if (info.instance_state == dds::InstanceState::kAlive) {
       if (info.valid) {
         ready_[st.id] = true;
