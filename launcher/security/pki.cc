@@ -194,13 +194,18 @@ std::string sign_document(const std::string& document, const Credential& signer)
   return text_of(out.get());
 }
 
+// Throws unless c (the `what` in `file`) is valid at `now`.
+static void check_dates(X509* c, const std::string& file, const char* what, int64_t now) {
+  time_t t = static_cast<time_t>(now);
+  if (X509_cmp_time(X509_get0_notAfter(c), &t) < 0)
+    throw PkiError(file + ": " + what + " expired on " + when(X509_get0_notAfter(c)));
+  if (X509_cmp_time(X509_get0_notBefore(c), &t) > 0)
+    throw PkiError(file + ": " + what + " not valid before " + when(X509_get0_notBefore(c)));
+}
+
 void check_ca(const std::string& ca_file, int64_t now) {
   Cert ca = cert_from(read_file(ca_file), ca_file);
-  time_t t = static_cast<time_t>(now);
-  if (X509_cmp_time(X509_get0_notAfter(ca.get()), &t) < 0)
-    throw PkiError(ca_file + ": CA certificate expired on " + when(X509_get0_notAfter(ca.get())));
-  if (X509_cmp_time(X509_get0_notBefore(ca.get()), &t) > 0)
-    throw PkiError(ca_file + ": CA certificate not valid before " + when(X509_get0_notBefore(ca.get())));
+  check_dates(ca.get(), ca_file, "CA certificate", now);
   if (X509_verify(ca.get(), X509_get0_pubkey(ca.get())) != 1) fail(ca_file, "CA certificate is not self-signed");
 }
 
@@ -209,11 +214,7 @@ void check_identity(const std::string& ca_file, const std::string& cert_file, co
   Cert ca = cert_from(read_file(ca_file), ca_file);
   Cert c = cert_from(read_file(cert_file), cert_file);
   Key k = key_from(read_file(key_file), key_file);
-  time_t t = static_cast<time_t>(now);
-  if (X509_cmp_time(X509_get0_notAfter(c.get()), &t) < 0)
-    throw PkiError(cert_file + ": certificate expired on " + when(X509_get0_notAfter(c.get())));
-  if (X509_cmp_time(X509_get0_notBefore(c.get()), &t) > 0)
-    throw PkiError(cert_file + ": certificate not valid before " + when(X509_get0_notBefore(c.get())));
+  check_dates(c.get(), cert_file, "certificate", now);
   if (X509_verify(c.get(), X509_get0_pubkey(ca.get())) != 1) {
     ERR_clear_error();
     throw PkiError(cert_file + ": certificate not signed by the CA in " + ca_file);

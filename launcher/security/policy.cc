@@ -75,8 +75,9 @@ IdentityFiles files_of(const std::string& dir, const std::string& identity) {
 }
 
 std::string agent_identity_in(const std::string& dir, int first_id) {
-  const std::string own = agent_identity(first_id, false);
-  return fs::exists(files_of(dir, own).cert) ? own : agent_identity(first_id, true);
+  const std::string own = agent_identity(first_id, false), shared = agent_identity(first_id, true);
+  // Neither there: the error names the process's own.
+  return !fs::exists(files_of(dir, own).cert) && fs::exists(files_of(dir, shared).cert) ? shared : own;
 }
 
 std::string governance_xml() {

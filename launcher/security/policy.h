@@ -43,8 +43,8 @@ struct IdentityFiles {
 std::string agent_identity(int first_id, bool shared);
 // The files of `identity` under dir (which need not exist).
 IdentityFiles files_of(const std::string& dir, const std::string& identity);
-// Which identity an agent process of first id F uses in dir: "agent-F" if
-// dir has it, else the shared "agent".
+// Which identity an agent process of first id F uses in dir: "agent-F",
+// or the shared "agent" if dir has that and not agent-F.
 std::string agent_identity_in(const std::string& dir, int first_id);
 
 // The governance document (unsigned XML) for domains 0..230 (the most Cyclone 0.10.2 parses).

@@ -108,8 +108,8 @@ TEST(Secure, AnAgentCertificateCannotPublishOrdersOrAnotherProcesssMoves) {
   std::string said;
   // agent-0's own identity, in a second participant beside agent 0's.
   Outcome o = run(156, {"--secure", dir}, "sec_insider",
-                  {test::bin("antsar_rogue"), "--domain", "156", "--seconds", "6", "--secure", dir, "--identity",
-                   "agent-0", "--as", "0", "--victim", "1"},
+                  {test::bin("antsar_rogue"), "--domain", "156", "--seconds", "40", "--enough", "2000", "--secure",
+                   dir, "--identity", "agent-0", "--as", "0", "--victim", "1"},
                   &said);
   ASSERT_LE(o.code, 1) << o.log;
   const json r = json::parse(said);
@@ -126,6 +126,7 @@ TEST(Secure, AnAgentCertificateCannotPublishOrdersOrAnotherProcesssMoves) {
   EXPECT_GT(r["flood"]["written"], 100);
   EXPECT_EQ(r["read_orders"]["created"], true);
   EXPECT_EQ(r["flood"]["matched_readers"], 1) << r.dump();
+  EXPECT_GE(r["flood"]["written_while_matched"], 2000) << r.dump();
   EXPECT_GT(o.emulation["foreign_samples_dropped"].get<int>(), 0) << o.emulation.dump();
   EXPECT_EQ(o.result.dump(1), unsecured(161).dump(1));
 }

@@ -142,6 +142,9 @@ int main(int argc, char** argv) {
   app.add_option("--as", as_first, "the agent process whose partition it writes as its own (first id)");
   app.add_option("--victim", victim, "the agent process (first id) whose moves and pheromone it goes for");
   bool listen_only = false;
+  int enough = 0;
+  app.add_option("--enough", enough,
+                 "stop early once the flood writer has written this many samples while matched (0: run --seconds)");
   app.add_flag("--listen-only", listen_only, "only read: write nothing (a control that must not disturb the run)");
   app.add_option("--interface", interface_name, "the network interface it uses (inside a test's namespace)");
   app.add_option("--peer", peer, "the address it asks the world's and the relay's ports at");
@@ -184,7 +187,9 @@ int main(int argc, char** argv) {
   std::vector<antsar_PheromoneEntry> entries(64, antsar_PheromoneEntry{1, 100.0f});
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
   int32_t tick = 0;
-  while (std::chrono::steady_clock::now() < end) {
+  uint64_t flooded_matched = 0;  // flood samples written while a reader was matched
+  while (std::chrono::steady_clock::now() < end && (enough == 0 || flooded_matched < static_cast<uint64_t>(enough))) {
+    const bool heard = flood.writer && flood.writer->matched().current > 0;
     own_pheromone.poll();
     victim_pheromone.poll();
     ticks.poll();
@@ -211,6 +216,7 @@ int main(int argc, char** argv) {
       d.first = static_cast<uint16_t>(as_first);
       dds::borrow(d.messages, batch);
       flood.write(d);
+      flooded_matched += heard;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -222,6 +228,7 @@ int main(int argc, char** argv) {
   out["publish_victim_moves"] = victim_moves.report();
   out["publish_moves_for_victim_as_own"] = own_moves.report();
   out["flood"] = flood.report();
+  out["flood"]["written_while_matched"] = flooded_matched;
   std::printf("%s\n", out.dump().c_str());
   return 0;
 }

@@ -54,6 +54,7 @@ TEST(Certs, EveryIdentityOfTheFolderPassesTheChecks) {
   folder(d);
   for (const char* who : {"world", "relay", "agent-0", "agent-2"}) EXPECT_EQ(refusal(files_of(d, who)), "") << who;
   EXPECT_EQ(agent_identity_in(d, 2), "agent-2");
+  EXPECT_EQ(agent_identity_in(d, 4), "agent-4");  // not made: its own name, for the error
   EXPECT_EQ(fs::status(d + "/agent-0.key.pem").permissions() & fs::perms::others_read, fs::perms::none);
   EXPECT_EQ(subject_of(get(d + "/relay.cert.pem")), "O=antsar,CN=relay");
 }
