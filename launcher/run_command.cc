@@ -15,6 +15,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <algorithm>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -59,7 +61,61 @@ struct RunSettings {
   int heartbeat_ms = 0;
   std::string discovery = "star";
   std::string secure;  // DDS Security: the folder antsar certs wrote
+  std::string roles = "all";  // which of the run's processes this launcher starts
+  uint64_t run_id = 0;        // 0: one of its own (a run with every role here)
 };
+
+// "A-B" or "A" (whole numbers, A <= B < 65536): the pair, else nullopt.
+std::optional<std::pair<int, int>> parse_agent_range(const std::string& v) {
+  const auto dash = v.find('-');
+  const std::string a = v.substr(0, dash), b = dash == std::string::npos ? a : v.substr(dash + 1);
+  const auto whole = [](const std::string& x) {
+    return !x.empty() && x.size() <= 5 && x.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (!whole(a) || !whole(b)) return std::nullopt;
+  const int lo = std::stoi(a), hi = std::stoi(b);
+  if (lo > hi || hi > 65535) return std::nullopt;
+  return std::make_pair(lo, hi);
+}
+
+// The parts of a run one launcher starts (--roles): the world, the relay,
+// and the agent processes of ids agents_lo..agents_hi (none: lo > hi).
+struct Roles {
+  bool world = true, relay = true;
+  int agents_lo = 0, agents_hi = -1;
+  bool all = true;  // every part (agents_hi set to the team's last id)
+};
+
+// Parses "all" or a comma list of world, relay, agents and agents=A-B for a
+// team of `agents` in processes of `per`: a range must be whole processes.
+Roles parse_roles(const std::string& text, int agents, int per) {
+  Roles r;
+  r.agents_hi = agents - 1;
+  if (text == "all") return r;
+  r = Roles{false, false, 0, -1, false};
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');) {
+    if (part == "world") r.world = true;
+    else if (part == "relay") r.relay = true;
+    else if (part == "agents") r.agents_lo = 0, r.agents_hi = agents - 1;
+    else if (part.rfind("agents=", 0) == 0) {
+      const auto f = parse_agent_range(part.substr(7));
+      if (!f) throw std::invalid_argument("--roles " + part + ": expected agents=FIRST-LAST (or agents=ID)");
+      r.agents_lo = f->first;
+      r.agents_hi = f->second;
+      if (r.agents_hi >= agents)
+        throw std::invalid_argument("--roles " + part + ": no agent " + std::to_string(r.agents_hi) + " in a team of " +
+                                    std::to_string(agents));
+      if (r.agents_lo % per != 0 || ((r.agents_hi + 1) % per != 0 && r.agents_hi != agents - 1))
+        throw std::invalid_argument("--roles " + part + ": not whole agent processes of " + std::to_string(per) +
+                                    " agents (--agents-per-process)");
+    } else {
+      throw std::invalid_argument("--roles: unknown role '" + part + "' (world, relay, agents, agents=FIRST-LAST, or all)");
+    }
+  }
+  r.all = r.world && r.relay && r.agents_lo == 0 && r.agents_hi == agents - 1;
+  return r;
+}
 
 // A fault's target: AGENT@TICK.
 struct AgentAtTick {
@@ -285,12 +341,22 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
       check("agent process " + std::to_string(first) + "-" + std::to_string(std::min(agents, first + per) - 1),
             security::agent_identity_in(secure_dir, first));
   }
+  const Roles roles = parse_roles(rs.roles, agents, per);
+  if (!roles.all && (rs.domain < 0 || rs.run_id == 0))
+    throw std::invalid_argument("--roles " + rs.roles +
+                                ": a run split over launchers needs the same --domain and --run-id in every one");
   const pid_t me = getpid();
+  // The launcher of the world holds the domain for the run; one that starts
+  // only agents or the relay joins it (on this host or another).
   DomainClaim claim;
-  claim_domain(claim, rs.domain);
-  const int domain = claim.domain();
-  const uint64_t run_id =
-      (static_cast<uint64_t>(me) << 32) ^ static_cast<uint64_t>(Clock::now().time_since_epoch().count());
+  int domain = rs.domain;
+  if (roles.world) {
+    claim_domain(claim, rs.domain);
+    domain = claim.domain();
+  }
+  const uint64_t run_id = rs.run_id != 0 ? rs.run_id
+                                         : (static_cast<uint64_t>(me) << 32) ^
+                                               static_cast<uint64_t>(Clock::now().time_since_epoch().count());
 
   char tmpl[] = "/tmp/antsar-run-XXXXXX";
   const char* dir_c = mkdtemp(tmpl);
@@ -350,8 +416,9 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     kids.back().log = log;
     return await_ready(kids.back(), ready, rs.startup_ms);
   };
-  if (stage("world", with("antsar-world", wargs), rs.quiet ? logs + "/world.log" : "") &&
-      stage("relay", with("antsar-relay", {"--agents-per-process", std::to_string(per)}), logs + "/relay.log"))
+  if ((!roles.world || stage("world", with("antsar-world", wargs), rs.quiet ? logs + "/world.log" : "")) &&
+      (!roles.relay ||
+       stage("relay", with("antsar-relay", {"--agents-per-process", std::to_string(per)}), logs + "/relay.log")))
     started_all = true;
   // Agent processes started late (--late-start), when their time comes.
   struct Deferred {
@@ -364,6 +431,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   std::vector<Deferred> later;
   for (int p = 0; started_all && p < processes; ++p) {
     const int first = p * per, last = std::min(agents, first + per) - 1;
+    if (first < roles.agents_lo || last > roles.agents_hi) continue;  // another launcher's
     std::vector<std::string> a = {"--ids", std::to_string(first) + "-" + std::to_string(last), "--loss",
                                   std::to_string(rs.loss), "--delay",
                                   std::to_string(rs.delay_ms), "--jitter", std::to_string(rs.jitter_ms),
@@ -387,8 +455,8 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     }
   }
   if (!rs.quiet)
-    std::fprintf(stderr, "antsar run: %d agents in %d processes, world, relay; domain %d; logs in %s\n", agents,
-                 processes, domain, logs.c_str());
+    std::fprintf(stderr, "antsar run: %d agents in %d processes, world, relay; domain %d; logs in %s%s%s\n", agents,
+                 processes, domain, logs.c_str(), roles.all ? "" : "; this launcher: ", roles.all ? "" : rs.roles.c_str());
 
   const auto started = Clock::now();
   int world_status = -1, relay_status = -1;
@@ -410,7 +478,12 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
       stuck = true;
     }
   }
-  while (world_status < 0 && !relay_died && !stuck && refused.empty()) {
+  // Without the world here, this launcher's part ends when all it started
+  // has ended (the agents and the relay end with the world's last tick).
+  const auto part_done = [&] {
+    return !roles.world && later.empty() && std::all_of(kids.begin(), kids.end(), [](const Child& c) { return c.done; });
+  };
+  while (world_status < 0 && !relay_died && !stuck && refused.empty() && !part_done()) {
     std::erase_if(later, [&](const Deferred& d) {
       if (Clock::now() < d.at) return false;
       kids.push_back({d.name, spawn(d.args, d.log), d.first, d.last});
@@ -443,7 +516,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
         // An agent process that fails has died: the world hears it now
         // (a clean exit comes only after the world's last tick).
         std::ofstream(deaths_file, std::ios::app) << c.first << " " << c.last << "\n";
-        if (!kids[0].done) kill(kids[0].pid, SIGUSR1);
+        if (roles.world && !kids[0].done) kill(kids[0].pid, SIGUSR1);  // kids[0] is the world
         if (!rs.quiet) std::fprintf(stderr, "antsar run: %s ended (%s)\n", c.name.c_str(), describe(c.status).c_str());
       }
     }
@@ -471,6 +544,12 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     std::fprintf(stderr, "antsar run: %s; every process ended\n",
                  interrupted ? "interrupted" : "wall-clock timeout (--wall-timeout)");
     code = interrupted ? 130 : 1;
+  } else if (!roles.world) {
+    int failed = 0;
+    for (const Child& c : kids) failed += !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0);
+    std::fprintf(stderr, "antsar run: --roles %s: %zu process(es) ended, %d of them not cleanly%s\n", rs.roles.c_str(),
+                 kids.size(), failed, failed ? "; see their logs" : "");
+    code = failed ? 1 : 0;
   } else if (!WIFEXITED(world_status) || WEXITSTATUS(world_status) > 1) {
     // Its own error line, if its output went to a file.
     std::string why;
@@ -736,6 +815,13 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--heartbeat-ms", rs->heartbeat_ms,
                   "Cyclone heartbeat interval, ms (0: 500 ms with one agent per process, else 50 ms)")
       ->check(CLI::Range(0, 60000));
+  cmd->add_option("--roles", rs->roles,
+                  "the parts of the run this launcher starts: all, or a comma list of world, relay, agents, "
+                  "agents=FIRST-LAST (whole agent processes); the others are started by other launchers, on this "
+                  "host or others, with the same scenario flags, --domain and --run-id")
+      ->capture_default_str();
+  cmd->add_option("--run-id", rs->run_id, "the run's id, the same in every launcher of a run split by --roles")
+      ->check(CLI::Range(uint64_t{1}, std::numeric_limits<uint64_t>::max()));
   cmd->add_option("--secure", rs->secure,
                   "DDS Security for every process: authentication, access control and encryption with the "
                   "identities in DIR (make them with antsar certs DIR)")

@@ -439,7 +439,7 @@ TEST(Emulation, AnAgentProcessThatComesTooLateEndsTheRunWithAClearError) {
                           run, &log),
             2);
   EXPECT_NE(log.find("antsar run: error: the world-server failed (exit 2): only 5 of 6 agents ready within "
-                     "--startup-ms; see /tmp/antsar-run-"),
+                     "--startup-ms (missing: 2); see /tmp/antsar-run-"),
             std::string::npos)
       << log;
   const std::string kept = "run folder kept: ";  // the logs of a failed run are kept, and named

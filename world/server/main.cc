@@ -255,10 +255,24 @@ void WorldServer::await_ready() {
     poll_status();
     const int ready = static_cast<int>(std::count(ready_.begin(), ready_.end(), true));
     if (ready == n() && relay_ready_) break;
-    if (Clk::now() > deadline)
+    if (Clk::now() > deadline) {
+      // The ids that never came, as ranges ("3, 7-9"): a host that never
+      // came (--roles) is then plain to see.
+      std::string missing;
+      for (int i = 0; i < n();) {
+        if (ready_[i]) {
+          ++i;
+          continue;
+        }
+        int j = i;
+        while (j + 1 < n() && !ready_[j + 1]) ++j;
+        missing += (missing.empty() ? "" : ", ") + std::to_string(i) + (j > i ? "-" + std::to_string(j) : "");
+        i = j + 1;
+      }
       throw std::runtime_error(ready < n() ? "only " + std::to_string(ready) + " of " + std::to_string(n()) +
-                                                 " agents ready within --startup-ms"
+                                                 " agents ready within --startup-ms (missing: " + missing + ")"
                                            : std::string("every agent but not the relay ready within --startup-ms"));
+    }
     if (out_.progress) progress(0, Phase::Search, false);
     status_.wait_until(std::min(deadline, after_ms(200)));
     watch_parent(opt_.parent_pid);

@@ -1,0 +1,79 @@
+// antsar run --roles: one run split over launchers (here two on one host,
+// on loopback: the first thing a user of a cluster tries).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "process_util.h"
+
+namespace antsar {
+namespace {
+
+using nlohmann::json;
+
+const std::vector<std::string> kScenario = {"--preset", "M1", "--agents", "6", "--seed", "3", "--walls", "penetrable"};
+
+std::vector<std::string> launcher(int domain, const std::vector<std::string>& extra) {
+  std::vector<std::string> a = {test::bin("antsar"), "run", "--domain", std::to_string(domain), "--quiet",
+                                "--wall-timeout", "120"};
+  a.insert(a.end(), kScenario.begin(), kScenario.end());
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+TEST(Roles, TwoLaunchersOnOneHostGiveTheRunOfOne) {
+  const int domain = 148;
+  const std::string json_path = testing::TempDir() + "roles.json";
+  std::filesystem::remove(json_path);
+  // The agents first: the world's launcher must not need them up already.
+  test::Proc agents = test::start(launcher(domain, {"--roles", "agents=0-2,relay", "--run-id", "4242"}),
+                                  testing::TempDir() + "roles_agents.log");
+  test::Proc world = test::start(launcher(domain, {"--roles", "world,agents=3-5", "--run-id", "4242", "--json", json_path}),
+                                 testing::TempDir() + "roles_world.log");
+  EXPECT_EQ(test::wait_for(world, std::chrono::seconds(150)), 1) << test::slurp(testing::TempDir() + "roles_world.log");
+  EXPECT_EQ(test::wait_for(agents, std::chrono::seconds(30)), 0) << test::slurp(testing::TempDir() + "roles_agents.log");
+  EXPECT_NE(test::slurp(testing::TempDir() + "roles_agents.log")
+                .find("antsar run: --roles agents=0-2,relay: 4 process(es) ended, 0 of them not cleanly"),
+            std::string::npos)
+      << test::slurp(testing::TempDir() + "roles_agents.log");
+  EXPECT_TRUE(test::none_left(domain));
+  json run = json::parse(test::slurp(json_path));
+  run.erase("emulation");
+  std::vector<std::string> sargs = {test::bin("antsar"), "sim", "--json", testing::TempDir() + "roles_sim.json", "--quiet"};
+  sargs.insert(sargs.end(), kScenario.begin(), kScenario.end());
+  test::Proc sim = test::start(sargs, testing::TempDir() + "roles_sim.log");
+  test::wait_for(sim, std::chrono::seconds(60));
+  json expected = json::parse(test::slurp(testing::TempDir() + "roles_sim.json"));
+  expected.erase("engine");
+  EXPECT_EQ(expected.dump(1), run.dump(1));
+}
+
+TEST(Roles, AHostThatNeverComesIsNamedByItsAgentIds) {
+  const int domain = 149;
+  test::Proc world = test::start(
+      launcher(domain, {"--roles", "world,relay,agents=0-3", "--run-id", "7", "--startup-ms", "2000"}),
+      testing::TempDir() + "roles_missing.log");
+  EXPECT_EQ(test::wait_for(world, std::chrono::seconds(60)), 2);
+  const std::string log = test::slurp(testing::TempDir() + "roles_missing.log");
+  EXPECT_NE(log.find("only 4 of 6 agents ready within --startup-ms (missing: 4-5)"), std::string::npos) << log;
+  EXPECT_TRUE(test::none_left(domain));
+}
+
+TEST(Roles, BadRolesAreRefusedBeforeAnythingStarts) {
+  const auto refusal = [](const std::vector<std::string>& extra) {
+    test::Proc p = test::start(launcher(169, extra), testing::TempDir() + "roles_bad.log");
+    EXPECT_EQ(test::wait_for(p, std::chrono::seconds(30)), 2);
+    return test::slurp(testing::TempDir() + "roles_bad.log");
+  };
+  EXPECT_NE(refusal({"--roles", "world,pilot", "--run-id", "1"}).find("--roles: unknown role 'pilot'"), std::string::npos);
+  EXPECT_NE(refusal({"--roles", "agents=2-9", "--run-id", "1"}).find("no agent 9 in a team of 6"), std::string::npos);
+  EXPECT_NE(refusal({"--roles", "agents=1-2", "--run-id", "1", "--agents-per-process", "2"})
+                .find("not whole agent processes of 2 agents"),
+            std::string::npos);
+  EXPECT_NE(refusal({"--roles", "world"}).find("needs the same --domain and --run-id in every one"), std::string::npos);
+  EXPECT_TRUE(test::none_left(169));
+}
+
+}  // namespace
+}  // namespace antsar
