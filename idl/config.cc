@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <stdexcept>
 #include <string_view>
 #include <arpa/inet.h>
@@ -63,13 +64,25 @@ void make_star(std::string& xml, const ConfigOptions& o) {
   if (o.hub_index < -1 || o.hub_index >= o.hubs)
     throw std::invalid_argument("star discovery: hub index " + std::to_string(o.hub_index) + " is not within -1.." +
                                 std::to_string(o.hubs - 1));
-  const auto colon = o.peer.find(':');
-  const std::string host = o.peer.substr(0, colon), port = colon == std::string::npos ? "" : o.peer.substr(colon + 1);
-  const bool port_ok = colon == std::string::npos ||
-                       (!port.empty() && port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos &&
-                        std::stoi(port) > 0 && std::stoi(port) < 65536);
-  if (!is_ipv4(host) || !port_ok)
-    throw std::invalid_argument("star discovery: peer '" + o.peer + "' is not an IPv4 address (with an optional :port)");
+  // One or more peers, comma-separated: each an IPv4 address or a host
+  // name (a cluster's service name), with an optional :port.
+  std::string peers;
+  std::stringstream list(o.peer);
+  for (std::string one; std::getline(list, one, ',');) {
+    const auto colon = one.find(':');
+    const std::string host = one.substr(0, colon), port = colon == std::string::npos ? "" : one.substr(colon + 1);
+    const bool port_ok = colon == std::string::npos ||
+                         (!port.empty() && port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos &&
+                          std::stoi(port) > 0 && std::stoi(port) < 65536);
+    const bool name_ok = !host.empty() && host.size() <= 253 &&
+                         host.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789.-") ==
+                             std::string::npos;
+    if (!(is_ipv4(host) || name_ok) || !port_ok)
+      throw std::invalid_argument("star discovery: peer '" + one +
+                                  "' is not an IPv4 address or host name (with an optional :port)");
+    peers += "<Peer address=\"" + one + "\"/>";
+  }
+  if (peers.empty()) throw std::invalid_argument("star discovery: no peer given");
   set_element(xml, "AllowMulticast", "false");
   // A receive thread per socket, each blocking in recvmsg (one in select()
   // over every socket costs a syscall more per packet): 100 lockstep
@@ -78,7 +91,7 @@ void make_star(std::string& xml, const ConfigOptions& o) {
   set_element(xml, "MultipleReceiveThreads", "true");
   set_element(xml, "ParticipantIndex", o.hub_index >= 0 ? std::to_string(o.hub_index) : "none");
   replace_marker(xml, kDiscoveryMarker,
-                 "<Peers><Peer address=\"" + o.peer + "\"/></Peers><MaxAutoParticipantIndex>" +
+                 "<Peers>" + peers + "</Peers><MaxAutoParticipantIndex>" +
                      std::to_string(o.hubs) + "</MaxAutoParticipantIndex>");  // ports of indexes 0 .. max - 1
 }
 

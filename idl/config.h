@@ -40,7 +40,8 @@ struct ConfigOptions {
   int hub_index = -1;
   int hubs = 1;
   // Star: the address the hubs are asked at (the interface's own address),
-  // or one ADDRESS:PORT to ask that port only.
+  // or one ADDRESS:PORT to ask that port only; several comma-separated (the
+  // world and the relay on different hosts); host names are taken too.
   std::string peer = "127.0.0.1";
   // Drop this many per thousand of all outgoing packets (discovery, acks
   // and data alike; Internal/Test/XmitLossiness). 0: none. Data between
@@ -74,7 +75,7 @@ const char* config_template() noexcept;
 // heartbeat, see ConfigOptions) when permille_loss > 0. Throws
 // std::invalid_argument unless 0 <= permille_loss <= 1000, and for a star
 // whose hub_index is not in -1 .. hubs-1, hubs not in 1..100 or a peer that
-// is not an IPv4 address, an interface name that is not 1-15 letters,
+// is not an IPv4 address or host name, an interface name that is not 1-15 letters,
 // digits or ._-, and for security files with an empty path or one
 // that is not absolute.
 std::string config_xml(int permille_loss = 0);

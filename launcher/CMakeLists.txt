@@ -9,6 +9,7 @@ add_library(antsar_engine
   team.cc
   engine.cc
   svg.cc
+  network.cc
   child_process.cc
   run_command.cc)
 target_include_directories(antsar_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "launcher/child_process.h"
+#include "launcher/network.h"
 #include "launcher/scenario_options.h"
 #include "launcher/security/pki.h"
 #include "launcher/security/policy.h"
@@ -62,6 +63,8 @@ struct RunSettings {
   std::string discovery = "star";
   std::string secure;  // DDS Security: the folder antsar certs wrote
   std::string roles = "all";  // which of the run's processes this launcher starts
+  std::string interface_name = "lo";  // the one network interface of the run's DDS
+  std::string peers;  // star: where the world and the relay are asked (empty: the interface's address)
   uint64_t run_id = 0;        // 0: one of its own (a run with every role here)
 };
 
@@ -342,6 +345,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
             security::agent_identity_in(secure_dir, first));
   }
   const Roles roles = parse_roles(rs.roles, agents, per);
+  const std::string address = ipv4_of_interface(rs.interface_name);  // throws, naming the interfaces there are
   if (!roles.all && (rs.domain < 0 || rs.run_id == 0))
     throw std::invalid_argument("--roles " + rs.roles +
                                 ": a run split over launchers needs the same --domain and --run-id in every one");
@@ -378,6 +382,14 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
                                      "--processes", std::to_string(processes), "--heartbeat-ms",
                                      std::to_string(heartbeat_ms), "--discovery", rs.discovery};
   if (!secure_dir.empty()) common.insert(common.end(), {"--secure", secure_dir});
+  common.insert(common.end(), {"--interface", rs.interface_name});
+  if (!rs.peers.empty()) common.insert(common.end(), {"--hub-address", rs.peers});
+  // Never by accident: a run off loopback says so first, quiet or not.
+  if (rs.interface_name != "lo")
+    std::fprintf(stderr, "antsar run: DDS on interface %s (%s), not loopback; %s discovery%s%s\n",
+                 rs.interface_name.c_str(), address.c_str(), rs.discovery.c_str(),
+                 rs.discovery == "star" ? ", hubs asked at " : "",
+                 rs.discovery == "star" ? (rs.peers.empty() ? address : rs.peers).c_str() : "");
   auto with = [&](std::string exe, std::vector<std::string> extra) {
     std::vector<std::string> a = {bin + "/" + exe};
     a.insert(a.end(), common.begin(), common.end());
@@ -820,6 +832,13 @@ void add_run_command(CLI::App& app, int* exit_code) {
                   "agents=FIRST-LAST (whole agent processes); the others are started by other launchers, on this "
                   "host or others, with the same scenario flags, --domain and --run-id")
       ->capture_default_str();
+  cmd->add_option("--interface", rs->interface_name,
+                  "the network interface of the run's DDS (default lo); another one is for a run across hosts, "
+                  "and the run says so in its first line")
+      ->capture_default_str();
+  cmd->add_option("--peers", rs->peers,
+                  "star discovery: the host(s) of the world and the relay, comma-separated (IPv4 or names; default "
+                  "the interface's own address)");
   cmd->add_option("--run-id", rs->run_id, "the run's id, the same in every launcher of a run split by --roles")
       ->check(CLI::Range(uint64_t{1}, std::numeric_limits<uint64_t>::max()));
   cmd->add_option("--secure", rs->secure,

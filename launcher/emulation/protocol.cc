@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "idl/bind.h"
+#include "launcher/network.h"
 #include "launcher/security/policy.h"
 #include "launcher/security/pki.h"
 #include "launcher/svg.h"  // write_text_file
@@ -39,7 +40,10 @@ void ProcessOptions::add_to(CLI::App& app) {
                  "every process every other")
       ->transform(CLI::CheckedTransformer(
           std::map<std::string, dds::Discovery>{{"star", dds::Discovery::Star}, {"multicast", dds::Discovery::Multicast}}));
-  app.add_option("--hub-address", hub_address, "star: the IPv4 address the world and the relay are asked at");
+  app.add_option("--interface", interface_name, "the network interface of the run's DDS (default lo)");
+  app.add_option("--hub-address", hub_address,
+                 "star: the address(es) the world and the relay are asked at, comma-separated (default: the "
+                 "interface's own)");
   app.add_option("--ready-file", ready_file, "write this file once the DDS participant exists");
   app.add_option("--secure", secure_dir, "DDS Security: the folder antsar certs wrote (this role's identity in it)");
 }
@@ -78,16 +82,18 @@ int exit_on(const char* program, const std::exception& e) {
 }
 
 dds::Participant make_participant(const ProcessOptions& o, Role role, int first_id) {
-  // Every unicast socket on the interface's own address (loopback), not on
-  // 0.0.0.0 where any interface of the host reaches it (idl/bind.h).
-  dds::bind_unicast_to("127.0.0.1");
+  // Every unicast socket on the interface's own address, not on 0.0.0.0
+  // where any interface of the host reaches it (idl/bind.h).
+  const std::string address = ipv4_of_interface(o.interface_name);
+  dds::bind_unicast_to(address);
   dds::ConfigOptions c;
   c.permille_loss = o.dds_loss;
   if (o.heartbeat_ms > 0) c.heartbeat_interval = std::to_string(o.heartbeat_ms) + " ms";
   c.discovery = o.discovery;
   c.hubs = 2;
   c.hub_index = role == Role::World ? 0 : role == Role::Relay ? 1 : -1;
-  c.peer = o.hub_address;
+  c.interface_name = o.interface_name;
+  c.peer = o.hub_address.empty() ? address : o.hub_address;
   if (!o.secure_dir.empty()) {
     c.security = security_files(o.secure_dir, role, first_id);
     try {

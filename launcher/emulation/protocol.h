@@ -43,7 +43,11 @@ struct ProcessOptions {
   // Star: the world and the relay are discovery hubs, agent processes
   // discover only them (dds::Discovery::Star); multicast: everyone everyone.
   dds::Discovery discovery = dds::Discovery::Star;
-  std::string hub_address = "127.0.0.1";  // star: where the hubs are asked
+  // The one network interface of the run's DDS (loopback unless a run
+  // spans hosts), and star: where the hubs are asked (comma-separated, e.g.
+  // the world's and the relay's hosts; empty: the interface's own address).
+  std::string interface_name = "lo";
+  std::string hub_address;
   std::string ready_file;      // written once the process's participant exists
   // DDS Security: the folder antsar certs wrote (empty: off). Each process
   // takes its own identity's files from it (launcher/security/policy.h).
