@@ -65,6 +65,7 @@ struct RunSettings {
   std::string roles = "all";  // which of the run's processes this launcher starts
   std::string interface_name = "lo";  // the one network interface of the run's DDS
   std::string peers;  // star: where the world and the relay are asked (empty: the interface's address)
+  bool dry_run = false;  // check everything, print what would start, start nothing
   uint64_t run_id = 0;        // 0: one of its own (a run with every role here)
 };
 
@@ -345,6 +346,24 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
             security::agent_identity_in(secure_dir, first));
   }
   const Roles roles = parse_roles(rs.roles, agents, per);
+  if (rs.dry_run) {
+    // What this launcher would start; the interface is the host's where it
+    // will run (a container's, a node's), so it is not looked up here.
+    std::string parts;
+    if (roles.world) parts += "world, ";
+    if (roles.relay) parts += "relay, ";
+    if (roles.agents_lo <= roles.agents_hi)
+      parts += "agents " + std::to_string(roles.agents_lo) + "-" + std::to_string(roles.agents_hi) + " (" +
+               std::to_string((roles.agents_hi - roles.agents_lo) / per + 1) + " processes), ";
+    if (parts.size() >= 2) parts.resize(parts.size() - 2);  // the last ", "
+    std::printf("antsar run --dry-run: would start %s of a run of %d agents in %d processes; domain %s; run id %s; "
+                "interface %s; %s discovery%s%s\n",
+                parts.empty() ? "nothing" : parts.c_str(), agents, processes,
+                rs.domain < 0 ? "the first free one" : std::to_string(rs.domain).c_str(),
+                rs.run_id == 0 ? "its own" : std::to_string(rs.run_id).c_str(), rs.interface_name.c_str(),
+                rs.discovery.c_str(), rs.peers.empty() ? "" : ", hubs asked at ", rs.peers.c_str());
+    return 0;
+  }
   const std::string address = ipv4_of_interface(rs.interface_name);  // throws, naming the interfaces there are
   if (!roles.all && (rs.domain < 0 || rs.run_id == 0))
     throw std::invalid_argument("--roles " + rs.roles +
@@ -839,6 +858,9 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--peers", rs->peers,
                   "star discovery: the host(s) of the world and the relay, comma-separated (IPv4 or names; default "
                   "the interface's own address)");
+  cmd->add_flag("--dry-run", rs->dry_run,
+                "check the scenario, roles, faults and identities, print what this launcher would start, start "
+                "nothing");
   cmd->add_option("--run-id", rs->run_id, "the run's id, the same in every launcher of a run split by --roles")
       ->check(CLI::Range(uint64_t{1}, std::numeric_limits<uint64_t>::max()));
   cmd->add_option("--secure", rs->secure,

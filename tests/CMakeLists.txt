@@ -43,6 +43,17 @@ if(TARGET antsar-world)
   add_dependencies(emulation_tests antsar antsar-world antsar-agent antsar-relay antsar_rogue)
 endif()
 
+# docker/: the compose file, the Kubernetes manifest and the Slurm script
+# name only roles and flags this build's antsar run accepts (no Docker
+# engine or cluster here: tests/docker/check_docker_files.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND AND TARGET antsar)
+  add_test(NAME DockerFiles.NameOnlyRolesAndFlagsAntsarRunAccepts
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/docker/check_docker_files.py
+            ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/bin)
+  set_tests_properties(DockerFiles.NameOnlyRolesAndFlagsAntsarRunAccepts PROPERTIES TIMEOUT 120)
+endif()
+
 if(ANTSAR_BENCH AND TARGET antsar_engine)
   find_package(benchmark REQUIRED)
   add_executable(antsar_bench bench/engine_bench.cc)
