@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "launcher/child_process.h"
+#include "launcher/exit_codes.h"
 #include "launcher/network.h"
 #include "launcher/scenario_options.h"
 #include "launcher/security/pki.h"
@@ -532,7 +533,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     for (auto& c : kids) {
       if (c.done || !c.reap(WNOHANG)) continue;
       const bool clean = WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
-      if (WIFEXITED(c.status) && WEXITSTATUS(c.status) == security::kRefusedExit) {
+      if (WIFEXITED(c.status) && WEXITSTATUS(c.status) == kRefusedExit) {
         refused = refused_why(c);
         break;
       }
@@ -556,6 +557,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   // Give the others a moment to finish their reports, then end them all.
   end_children(kids, std::chrono::milliseconds(world_status >= 0 ? 3000 : 500));
   int code;
+  bool never_started = false;  // its logs are kept
   if (!refused.empty()) {
     std::fprintf(stderr, "antsar run: error: %s; every process ended\n", refused.c_str());
     code = 2;
@@ -589,9 +591,18 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
       for (std::string line; std::getline(log, line);)
         if (line.find("error: ") != std::string::npos) why = line.substr(line.find("error: ") + 7);
     }
-    std::fprintf(stderr, "antsar run: error: the world-server failed (%s)%s%s; see %s\n", describe(world_status).c_str(),
-                 why.empty() ? "" : ": ", why.c_str(), rs.quiet ? (logs + "/world.log").c_str() : "its output above");
-    code = 2;
+    const std::string where = rs.quiet ? logs + "/world.log" : "its output above";
+    if (WIFEXITED(world_status) && WEXITSTATUS(world_status) == kNotAllReadyExit) {
+      // Not an error of antsar's: a process (a host) that never came.
+      std::fprintf(stderr, "antsar run: the run never started%s%s; see %s\n", why.empty() ? "" : ": ", why.c_str(),
+                   where.c_str());
+      code = 1;
+      never_started = true;
+    } else {
+      std::fprintf(stderr, "antsar run: error: the world-server failed (%s)%s%s; see %s\n",
+                   describe(world_status).c_str(), why.empty() ? "" : ": ", why.c_str(), where.c_str());
+      code = 2;
+    }
   } else {
     code = WEXITSTATUS(world_status);
     add_process_figures(json_file, kids, std::chrono::duration<double>(Clock::now() - started).count());
@@ -602,7 +613,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   // A run that failed for a scenario reason (exit 1) is an ordinary result;
   // the folder (with the logs, unless --log-dir has them) is kept only when
   // something broke.
-  if (code <= 1 && !relay_died) fs::remove_all(dir);
+  if (code <= 1 && !relay_died && !never_started) fs::remove_all(dir);
   else std::fprintf(stderr, "antsar run: run folder kept: %s\n", dir.c_str());
   return code;
 }

@@ -78,7 +78,8 @@ dds::SecurityFiles security_files(const std::string& dir, Role role, int first_i
 int exit_on(const char* program, const std::exception& e) {
   const bool refused = dynamic_cast<const Refused*>(&e) != nullptr;
   std::fprintf(stderr, "%s: %s: %s\n", program, refused ? "refused" : "error", e.what());
-  return refused ? kRefusedExit : 2;
+  if (refused) return kRefusedExit;
+  return dynamic_cast<const NotAllReady*>(&e) ? kNotAllReadyExit : 2;
 }
 
 dds::Participant make_participant(const ProcessOptions& o, Role role, int first_id) {

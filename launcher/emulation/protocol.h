@@ -83,10 +83,15 @@ class Refused : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-using security::kRefusedExit;
+// The world's start-up deadline passed with processes missing: exits with
+// kNotAllReadyExit (the launcher reports a run that never started).
+class NotAllReady : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 // A process main's last word on an exception: prints "<program>: error:
 // <what>" (or "refused:") to stderr and returns the exit code (2, or
-// kRefusedExit for Refused).
+// kRefusedExit for Refused, kNotAllReadyExit for NotAllReady).
 int exit_on(const char* program, const std::exception& e);
 
 // Which agent process wrote a sample: the first id its writer's partition

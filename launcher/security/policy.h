@@ -21,14 +21,14 @@
 // the world and the relay drop (and count) any that do not.
 #pragma once
 
+#include "launcher/exit_codes.h"
+
 #include <string>
 #include <vector>
 
 namespace antsar::security {
 
-// The exit code of a secured process that refused to start (a bad or
-// missing certificate, key or document, or Cyclone refused them).
-inline constexpr int kRefusedExit = 4;
+using antsar::kRefusedExit;
 
 // The files of one identity in a certs folder.
 struct IdentityFiles {

@@ -437,9 +437,9 @@ TEST(Emulation, AnAgentProcessThatComesTooLateEndsTheRunWithAClearError) {
   std::string log;
   EXPECT_EQ(run_emulation({"--maze", maze, "--agents", "6", "--late-start", "2@6000", "--startup-ms", "1500"}, 173,
                           run, &log),
-            2);
-  EXPECT_NE(log.find("antsar run: error: the world-server failed (exit 2): only 5 of 6 agents ready within "
-                     "--startup-ms (missing: 2); see /tmp/antsar-run-"),
+            1);
+  EXPECT_NE(log.find("antsar run: the run never started: only 5 of 6 agents ready within --startup-ms (missing: 2); "
+                     "see /tmp/antsar-run-"),
             std::string::npos)
       << log;
   const std::string kept = "run folder kept: ";  // the logs of a failed run are kept, and named

@@ -54,10 +54,17 @@ TEST(Roles, AHostThatNeverComesIsNamedByItsAgentIds) {
   test::Proc world = test::start(
       launcher(domain, {"--roles", "world,relay,agents=0-3", "--run-id", "7", "--startup-ms", "2000"}),
       testing::TempDir() + "roles_missing.log");
-  EXPECT_EQ(test::wait_for(world, std::chrono::seconds(60)), 2);
+  EXPECT_EQ(test::wait_for(world, std::chrono::seconds(60)), 1);
   const std::string log = test::slurp(testing::TempDir() + "roles_missing.log");
-  EXPECT_NE(log.find("only 4 of 6 agents ready within --startup-ms (missing: 4-5)"), std::string::npos) << log;
+  EXPECT_NE(log.find("antsar run: the run never started: only 4 of 6 agents ready within --startup-ms (missing: 4-5)"),
+            std::string::npos)
+      << log;
   EXPECT_TRUE(test::none_left(domain));
+  const std::string kept = "run folder kept: ";  // with the logs it names
+  const size_t at = log.find(kept);
+  ASSERT_NE(at, std::string::npos) << log;
+  const std::string folder = log.substr(at + kept.size(), log.find('\n', at) - at - kept.size());
+  if (folder.rfind("/tmp/antsar-run-", 0) == 0) std::filesystem::remove_all(folder);
 }
 
 TEST(Roles, BadRolesAreRefusedBeforeAnythingStarts) {

@@ -269,9 +269,9 @@ void WorldServer::await_ready() {
         missing += (missing.empty() ? "" : ", ") + std::to_string(i) + (j > i ? "-" + std::to_string(j) : "");
         i = j + 1;
       }
-      throw std::runtime_error(ready < n() ? "only " + std::to_string(ready) + " of " + std::to_string(n()) +
-                                                 " agents ready within --startup-ms (missing: " + missing + ")"
-                                           : std::string("every agent but not the relay ready within --startup-ms"));
+      throw NotAllReady(ready < n() ? "only " + std::to_string(ready) + " of " + std::to_string(n()) +
+                                          " agents ready within --startup-ms (missing: " + missing + ")"
+                                    : std::string("every agent but not the relay ready within --startup-ms"));
     }
     if (out_.progress) progress(0, Phase::Search, false);
     status_.wait_until(std::min(deadline, after_ms(200)));
