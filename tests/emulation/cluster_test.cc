@@ -23,6 +23,7 @@ class Cluster : public testing::Test {
  protected:
   void SetUp() override {
     base_ = "antsar-cl" + std::to_string(getpid());
+    remove_orphans();
     if (geteuid() != 0 || std::system(("ip netns add " + ns("br") + " 2>/dev/null").c_str()) != 0)
       GTEST_SKIP() << "cannot create network namespaces here (needs root and iproute2)";
     made_.push_back(ns("br"));
@@ -38,6 +39,22 @@ class Cluster : public testing::Test {
                              " && ip link set " + v + " up"),
                 0);
     }
+  }
+  // Namespaces an earlier test process left when it was killed before its
+  // TearDown (their names end in that process's pid, now gone).
+  static void remove_orphans() {
+    FILE* f = popen("ip netns list 2>/dev/null", "r");
+    if (!f) return;
+    char line[256];
+    std::vector<std::string> stale;
+    while (fgets(line, sizeof line, f)) {
+      const std::string name = std::string(line).substr(0, std::string(line).find_first_of(" \n"));
+      if (name.rfind("antsar-cl", 0) != 0) continue;
+      const int pid = std::atoi(name.c_str() + 9);
+      if (pid > 0 && kill(pid, 0) != 0) stale.push_back(name);
+    }
+    pclose(f);
+    for (const auto& n : stale) std::system(("ip netns del " + n + " 2>/dev/null").c_str());
   }
   void TearDown() override {
     for (const std::string& n : made_) std::system(("ip netns del " + n + " 2>/dev/null").c_str());

@@ -45,7 +45,11 @@ Outcome run(int domain, const std::vector<std::string>& extra, const std::string
   const std::string json_path = testing::TempDir() + name + ".json", log = testing::TempDir() + name + ".log";
   fs::remove(json_path);
   std::vector<std::string> args = {test::bin("antsar"), "run", "--domain", std::to_string(domain), "--json",
-                                   json_path, "--quiet", "--wall-timeout", "150"};
+                                   json_path, "--quiet", "--wall-timeout", "150",
+                                   // A flood the world drops still costs it time: under the load of a
+                                   // whole test suite a tick can pass the default 5 s deadline, and a
+                                   // hover is a different run.
+                                   "--timeout-ms", "30000"};
   args.insert(args.end(), kScenario.begin(), kScenario.end());
   args.insert(args.end(), extra.begin(), extra.end());
   test::Proc p = test::start(args, log);
