@@ -22,31 +22,46 @@ std::vector<std::string> launcher(int domain, const std::vector<std::string>& ex
   return a;
 }
 
-TEST(Roles, TwoLaunchersOnOneHostGiveTheRunOfOne) {
-  const int domain = 148;
-  const std::string json_path = testing::TempDir() + "roles.json";
+// Runs the scenario as two launchers on `domain` (with `extra` flags in
+// both) and checks the result is antsar sim's.
+void two_launchers(int domain, const std::vector<std::string>& extra, const std::string& tag) {
+  const std::string json_path = testing::TempDir() + tag + ".json";
   std::filesystem::remove(json_path);
+  auto with = [&](std::vector<std::string> f) {
+    f.insert(f.end(), extra.begin(), extra.end());
+    return launcher(domain, f);
+  };
   // The agents first: the world's launcher must not need them up already.
-  test::Proc agents = test::start(launcher(domain, {"--roles", "agents=0-2,relay", "--run-id", "4242"}),
-                                  testing::TempDir() + "roles_agents.log");
-  test::Proc world = test::start(launcher(domain, {"--roles", "world,agents=3-5", "--run-id", "4242", "--json", json_path}),
-                                 testing::TempDir() + "roles_world.log");
-  EXPECT_EQ(test::wait_for(world, std::chrono::seconds(150)), 1) << test::slurp(testing::TempDir() + "roles_world.log");
-  EXPECT_EQ(test::wait_for(agents, std::chrono::seconds(30)), 0) << test::slurp(testing::TempDir() + "roles_agents.log");
-  EXPECT_NE(test::slurp(testing::TempDir() + "roles_agents.log")
+  test::Proc agents = test::start(with({"--roles", "agents=0-2,relay", "--run-id", "4242"}),
+                                  testing::TempDir() + tag + "_agents.log");
+  test::Proc world = test::start(with({"--roles", "world,agents=3-5", "--run-id", "4242", "--json", json_path}),
+                                 testing::TempDir() + tag + "_world.log");
+  EXPECT_EQ(test::wait_for(world, std::chrono::seconds(150)), 1) << test::slurp(testing::TempDir() + tag + "_world.log");
+  EXPECT_EQ(test::wait_for(agents, std::chrono::seconds(30)), 0) << test::slurp(testing::TempDir() + tag + "_agents.log");
+  EXPECT_NE(test::slurp(testing::TempDir() + tag + "_agents.log")
                 .find("antsar run: --roles agents=0-2,relay: 4 process(es) ended, 0 of them not cleanly"),
             std::string::npos)
-      << test::slurp(testing::TempDir() + "roles_agents.log");
+      << test::slurp(testing::TempDir() + tag + "_agents.log");
   EXPECT_TRUE(test::none_left(domain));
   json run = json::parse(test::slurp(json_path));
   run.erase("emulation");
-  std::vector<std::string> sargs = {test::bin("antsar"), "sim", "--json", testing::TempDir() + "roles_sim.json", "--quiet"};
+  std::vector<std::string> sargs = {test::bin("antsar"), "sim", "--json", testing::TempDir() + tag + "_sim.json", "--quiet"};
   sargs.insert(sargs.end(), kScenario.begin(), kScenario.end());
-  test::Proc sim = test::start(sargs, testing::TempDir() + "roles_sim.log");
+  test::Proc sim = test::start(sargs, testing::TempDir() + tag + "_sim.log");
   test::wait_for(sim, std::chrono::seconds(60));
-  json expected = json::parse(test::slurp(testing::TempDir() + "roles_sim.json"));
+  json expected = json::parse(test::slurp(testing::TempDir() + tag + "_sim.json"));
   expected.erase("engine");
   EXPECT_EQ(expected.dump(1), run.dump(1));
+}
+
+TEST(Roles, TwoLaunchersOnOneHostGiveTheRunOfOne) { two_launchers(148, {}, "roles"); }
+
+// Each launcher secures what it starts, from the same certs folder.
+TEST(Roles, TwoSecuredLaunchersGiveTheRunOfOne) {
+  const std::string certs = testing::TempDir() + "roles_certs";
+  std::filesystem::remove_all(certs);
+  ASSERT_EQ(std::system((test::bin("antsar") + " certs -q --agents 6 " + certs).c_str()), 0);
+  two_launchers(99, {"--secure", certs, "--timeout-ms", "30000"}, "roles_secure");
 }
 
 TEST(Roles, AHostThatNeverComesIsNamedByItsAgentIds) {
