@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "process_util.h"
+#include "sim_result.h"
 
 namespace antsar {
 namespace {
@@ -99,28 +100,18 @@ class Cluster : public testing::Test {
     r.erase("emulation");
     return r;
   }
-  static json sim() {
-    std::vector<std::string> a = {test::bin("antsar"), "sim", "--json", testing::TempDir() + "cluster_sim.json", "--quiet"};
-    a.insert(a.end(), kScenario.begin(), kScenario.end());
-    test::Proc p = test::start(a, testing::TempDir() + "cluster_sim.log");
-    test::wait_for(p, std::chrono::seconds(60));
-    json r = json::parse(test::slurp(testing::TempDir() + "cluster_sim.json"));
-    r.erase("engine");
-    return r;
-  }
-
   std::string base_;
   std::vector<std::string> made_;
 };
 
 TEST_F(Cluster, ThreeHostsWithMulticastDiscoveryGiveTheSimResult) {
-  EXPECT_EQ(run_across(165, {"--discovery", "multicast"}).dump(1), sim().dump(1));
+  EXPECT_EQ(run_across(165, {"--discovery", "multicast"}).dump(1), test::sim_result(kScenario, "cluster_sim").dump(1));
 }
 
 TEST_F(Cluster, ThreeHostsWithUnicastPeersGiveTheSimResult) {
   // Multicast off; every process asks the world's and the relay's ports on
   // host 1 (star discovery, as on a network without multicast).
-  EXPECT_EQ(run_across(166, {"--discovery", "star", "--peers", "10.202.0.1"}).dump(1), sim().dump(1));
+  EXPECT_EQ(run_across(166, {"--discovery", "star", "--peers", "10.202.0.1"}).dump(1), test::sim_result(kScenario, "cluster_sim").dump(1));
 }
 
 TEST(Interface, AWrongInterfaceIsRefusedBeforeAnythingStarts) {

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "process_util.h"
+#include "sim_result.h"
 
 namespace antsar {
 namespace {
@@ -142,17 +143,6 @@ class Namespace : public testing::Test {
   bool made_ = false;
 };
 
-// antsar sim's result for `scenario`.
-json sim_of(const std::vector<std::string>& scenario, const std::string& name) {
-  std::vector<std::string> sargs = {test::bin("antsar"), "sim", "--json", testing::TempDir() + name + ".json", "--quiet"};
-  sargs.insert(sargs.end(), scenario.begin(), scenario.end());
-  test::Proc sim = test::start(sargs, testing::TempDir() + name + ".log");
-  test::wait_for(sim, std::chrono::seconds(60));
-  json expected = json::parse(test::slurp(testing::TempDir() + name + ".json"));
-  expected.erase("engine");
-  return expected;
-}
-
 TEST_F(Namespace, AnOutsiderOnAnotherInterfaceReachesNothingOfARun) {
   const int domain = 164;
   const std::string json_path = testing::TempDir() + "outsider.json";
@@ -209,7 +199,7 @@ TEST_F(Namespace, AnOutsiderOnAnotherInterfaceReachesNothingOfARun) {
   // And the run is what it is without anyone else.
   json result = json::parse(test::slurp(json_path));
   result.erase("emulation");
-  EXPECT_EQ(sim_of(kScenario, "outsider_sim").dump(1), result.dump(1));
+  EXPECT_EQ(test::sim_result(kScenario, "outsider_sim").dump(1), result.dump(1));
 }
 
 // Multicast discovery keeps the domain's group ports on 0.0.0.0, so an
@@ -259,7 +249,7 @@ TEST_F(Namespace, ASecuredMulticastRunRefusesAnOutsiderAtItsGroupPorts) {
   }
   json result = json::parse(test::slurp(json_path));
   result.erase("emulation");
-  EXPECT_EQ(sim_of(scenario, "outsider_mc_sim").dump(1), result.dump(1));
+  EXPECT_EQ(test::sim_result(scenario, "outsider_mc_sim").dump(1), result.dump(1));
 }
 
 }  // namespace

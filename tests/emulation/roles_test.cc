@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "process_util.h"
+#include "sim_result.h"
 
 namespace antsar {
 namespace {
@@ -45,13 +46,7 @@ void two_launchers(int domain, const std::vector<std::string>& extra, const std:
   EXPECT_TRUE(test::none_left(domain));
   json run = json::parse(test::slurp(json_path));
   run.erase("emulation");
-  std::vector<std::string> sargs = {test::bin("antsar"), "sim", "--json", testing::TempDir() + tag + "_sim.json", "--quiet"};
-  sargs.insert(sargs.end(), kScenario.begin(), kScenario.end());
-  test::Proc sim = test::start(sargs, testing::TempDir() + tag + "_sim.log");
-  test::wait_for(sim, std::chrono::seconds(60));
-  json expected = json::parse(test::slurp(testing::TempDir() + tag + "_sim.json"));
-  expected.erase("engine");
-  EXPECT_EQ(expected.dump(1), run.dump(1));
+  EXPECT_EQ(test::sim_result(kScenario, tag + "_sim").dump(1), run.dump(1));
 }
 
 TEST(Roles, TwoLaunchersOnOneHostGiveTheRunOfOne) { two_launchers(148, {}, "roles"); }
