@@ -347,6 +347,9 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
             security::agent_identity_in(secure_dir, first));
   }
   const Roles roles = parse_roles(rs.roles, agents, per);
+  if (!roles.all && (rs.domain < 0 || rs.run_id == 0))
+    throw std::invalid_argument("--roles " + rs.roles +
+                                ": a run split over launchers needs the same --domain and --run-id in every one");
   if (rs.dry_run) {
     // What this launcher would start; the interface is the host's where it
     // will run (a container's, a node's), so it is not looked up here.
@@ -366,9 +369,6 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     return 0;
   }
   const std::string address = ipv4_of_interface(rs.interface_name);  // throws, naming the interfaces there are
-  if (!roles.all && (rs.domain < 0 || rs.run_id == 0))
-    throw std::invalid_argument("--roles " + rs.roles +
-                                ": a run split over launchers needs the same --domain and --run-id in every one");
   const pid_t me = getpid();
   // The launcher of the world holds the domain for the run; one that starts
   // only agents or the relay joins it (on this host or another).
