@@ -12,7 +12,8 @@ set -euo pipefail
 AGENTS=40
 PER_TASK=20            # agents per agent task (tasks 1 and 2)
 IFACE=${ANTSAR_INTERFACE:-eth0}
-HUB=$(scontrol show hostnames "$SLURM_JOB_NODELIST" | head -n 1)
+# awk reads every line (head would stop early, and pipefail turn the SIGPIPE into a failure)
+HUB=$(scontrol show hostnames "$SLURM_JOB_NODELIST" | awk 'NR == 1')
 COMMON="--preset B8 --agents $AGENTS --walls penetrable --domain 7 --run-id $SLURM_JOB_ID --interface $IFACE --discovery star --peers $HUB"
 srun --ntasks=3 bash -c '
   if [ "$SLURM_PROCID" -eq 0 ]; then
