@@ -218,6 +218,16 @@ std::string describe(int status) {
   return "?";
 }
 
+// What follows `marker` on the last line of file `path` that holds it (""
+// if none): a child's own last word in its log.
+std::string last_said(const std::string& path, const std::string& marker) {
+  std::ifstream log(path);
+  std::string said;
+  for (std::string line; std::getline(log, line);)
+    if (const auto at = line.find(marker); at != std::string::npos) said = line.substr(at + marker.size());
+  return said;
+}
+
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream b;
@@ -496,10 +506,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   // A secured process that refused its identity: the run does not start.
   std::string refused;
   const auto refused_why = [&](const Child& c) {
-    std::ifstream log(c.log);
-    std::string why;
-    for (std::string line; std::getline(log, line);)
-      if (line.find("refused: ") != std::string::npos) why = line.substr(line.find("refused: ") + 9);
+    const std::string why = c.log.empty() ? "" : last_said(c.log, "refused: ");
     return "the " + c.name + " refused to start" + (why.empty() ? " (see its output above)" : ": " + why);
   };
   if (!started_all && !g_stop) {
@@ -585,12 +592,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     code = failed ? 1 : 0;
   } else if (!WIFEXITED(world_status) || WEXITSTATUS(world_status) > 1) {
     // Its own error line, if its output went to a file.
-    std::string why;
-    if (rs.quiet) {
-      std::ifstream log(logs + "/world.log");
-      for (std::string line; std::getline(log, line);)
-        if (line.find("error: ") != std::string::npos) why = line.substr(line.find("error: ") + 7);
-    }
+    const std::string why = rs.quiet ? last_said(logs + "/world.log", "error: ") : "";
     const std::string where = rs.quiet ? logs + "/world.log" : "its output above";
     if (WIFEXITED(world_status) && WEXITSTATUS(world_status) == kNotAllReadyExit) {
       // Not an error of antsar's: a process (a host) that never came.

@@ -95,22 +95,18 @@ dds::Participant make_participant(const ProcessOptions& o, Role role, int first_
   c.hub_index = role == Role::World ? 0 : role == Role::Relay ? 1 : -1;
   c.interface_name = o.interface_name;
   c.peer = o.hub_address.empty() ? address : o.hub_address;
-  if (!o.secure_dir.empty()) {
-    c.security = security_files(o.secure_dir, role, first_id);
-    try {
-      dds::Participant p(o.domain, dds::config_xml(c));
-      if (!o.ready_file.empty()) write_text_file(o.ready_file, "ready\n");
-      return p;
-    } catch (const dds::Error& e) {
-      // What our checks do not see (a permissions subject that is not the
-      // certificate's, a document Cyclone cannot parse): Cyclone's log has
-      // the detail.
-      throw Refused(c.security.permissions + ": Cyclone refused the secured participant (" + e.what() + ")");
-    }
+  if (!o.secure_dir.empty()) c.security = security_files(o.secure_dir, role, first_id);
+  std::optional<dds::Participant> p;
+  try {
+    p.emplace(o.domain, dds::config_xml(c));
+  } catch (const dds::Error& e) {
+    if (!c.security.enabled()) throw;
+    // What our checks do not see (a document Cyclone cannot use): Cyclone's
+    // log has the detail.
+    throw Refused(c.security.permissions + ": Cyclone refused the secured participant (" + e.what() + ")");
   }
-  dds::Participant p(o.domain, dds::config_xml(c));
   if (!o.ready_file.empty()) write_text_file(o.ready_file, "ready\n");
-  return p;
+  return std::move(*p);
 }
 
 std::optional<Senders::Sender> Senders::judge(const dds::Publication& p) {

@@ -442,11 +442,8 @@ TEST(Emulation, AnAgentProcessThatComesTooLateEndsTheRunWithAClearError) {
                      "see /tmp/antsar-run-"),
             std::string::npos)
       << log;
-  const std::string kept = "run folder kept: ";  // the logs of a failed run are kept, and named
-  const size_t at = log.find(kept);
-  ASSERT_NE(at, std::string::npos) << log;
-  const std::string folder = log.substr(at + kept.size(), log.find('\n', at) - at - kept.size());
-  if (folder.rfind("/tmp/antsar-run-", 0) == 0) fs::remove_all(folder);
+  // The logs of a failed run are kept, and named.
+  EXPECT_FALSE(test::remove_kept_run_folder(log).empty()) << log;
 }
 
 // bench-emulation: a row of medians per team size, with the load beside it.

@@ -90,12 +90,7 @@ std::vector<Socket> sockets_of_a_run(int domain, const std::vector<std::string>&
   EXPECT_EQ(test::wait_for(run, std::chrono::seconds(60)), 130);
   EXPECT_TRUE(test::none_left(domain));
   // An interrupted run keeps its folder and names it; this one is ours.
-  const std::string log = test::slurp(testing::TempDir() + "listen_" + std::to_string(domain) + ".log");
-  const std::string kept = "run folder kept: ";
-  if (const size_t at = log.find(kept); at != std::string::npos) {
-    const std::string folder = log.substr(at + kept.size(), log.find('\n', at) - at - kept.size());
-    if (folder.rfind("/tmp/antsar-run-", 0) == 0) std::filesystem::remove_all(folder);
-  }
+  test::remove_kept_run_folder(test::slurp(testing::TempDir() + "listen_" + std::to_string(domain) + ".log"));
   return s;
 }
 

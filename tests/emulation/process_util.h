@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -106,6 +107,20 @@ inline std::string run_folder_of(int domain) {
     if (at != std::string::npos && end != std::string::npos && end > at) return cmd.substr(at + flag.size(), end - at - flag.size());
   }
   return "";
+}
+
+// The run folder a launcher's log says it kept ("run folder kept: DIR"),
+// removed; "" if the log names none. (A failed or interrupted run keeps
+// its folder for the user; a test removes the one it made.)
+inline std::string remove_kept_run_folder(const std::string& log) {
+  const std::string kept = "run folder kept: ";
+  const size_t at = log.find(kept);
+  if (at == std::string::npos) return "";
+  const std::string folder = log.substr(at + kept.size(), log.find('\n', at) - at - kept.size());
+  if (folder.rfind("/tmp/antsar-run-", 0) != 0) return "";
+  std::error_code ec;
+  std::filesystem::remove_all(folder, ec);
+  return folder;
 }
 
 // Polls until no process of domain `domain` is left (true) or 10 s passed.

@@ -70,11 +70,7 @@ TEST(Roles, AHostThatNeverComesIsNamedByItsAgentIds) {
             std::string::npos)
       << log;
   EXPECT_TRUE(test::none_left(domain));
-  const std::string kept = "run folder kept: ";  // with the logs it names
-  const size_t at = log.find(kept);
-  ASSERT_NE(at, std::string::npos) << log;
-  const std::string folder = log.substr(at + kept.size(), log.find('\n', at) - at - kept.size());
-  if (folder.rfind("/tmp/antsar-run-", 0) == 0) std::filesystem::remove_all(folder);
+  EXPECT_FALSE(test::remove_kept_run_folder(log).empty()) << log;  // with the logs it names
 }
 
 TEST(Roles, BadRolesAreRefusedBeforeAnythingStarts) {

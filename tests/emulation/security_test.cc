@@ -187,11 +187,7 @@ TEST(Secure, WhatCycloneRefusesStopsTheRunWithTheProcessNamed) {
   EXPECT_NE(o.log.find("antsar run: error: the world refused to start"), std::string::npos) << o.log;
   EXPECT_NE(o.log.find("Cyclone refused the secured participant"), std::string::npos) << o.log;
   EXPECT_TRUE(o.result.is_null());
-  const std::string kept = "run folder kept: ";  // with the world's log, named for the user
-  const size_t at = o.log.find(kept);
-  ASSERT_NE(at, std::string::npos) << o.log;
-  const std::string folder = o.log.substr(at + kept.size(), o.log.find('\n', at) - at - kept.size());
-  if (folder.rfind("/tmp/antsar-run-", 0) == 0) fs::remove_all(folder);
+  EXPECT_FALSE(test::remove_kept_run_folder(o.log).empty()) << o.log;  // with the world's log, named for the user
 }
 
 TEST(Secure, BenchEmulationMeasuresSecuredRuns) {
