@@ -104,7 +104,6 @@ class AgentNode {
   void send_pheromones(int64_t tick);
   void receive_pheromones(int64_t tick);
   void take_pheromones();
-  bool valid(const antsar_Pheromone& m, int64_t tick) const;
   void take_one(const antsar_Pheromone& m);
   bool accept(const Inbound& m, int receiver) const;
   void merge_delayed(int64_t tick, bool all);
@@ -146,6 +145,10 @@ class AgentNode {
   int64_t tick_ = -1;
   bool done_ = false;
   uint64_t samples_in_ = 0, accepted_ = 0, rejected_ = 0, filtered_ = 0;
+  // What made this process's ticks differ from antsar sim's: messages still
+  // missing at a deadline, and messages the fault layer lost, delayed or
+  // duplicated.
+  uint64_t missing_ = 0, faults_acted_ = 0;
   Clk::time_point last_status_{};
 };
 
@@ -211,7 +214,7 @@ void AgentNode::take_pheromones() {
     // sequence longer than the map) drops it, counted and logged.
     bool ok = d.run == opt_.run && d.first == first_ && d.tick >= 1 && d.tick <= tick_ + 1 &&
               d.messages._length <= static_cast<uint32_t>(4 * s_.agents * count_ + 16);
-    for (const antsar_Pheromone& m : dds::view(d.messages)) ok = ok && valid(m, d.tick);
+    for (const antsar_Pheromone& m : dds::view(d.messages)) ok = ok && emu::valid_pheromone(m, d.tick, s_.agents, static_cast<uint32_t>(width_ * height_));
     if (!ok) {
       ++rejected_;
       spdlog::warn("agents {}+: dropped a malformed delivery (tick {}, {} messages)", first_, d.tick,
@@ -221,17 +224,6 @@ void AgentNode::take_pheromones() {
     delivered_.insert(d.tick);
     for (const antsar_Pheromone& m : dds::view(d.messages)) take_one(m);
   });
-}
-
-bool AgentNode::valid(const antsar_Pheromone& m, int64_t tick) const {
-  const auto cells = static_cast<uint32_t>(width_ * height_);
-  if (m.tick != tick || m.sender >= s_.agents || m.kind > dds::kPheromoneCatchUp || m.entries._length > cells)
-    return false;
-  if ((m.kind == dds::kPheromoneCatchUp) != (m.receiver != dds::kBroadcast)) return false;
-  if (m.receiver != dds::kBroadcast && m.receiver >= s_.agents) return false;
-  for (const auto& e : dds::view(m.entries))
-    if (e.cell >= cells || !(e.value >= 0.0f) || std::isinf(e.value)) return false;
-  return true;
 }
 
 void AgentNode::take_one(const antsar_Pheromone& m) {
@@ -271,7 +263,10 @@ void AgentNode::send_pheromones(int64_t tick) {
     out.push_back({sender, static_cast<uint16_t>(receiver), kind, first, n});
     ++h.sent;
     h.bytes += message_bytes(static_cast<int64_t>(n));
-    if (faults_.duplicated(sender, receiver, tick, kind)) out.push_back(out.back());
+    if (faults_.duplicated(sender, receiver, tick, kind)) {
+      out.push_back(out.back());
+      ++faults_acted_;
+    }
   };
   for (auto& hp : team_) {
     Hosted& h = *hp;
@@ -326,8 +321,10 @@ void AgentNode::receive_pheromones(int64_t tick) {
     const int me = h.ctrl.id();
     for (int j : h.neighbours)
       if (!faults_.lost(j, me, tick, dds::kPheromoneDeposit)) expected[k].insert({j, dds::kPheromoneDeposit});
+      else ++faults_acted_;
     for (int j : h.newcomers)
       if (!faults_.lost(j, me, tick, dds::kPheromoneCatchUp)) expected[k].insert({j, dds::kPheromoneCatchUp});
+      else ++faults_acted_;
   }
   auto missing = [&] {
     size_t n = 0;
@@ -356,6 +353,7 @@ void AgentNode::receive_pheromones(int64_t tick) {
           if (expected[k].erase({m.sender, m.kind}) > 0) ++accepted_;
           const int d = faults_.delay(m.sender, me, tick, m.kind);
           if (d > 0) {
+            ++faults_acted_;
             delayed_.push_back({Clk::now() + std::chrono::milliseconds(d), me, m.entries});
           } else {
             h.dropped_entries += h.ctrl.receive(m.entries, static_cast<uint32_t>(tick));
@@ -369,6 +367,7 @@ void AgentNode::receive_pheromones(int64_t tick) {
     if (!wait || missing() == 0 || delivered_.count(tick) || Clk::now() > deadline) break;
     deliveries_.wait_until(std::min(deadline, after_ms(50)));
   }
+  missing_ += missing();
   if (missing() > 0) spdlog::debug("agents {}+: {} pheromone messages missing at tick {}", first_, missing(), tick);
   inbox_.erase(inbox_.begin(), inbox_.lower_bound(tick + 1));
   delivered_.erase(delivered_.begin(), delivered_.lower_bound(tick + 1));
@@ -394,7 +393,7 @@ bool AgentNode::await_orders(int64_t tick) {
   const auto deadline = after_ms(opt_.orders_wait_ms());
   while (true) {
     orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
-      if (m.run != opt_.run || m.states._length != static_cast<uint32_t>(s_.agents)) {
+      if (!emu::valid_orders(m, opt_.run, s_.agents, width_, height_)) {
         ++rejected_;
         return;
       }
@@ -519,6 +518,8 @@ void AgentNode::report() {
     r.samples_accepted = first ? accepted_ : 0;
     r.samples_rejected = first ? rejected_ : 0;
     r.samples_filtered = first ? filtered_ : 0;
+    r.messages_missing = first ? missing_ : 0;
+    r.faults_acted = first ? faults_acted_ : 0;
     r.hovers = h.hovers;
     dds::borrow(r.known_at_discovery, h.known_at_disc);
     reports_.write(r);

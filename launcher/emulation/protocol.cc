@@ -1,6 +1,7 @@
 #include "launcher/emulation/protocol.h"
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <ctime>
 #include <filesystem>
@@ -165,6 +166,30 @@ bool valid_world_tick(const antsar_WorldTick& t, int first, int count, int agent
       return false;
     if (!ids_ok(a.neighbours) || !ids_ok(a.newcomers)) return false;
   }
+  return true;
+}
+
+bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, int height) {
+  if (m.run != run || m.states._length != static_cast<uint32_t>(agents) || m.phase > static_cast<uint8_t>(Phase::Done))
+    return false;
+  for (uint8_t st : dds::view(m.states))
+    if (st > static_cast<uint8_t>(AgentState::Home)) return false;
+  const auto ids_ok = [agents](const auto& seq) {
+    for (uint16_t id : dds::view(seq))
+      if (id >= agents) return false;
+    return true;
+  };
+  if (!ids_ok(m.stop) || !ids_ok(m.hold) || !ids_ok(m.release) || !ids_ok(m.resume) || !ids_ok(m.route)) return false;
+  if (m.target_agent < -1 || m.target_agent >= agents) return false;
+  return !m.has_point || (m.point_x >= 0 && m.point_y >= 0 && m.point_x < width && m.point_y < height);
+}
+
+bool valid_pheromone(const antsar_Pheromone& m, int64_t tick, int agents, uint32_t cells) {
+  const bool shape = (m.kind == dds::kPheromoneDeposit && m.receiver == dds::kBroadcast && m.entries._length == 1) ||
+                     (m.kind == dds::kPheromoneCatchUp && m.receiver < agents && m.entries._length <= cells);
+  if (m.tick != tick || m.sender >= agents || !shape) return false;
+  for (const auto& e : dds::view(m.entries))
+    if (e.cell >= cells || !(e.value >= 0.0f) || std::isinf(e.value)) return false;
   return true;
 }
 

@@ -161,6 +161,19 @@ OrdersMsg orders_from_idl(const antsar_Orders& m);
 // whole, never half applied.
 bool valid_world_tick(const antsar_WorldTick& t, int first, int count, int agents, int width, int height);
 
+// Whether an Orders sample is whole and well-formed for run `run` of a
+// team of `agents` on a width x height grid: every agent's state, a phase,
+// ids of the team only, a relay point on the grid. Anything else is
+// dropped and counted, never applied.
+bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, int height);
+
+// Whether one pheromone message is whole and well-formed for tick `tick`
+// of a team of `agents` on a grid of `cells` cells: a deposit (one entry,
+// to everyone) or a catch-up (to one agent), from an agent of the team,
+// each entry on the grid with a finite value >= 0. The medium and the
+// agents drop, and count, every message that is not.
+bool valid_pheromone(const antsar_Pheromone& m, int64_t tick, int agents, uint32_t cells);
+
 // Whether the agents send HomeReports after the exchange of tick t: when the
 // relay's mission will ask (Mission::wants_reports), as the tick shows it:
 // Phase II, or a searching agent on T.

@@ -59,6 +59,8 @@ json run_sim(const std::vector<std::string>& flags) {
 
 void expect_same(json sim, json run) {
   ASSERT_TRUE(run.contains("emulation"));
+  // A run that is the deterministic one says so.
+  EXPECT_TRUE(run["emulation"]["deterministic"].get<bool>()) << run["emulation"]["nondeterminism"].dump();
   run.erase("emulation");  // timings and counters of the emulation only
   sim.erase("engine");      // how the in-process engine stored its maps
   EXPECT_EQ(sim.dump(1), run.dump(1));
@@ -142,6 +144,8 @@ TEST(Emulation, KilledAgentMidSearchIsDroppedAndTheRunGoesOn) {
   EXPECT_EQ(code, 0);
   EXPECT_TRUE(run["found"].get<bool>());
   ASSERT_EQ(run["emulation"]["dead_agents"].size(), 1u);
+  EXPECT_FALSE(run["emulation"]["deterministic"].get<bool>());
+  EXPECT_EQ(run["emulation"]["nondeterminism"]["agents_dead"], 1);
   const json& dead = run["emulation"]["dead_agents"][0];
   EXPECT_EQ(dead["agent"], 3);
   EXPECT_GE(dead["tick"].get<int>(), 20);
@@ -229,6 +233,8 @@ TEST(Emulation, TwentyPercentLossStillFindsAndCloses) {
   EXPECT_TRUE(run["found"].get<bool>());
   EXPECT_TRUE(run["phase2"]["closed"].get<bool>());
   EXPECT_TRUE(run["ok"].get<bool>());
+  EXPECT_FALSE(run["emulation"]["deterministic"].get<bool>());
+  EXPECT_GT(run["emulation"]["nondeterminism"]["faults_acted"].get<int>(), 0);
   // Loss means fewer accepted samples than the same run without loss sends.
   EXPECT_LT(run["emulation"]["pheromone_samples_accepted"].get<double>(),
             run["messages"]["sent"].get<double>() * 20);
@@ -267,6 +273,7 @@ TEST(Emulation, FreeRunClockFinishes) {
   EXPECT_EQ(code, 0);
   EXPECT_TRUE(run["found"].get<bool>());
   EXPECT_EQ(run["emulation"]["clock"], "free");
+  EXPECT_FALSE(run["emulation"]["deterministic"].get<bool>()) << "a free-running clock is never the sim's run";
 }
 
 TEST(Emulation, AnAgentThatMissesTheDeadlineHoversAndTheRunGoesOn) {
@@ -280,6 +287,54 @@ TEST(Emulation, AnAgentThatMissesTheDeadlineHoversAndTheRunGoesOn) {
   EXPECT_TRUE(run["ok"].get<bool>());
   EXPECT_GE(run["emulation"]["hovers"].get<int>(), 1);
   EXPECT_TRUE(run["emulation"]["dead_agents"].empty());
+  EXPECT_FALSE(run["emulation"]["deterministic"].get<bool>());
+  EXPECT_GE(run["emulation"]["nondeterminism"]["moves_past_deadline"].get<int>(), 1);
+}
+
+// A process paused (SIGSTOP) in mid-run and resumed: the run never passes
+// for the deterministic one unless it is. Pausing an agent process past
+// the 300 ms deadline makes the world go on without its move, which the
+// result must say; pausing the world is allowed to change nothing, but if
+// the result claims to be the deterministic run, it must equal antsar sim's.
+void pause_mid_run(const std::string& process, int domain, json& run) {
+  const std::vector<std::string> flags = {"--preset", "M3", "--agents", "6", "--max-ticks", "6000", "--walls",
+                                          "penetrable"};
+  const std::string json_path = temp("pause-" + std::to_string(domain) + ".json");
+  std::vector<std::string> args = {bin("antsar"), "run", "--domain", std::to_string(domain), "--json", json_path,
+                                   "--quiet", "--timeout-ms", "300"};
+  args.insert(args.end(), flags.begin(), flags.end());
+  test::Proc p = test::start(args, temp("pause-" + std::to_string(domain) + ".log"));
+  const std::vector<std::string> needles = {process, "--domain " + std::to_string(domain) + " "};
+  std::vector<pid_t> target;
+  for (int i = 0; i < 500 && target.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    target = test::processes_with(needles);
+  }
+  ASSERT_FALSE(target.empty()) << process;  // the world, or the first agent process seen
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // into the run
+  kill(target[0], SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  kill(target[0], SIGCONT);
+  test::wait_for(p, std::chrono::seconds(120));
+  EXPECT_TRUE(test::none_left(domain));
+  const std::string text = test::slurp(json_path);
+  ASSERT_FALSE(text.empty()) << "no result";
+  run = json::parse(text);
+  if (run["emulation"]["deterministic"].get<bool>()) expect_same(run_sim(flags), run);
+}
+
+TEST(Emulation, AnAgentPausedPastTheDeadlineMakesTheRunNotDeterministic) {
+  json run;
+  pause_mid_run("antsar-agent", 62, run);
+  ASSERT_TRUE(run.contains("emulation"));
+  EXPECT_FALSE(run["emulation"]["deterministic"].get<bool>());
+  EXPECT_GE(run["emulation"]["nondeterminism"]["moves_past_deadline"].get<int>(), 1);
+}
+
+TEST(Emulation, APausedWorldNeverPassesForTheDeterministicRunUnlessItIsOne) {
+  json run;
+  pause_mid_run("antsar-world", 63, run);
+  ASSERT_TRUE(run.contains("emulation"));
 }
 
 // Starts `antsar run` with 6 agents on M3 (a run long enough to act on)

@@ -141,6 +141,7 @@ class WorldServer {
   double coverage_at_disc_ = 0;
   std::vector<Cell> route_cells_;
   uint64_t hovers_ = 0, bad_moves_ = 0, bad_orders_ = 0;
+  std::string nondeterminism_;  // why the run may differ from antsar sim's ("": it does not)
   // Samples from a writer that is no agent process's, whose ids are not
   // its process's, or of a participant that does not hold the partition
   // (see Senders): dropped whole.
@@ -386,7 +387,7 @@ bool WorldServer::await_orders(int64_t tick) {
   bool got = false;
   while (true) {
     orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
-      if (m.run != opt_.run || m.states._length != static_cast<uint32_t>(n()) || m.tick > tick) {
+      if (m.tick > tick || !emu::valid_orders(m, opt_.run, n(), grid_.width(), grid_.height())) {
         ++bad_orders_;
         return;
       }
@@ -433,11 +434,7 @@ void WorldServer::forward_pheromones(int64_t tick) {
   // (duplicates too) and struck off what the tick expects.
   const auto take_pheromone = [&](const antsar_Pheromone& m) {
     ++medium_in_;
-    bool ok = m.tick == tick && m.sender < n() && m.entries._length <= cells &&
-              ((m.kind == dds::kPheromoneDeposit && m.receiver == dds::kBroadcast && m.entries._length == 1) ||
-               (m.kind == dds::kPheromoneCatchUp && m.receiver < n()));
-    for (const auto& e : dds::view(m.entries))
-      ok = ok && e.cell < cells && e.value >= 0.0f && !std::isinf(e.value);
+    const bool ok = emu::valid_pheromone(m, tick, n(), cells);
     if (!ok) {
       if (++medium_bad_ <= 10)
         spdlog::warn("antsar-world: medium dropped a malformed pheromone sample (sender {}, tick {}, {} entries)",
@@ -671,6 +668,33 @@ RunResult WorldServer::assemble(int64_t ticks) {
   e["pheromone_samples_rejected"] = samples_bad;
   e["pheromone_samples_filtered"] = samples_filtered;
   e["agent_hovers"] = agent_hovers;
+  // Honest determinism: every way this run's ticks can differ from antsar
+  // sim's, counted. The run is the deterministic one (deterministic: true)
+  // only in lockstep with every count 0.
+  uint64_t messages_missing = 0, faults_acted = 0;
+  for (const Report& rep : reports_in_) {
+    messages_missing += rep.r.messages_missing;
+    faults_acted += rep.r.faults_acted;
+  }
+  const nlohmann::json why = {{"moves_past_deadline", hovers_},
+                              {"agent_hovers", agent_hovers},
+                              {"medium_messages_missing", medium_missing_},
+                              {"agent_messages_missing", messages_missing},
+                              {"pheromone_samples_late", samples_filtered},
+                              {"relay_reports_missing", last_orders_.reports_missing},
+                              {"agents_dead", deaths_.size()},
+                              {"final_reports_missing", missing},
+                              {"faults_acted", faults_acted}};
+  bool deterministic = opt_.clock == Clock::Lockstep;
+  std::string because = deterministic ? "" : "free-running clock";
+  for (const auto& [what, count] : why.items()) {
+    if (count.get<uint64_t>() == 0) continue;
+    deterministic = false;
+    because += (because.empty() ? "" : ", ") + what + " " + std::to_string(count.get<uint64_t>());
+  }
+  e["deterministic"] = deterministic;
+  e["nondeterminism"] = why;
+  nondeterminism_ = because;
   r.extra_json = e.dump();
   return r;
 }
@@ -729,7 +753,10 @@ int WorldServer::run() {
   const RunResult r = assemble(tick);
   if (!out_.json.empty()) write_text_file(out_.json, result_json(r) + "\n");
   if (!out_.svg.empty()) write_text_file(out_.svg, run_svg(grid_, r));
-  if (!out_.summary.empty()) write_text_file(out_.summary, result_summary(r));
+  if (!out_.summary.empty())
+    write_text_file(out_.summary, result_summary(r) + "emulation: " +
+                                      (nondeterminism_.empty() ? "deterministic (the run antsar sim gives)"
+                                                               : "not deterministic: " + nondeterminism_) + "\n");
   antsar_RunResult rr{};
   rr.run = opt_.run;
   const std::string text = result_json(r, -1);
