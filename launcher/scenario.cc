@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <cstdio>
 #include <sstream>
 #include <toml++/toml.h>
 #include <unistd.h>
@@ -31,7 +32,7 @@ struct Key {
 std::string fmt_double(double v) {
   std::ostringstream o;
   o.precision(17);
-  o << v;
+  o << (v == 0.0 ? 0.0 : v);  // -0 is 0 (TOML reads "-0" as the integer 0)
   return o.str();
 }
 
@@ -401,6 +402,31 @@ Scenario load_scenario(const std::string& path, Scenario base) {
   return parse_scenario(f.text, path, std::move(base));
 }
 
+namespace {
+
+// v as a TOML basic string: quotes, backslashes and control characters
+// escaped. (toml++ writes a value holding a line break as a multi-line
+// string, whose first line break a reader then drops.)
+std::string toml_basic_string(const std::string& v) {
+  std::string q = "\"";
+  for (const char ch : v) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      q += '\\';
+      q += ch;
+    } else if (c < 0x20 || c == 0x7f) {
+      char u[8];
+      std::snprintf(u, sizeof u, "\\u%04X", c);
+      q += u;
+    } else {
+      q += ch;
+    }
+  }
+  return q + "\"";
+}
+
+}  // namespace
+
 std::string scenario_toml(const Scenario& s) {
   static const std::set<std::string> strings = {"preset", "maze", "model", "walls", "stop_after", "relay_rule",
                                                 "relay_motion"};
@@ -412,11 +438,7 @@ std::string scenario_toml(const Scenario& s) {
       out += k.key + " = [" + v + "]\n";
     } else if (strings.count(k.key)) {
       if (v.empty()) continue;
-      toml::table t;
-      t.insert(k.key, v);
-      std::ostringstream o;
-      o << t;
-      out += o.str() + "\n";
+      out += k.key + " = " + toml_basic_string(v) + "\n";
     } else {
       out += k.key + " = " + v + "\n";
     }

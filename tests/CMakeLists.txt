@@ -60,3 +60,47 @@ if(ANTSAR_BENCH AND TARGET antsar_engine)
   target_link_libraries(antsar_bench PRIVATE antsar_engine benchmark::benchmark)
   target_include_directories(antsar_bench PRIVATE ${PROJECT_SOURCE_DIR})
 endif()
+
+# Fuzzing (tests/fuzz): the libFuzzer targets need clang, so they are built
+# by a second, instrumented build of this project in build/fuzz; each runs
+# for a fixed budget from its seed corpus as one test. Skipped, with a
+# message, where clang or its fuzzer runtime is missing (scripts/setup
+# installs both).
+set(ANTSAR_FUZZ_SECONDS 8 CACHE STRING "Seconds each fuzz target runs in the test suite")
+find_program(ANTSAR_CLANGXX NAMES clang++)
+find_program(ANTSAR_CLANG NAMES clang)
+set(antsar_fuzz_ok FALSE)
+if(ANTSAR_CLANGXX AND ANTSAR_CLANG AND TARGET antsar_emulation)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cc
+       "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
+  execute_process(COMMAND ${ANTSAR_CLANGXX} -fsanitize=fuzzer,address ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cc
+                          -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe
+                  RESULT_VARIABLE antsar_fuzz_probe OUTPUT_QUIET ERROR_QUIET)
+  if(antsar_fuzz_probe EQUAL 0)
+    set(antsar_fuzz_ok TRUE)
+  endif()
+endif()
+if(antsar_fuzz_ok)
+  include(ExternalProject)
+  ExternalProject_Add(antsar_fuzz
+    SOURCE_DIR ${PROJECT_SOURCE_DIR}
+    BINARY_DIR ${PROJECT_BINARY_DIR}/fuzz
+    CMAKE_GENERATOR ${CMAKE_GENERATOR}
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${ANTSAR_CLANGXX} -DCMAKE_C_COMPILER=${ANTSAR_CLANG}
+               -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTSAR_FUZZ=ON
+    BUILD_COMMAND ${CMAKE_COMMAND} --build <BINARY_DIR> --target fuzz_all
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON)
+  foreach(name maze scenario experiment samples)
+    set(dict ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.dict)
+    if(NOT EXISTS ${dict})
+      set(dict "")
+    endif()
+    add_test(NAME Fuzz.${name}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_BINARY_DIR}/fuzz/bin/fuzz_${name}
+              ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name} ${ANTSAR_FUZZ_SECONDS} ${dict})
+    set_tests_properties(Fuzz.${name} PROPERTIES TIMEOUT 120)
+  endforeach()
+else()
+  message(STATUS "antsar: clang with libFuzzer not found: the fuzz targets (tests/fuzz) are not built")
+endif()

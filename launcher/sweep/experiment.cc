@@ -557,7 +557,9 @@ void apply_overrides(Experiment& e, const Overrides& o, const Backend& backend) 
       for (int l = 0; l < *o.layouts; ++l) part.layouts.push_back(l);
     }
     if (o.repetitions && part.kind == Kind::Run) part.repetitions = *o.repetitions;
-    for (auto& [k, v] : o.set) {
+    for (const Param& kv : o.set) {
+      const std::string& k = kv.first;
+      const std::string& v = kv.second;
       auto swept = part.swept_keys();
       if (std::find(swept.begin(), swept.end(), k) != swept.end())
         throw SweepError("--set " + k + ": '" + k + "' is swept by part '" + part.name + "'");

@@ -45,6 +45,29 @@ TEST(Scenario, TomlSetsEveryKindOfValue) {
   EXPECT_EQ(s.seed, 99u);
 }
 
+// antsar run hands every process its scenario as scenario_toml(): a maze
+// path holding any character must come back the same (found by
+// tests/fuzz/fuzz_scenario: a line break came back as an empty path).
+TEST(Scenario, TomlTextOfAScenarioParsesBackToTheSameScenario) {
+  for (const std::string path : {std::string("mazes/a b.maze"), std::string("\n"), std::string("a\nb"),
+                                 std::string("q\"uote\\back"), std::string("tab\there\x01\x7f"),
+                                 std::string("caf\xc3\xa9")}) {
+    Scenario s;
+    s.maze_file = path;
+    s.agents = 7;
+    const std::string text = scenario_toml(s);
+    const Scenario back = parse_scenario(text, "back.toml");
+    EXPECT_EQ(back.maze_file, path) << text;
+    EXPECT_EQ(scenario_toml(back), text);
+  }
+}
+
+TEST(Scenario, MinusZeroIsZero) {
+  const Scenario s = parse_scenario("evaporation = -0.0\ncap = -0.0\n", "z.toml");
+  EXPECT_EQ(get_param(s, "evaporation"), "0");
+  EXPECT_EQ(scenario_toml(parse_scenario(scenario_toml(s), "again.toml")), scenario_toml(s));
+}
+
 TEST(Scenario, UnknownKeyNamesFileLineAndColumn) {
   EXPECT_EQ(error_of("agents = 3\n  agnets = 4\n"), "exp.toml:2:3: unknown key 'agnets'");
 }
