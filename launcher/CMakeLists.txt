@@ -1,6 +1,7 @@
 # The in-process engine (shared with the DDS emulation) and the CLI.
 add_library(antsar_engine
   scenario.cc
+  fault_schedule.cc
   scenario_options.cc
   result.cc
   world_state.cc

@@ -6,6 +6,7 @@
 
 
 #include "agent/controller.h"
+#include "launcher/fault_schedule.h"
 #include "launcher/medium.h"
 #include "launcher/mission.h"
 #include "launcher/team.h"
@@ -34,6 +35,12 @@ class Engine {
         reports_([this](int id) { return id >= 0 && id < n() ? &team_[id] : nullptr; }),
         alive_(s.agents, true), participating_(s.agents, true), dirs_(s.agents), deposits_(grid_.size()),
         placed_(s.agents, 0), cursors_(static_cast<size_t>(s.agents) * s.agents, 0) {
+    for (size_t k = 0; k < s.faults.size(); ++k) {
+      const FaultSpec& f = s.faults[k];
+      if (f.needs_processes())
+        throw ScenarioError("faults: '" + format_fault(f) + "' acts on processes or DDS messages: antsar run only");
+      r_.faults.push_back({format_fault(f), -1, fault_agents(f, s.agents, s.seed, static_cast<int>(k) + 1), 0});
+    }
     inbox_.reserve(team_.size());
     for (const auto& a : team_) inbox_.emplace_back(a.map());
     medium_.update(world_.positions(), participating_);  // tick 0: everyone at S
@@ -46,6 +53,7 @@ class Engine {
   void move(uint32_t tick);
   void share(uint32_t tick);
   void carry_out(const Orders& orders, int64_t tick);
+  bool act_on_faults(const Orders& orders, int64_t tick);
   void note_map_storage(int64_t tick);
   double team_energy() const {
     double e = 0;
@@ -93,12 +101,32 @@ void for_each_agent(int n, int threads, Fn fn) {
   for (int i = 0; i < n; ++i) fn(i);
 }
 
+// A dead agent (a kill fault) stays where it fell and spends nothing.
 void Engine::move(uint32_t tick) {
-  for_each_agent(n(), options_.threads, [&](int i) { dirs_[i] = team_[i].decide(world_.sense(i)); });
+  for_each_agent(n(), options_.threads, [&](int i) {
+    if (alive_[i]) dirs_[i] = team_[i].decide(world_.sense(i));
+  });
   for (int i = 0; i < n(); ++i) {
-    if (team_[i].state() != AgentState::Home) dirs_[i] = world_.apply(i, dirs_[i]);
+    if (alive_[i] && team_[i].state() != AgentState::Home) dirs_[i] = world_.apply(i, dirs_[i]);
   }
-  for_each_agent(n(), options_.threads, [&](int i) { team_[i].moved(dirs_[i], world_.position(i), tick); });
+  for_each_agent(n(), options_.threads, [&](int i) {
+    if (alive_[i]) team_[i].moved(dirs_[i], world_.position(i), tick);
+  });
+}
+
+// Kill faults due at the end of this tick (after its orders); true if
+// nobody is left alive.
+bool Engine::act_on_faults(const Orders& orders, int64_t tick) {
+  for (size_t k = 0; k < r_.faults.size(); ++k) {
+    RunResult::FaultRecord& rec = r_.faults[k];
+    if (rec.tick >= 0 || !scenario_.faults[k].due(tick, orders.discovered, orders.closed)) continue;
+    rec.tick = tick;
+    for (int a : rec.agents) {
+      rec.killed += alive_[a];
+      alive_[a] = false;
+    }
+  }
+  return std::find(alive_.begin(), alive_.end(), true) == alive_.end();
 }
 
 // Own deposits to everyone in range; catch-ups to peers that just came into
@@ -212,6 +240,7 @@ void Engine::carry_out(const Orders& orders, int64_t tick) {
   if (orders.commands() || orders.relay_point != point_in_force_) {
     point_in_force_ = orders.relay_point;
     for (int i = 0; i < n(); ++i) {
+      if (!alive_[i]) continue;
       if (!obey(team_[i], orders, world_.position(i))) {
         mission_.stranded(i);  // its map knows no way home: it stays as a relay
         ++r_.ret.stranded;
@@ -253,13 +282,19 @@ void Engine::note_map_storage(int64_t tick) {
 
 RunResult Engine::run() {
   int64_t tick = 0;
+  bool everyone_gone = false;
   while (mission_.phase() != Phase::Done) {
     ++tick;
     const auto t = static_cast<uint32_t>(tick);
     move(t);
     if (scenario_.sharing) share(t);
-    carry_out(mission_.after_tick(tick, world_.positions(), alive_, reports_), tick);
+    const Orders orders = mission_.after_tick(tick, world_.positions(), alive_, reports_);
+    carry_out(orders, tick);
     note_map_storage(tick);
+    if (!r_.faults.empty() && act_on_faults(orders, tick)) {
+      everyone_gone = true;
+      break;
+    }
     if (options_.progress && options_.progress_every > 0 && tick % options_.progress_every == 0) {
       Progress p;
       p.tick = tick;
@@ -271,7 +306,7 @@ RunResult Engine::run() {
     }
   }
   r_.ticks = tick;
-  r_.reason = mission_.reason();
+  r_.reason = everyone_gone ? "every agent is gone" : mission_.reason();
   r_.ok = r_.reason == "ok";
   if (r_.phase2.closed) {
     r_.ret.ticks = tick - mission_.closed_tick();

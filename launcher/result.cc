@@ -21,6 +21,7 @@ nlohmann::json scenario_json(const Scenario& s) {
   nlohmann::json j = nlohmann::json::object();
   for (const ParamInfo& k : scenario_keys()) {
     const std::string v = get_param(s, k.key);
+    if (k.key == "faults" && v.empty()) continue;  // only a run with faults names them
     j[k.key] = v;
   }
   // Typed where it helps scripts.
@@ -134,6 +135,15 @@ std::string result_json(const RunResult& r, int indent) {
     }
     j["engine"] = e;
   }
+  if (!r.faults.empty()) {
+    nlohmann::json f = nlohmann::json::array();
+    for (const auto& x : r.faults) {
+      nlohmann::json one = {{"fault", x.fault}, {"tick", x.tick}};
+      if (!x.agents.empty()) one["agents"] = x.agents, one["killed"] = x.killed;
+      f.push_back(one);
+    }
+    j["faults"] = f;
+  }
   if (!r.extra_json.empty()) j["emulation"] = nlohmann::json::parse(r.extra_json);
   return j.dump(indent);
 }
@@ -174,6 +184,13 @@ std::string result_summary(const RunResult& r) {
     std::snprintf(buf, sizeof buf, "return:   %d agents home in %lld ticks, energy %.1f\n", r.ret.released,
                   static_cast<long long>(r.ret.ticks), r.ret.energy);
     o << buf;
+  }
+  for (const auto& f : r.faults) {
+    o << "fault:    " << f.fault << ": ";
+    if (f.tick < 0) o << "never came";
+    else o << "at tick " << f.tick;
+    if (!f.agents.empty()) o << ", " << f.killed << " of its " << f.agents.size() << " agents killed";
+    o << "\n";
   }
   char buf[160];
   std::snprintf(buf, sizeof buf, "messages: %lld sent (%.1f per agent), %lld bytes\n",

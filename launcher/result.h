@@ -74,6 +74,18 @@ struct RunResult {
     std::string widened_because;
   } engine;
 
+  // The scenario's faults as they acted, in schedule order (in the JSON as
+  // "faults" when the scenario has any): the tick each acted at (-1: it
+  // never came, e.g. "at discovery" in a run that found no one) and, for a
+  // kill, the agents it named and how many of them were still alive.
+  struct FaultRecord {
+    std::string fault;
+    int64_t tick = -1;
+    std::vector<int> agents;
+    int killed = 0;
+  };
+  std::vector<FaultRecord> faults;
+
   // Extra JSON object text (e.g. the emulation's own figures), written
   // under "emulation" when not empty.
   std::string extra_json;

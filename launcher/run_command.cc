@@ -502,7 +502,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
 
   const auto started = Clock::now();
   int world_status = -1, relay_status = -1;
-  bool interrupted = false, timed_out = false, relay_died = false, stuck = false;
+  bool interrupted = false, timed_out = false, relay_died = false, stuck = false, world_died = false;
   // A secured process that refused its identity: the run does not start.
   std::string refused;
   const auto refused_why = [&](const Child& c) {
@@ -590,6 +590,19 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     std::fprintf(stderr, "antsar run: --roles %s: %zu process(es) ended, %d of them not cleanly%s\n", rs.roles.c_str(),
                  kids.size(), failed, failed ? "; see their logs" : "");
     code = failed ? 1 : 0;
+  } else if (WIFSIGNALED(world_status) && WTERMSIG(world_status) == SIGKILL) {
+    // Killed (a fault of the schedule, or from outside): a result that says
+    // so, and the logs kept, as for the relay.
+    std::fprintf(stderr, "antsar run: the world-server died (%s); the run ends: world died\n",
+                 describe(world_status).c_str());
+    nlohmann::json j = {{"ok", false},
+                        {"found", false},
+                        {"reason", "world died"},
+                        {"emulation", {{"world_status", describe(world_status)}}}};
+    std::ofstream(json_file) << j.dump(2) << "\n";
+    if (rs.json == "-") std::cout << j.dump(2) << "\n";
+    world_died = true;
+    code = 1;
   } else if (!WIFEXITED(world_status) || WEXITSTATUS(world_status) > 1) {
     // Its own error line, if its output went to a file.
     const std::string why = rs.quiet ? last_said(logs + "/world.log", "error: ") : "";
@@ -615,7 +628,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   // A run that failed for a scenario reason (exit 1) is an ordinary result;
   // the folder (with the logs, unless --log-dir has them) is kept only when
   // something broke.
-  if (code <= 1 && !relay_died && !never_started) fs::remove_all(dir);
+  if (code <= 1 && !relay_died && !world_died && !never_started) fs::remove_all(dir);
   else std::fprintf(stderr, "antsar run: run folder kept: %s\n", dir.c_str());
   return code;
 }

@@ -259,6 +259,22 @@ const std::vector<Key>& keys() {
                                  "ticks from discovery before an open chain fails; 0 = no limit but max_ticks "
                                  "(default 0)",
                                  0, INT64_MAX, REF(max_relay_ticks)));
+    {
+      Key k;
+      k.info = {"faults", "fault schedule, faults separated by ';': kill 3,7 at 120 | kill 30% at discovery|closure | "
+                          "kill relay|world at T | pause world|relay|agent N at T for MSms | "
+                          "loss P [delay MSms] [jitter MSms] [duplicate P] from T1 to T2 (default none)"};
+      k.set = [](Scenario& s, std::string_view v) -> std::string {
+        try {
+          s.faults = parse_faults(v);
+        } catch (const FaultError& e) {
+          return std::string("faults: ") + e.what();
+        }
+        return "";
+      };
+      k.get = [](const Scenario& s) { return format_faults(s.faults); };
+      t.push_back(k);
+    }
     return t;
   }();
   return table;
@@ -361,6 +377,87 @@ std::string get_param(const Scenario& s, std::string_view key) {
   return k ? k->get(s) : std::string();
 }
 
+namespace {
+
+// [[faults]] tables, each the text form's words as keys:
+//   kind = "kill", agents = [3, 7] | share = 0.3, at = 120 | "discovery" | "closure"
+//   kind = "kill", process = "relay" | "world", at = 200
+//   kind = "pause", process = "world" | "relay" | 4 (an agent), at = 200, ms = 1500
+//   kind = "loss", loss = 0.3, delay_ms, jitter_ms, duplicate, from = 100, to = 400
+std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::string& source) {
+  static const std::set<std::string> known = {"kind", "agents", "share", "at", "process", "ms", "loss",
+                                              "delay_ms", "jitter_ms", "duplicate", "from", "to"};
+  std::vector<FaultSpec> out;
+  for (size_t k = 0; k < tables.size(); ++k) {
+    const toml::table& t = *tables[k].as_table();
+    const std::string at = where(source, t.source());
+    const auto fail = [&](const toml::node& n, const std::string& why) -> std::vector<FaultSpec> {
+      throw ScenarioError(where(source, n.source()) + "faults: fault " + std::to_string(k + 1) + ": " + why);
+    };
+    std::map<std::string, std::string> v;  // key -> its value as a word of the text form
+    for (const auto& [name, node] : t) {
+      const std::string key(name.str());
+      if (!known.count(key)) return fail(node, "unknown key '" + key + "'");
+      if (key == "agents") {
+        const toml::array* a = node.as_array();
+        if (!a || a->empty()) return fail(node, "agents must be a list of ids, like [3, 7]");
+        std::string ids;
+        for (const toml::node& id : *a) {
+          if (!id.is_integer()) return fail(id, "agents must be a list of ids, like [3, 7]");
+          ids += (ids.empty() ? "" : ",") + std::to_string(id.as_integer()->get());
+        }
+        v[key] = ids;
+      } else if (key == "share") {
+        const auto x = node.is_number() ? node.value<double>() : std::nullopt;
+        if (!x) return fail(node, "share must be a number in (0, 1]");
+        char b[32];
+        const auto r = std::to_chars(b, b + sizeof b, *x * 100.0);  // shortest: 0.3 -> 30
+        v[key] = std::string(b, r.ptr) + "%";
+      } else if (const auto text = node.value<std::string>(); text && node.is_string()) {
+        v[key] = *text;
+      } else if (node.is_integer()) {
+        v[key] = std::to_string(node.as_integer()->get());
+      } else if (node.is_floating_point()) {
+        v[key] = fmt_double(node.as_floating_point()->get());
+      } else {
+        return fail(node, key + " must be a string or a number");
+      }
+    }
+    const auto get = [&](const std::string& key) { return v.count(key) ? v[key] : std::string(); };
+    const std::string kind = get("kind");
+    std::string text;
+    if (kind == "kill") {
+      const std::string who = !get("process").empty() ? get("process") : !get("agents").empty() ? get("agents") : get("share");
+      text = "kill " + who + " at " + get("at");
+    } else if (kind == "pause") {
+      const std::string p = get("process");
+      const bool agent = !p.empty() && p != "world" && p != "relay";
+      text = "pause " + std::string(agent ? "agent " : "") + p + " at " + get("at") + " for " + get("ms") + "ms";
+    } else if (kind == "loss") {
+      text = "loss " + get("loss");
+      if (!get("delay_ms").empty()) text += " delay " + get("delay_ms") + "ms";
+      if (!get("jitter_ms").empty()) text += " jitter " + get("jitter_ms") + "ms";
+      if (!get("duplicate").empty()) text += " duplicate " + get("duplicate");
+      text += " from " + get("from") + " to " + get("to");
+    } else {
+      throw ScenarioError(at + "faults: fault " + std::to_string(k + 1) + ": kind must be kill, pause or loss, got '" +
+                          kind + "'");
+    }
+    try {
+      std::vector<FaultSpec> one = parse_faults(text);
+      out.insert(out.end(), one.begin(), one.end());
+    } catch (const FaultError& e) {
+      // The text form's own message, renumbered and placed at the table.
+      std::string why = e.what();
+      why = why.substr(why.find(": ") + 2);
+      throw ScenarioError(at + "faults: fault " + std::to_string(k + 1) + ": " + why);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 Scenario parse_scenario(std::string_view text, const std::string& source, Scenario s) {
   toml::table table;
   try {
@@ -373,6 +470,11 @@ Scenario parse_scenario(std::string_view text, const std::string& source, Scenar
     const std::string key(name.str());
     const Key* k = find_key(key);
     if (!k) throw ScenarioError(where(source, name.source()) + "unknown key '" + key + "'");
+    if (key == "faults" && node.is_array_of_tables()) {  // [[faults]] tables
+      s.faults = faults_of_tables(*node.as_array(), source);
+      at[key] = where(source, node.source());
+      continue;
+    }
     auto text_value = toml_text(node, k->kind);
     if (!text_value) {
       std::ostringstream got;
@@ -429,7 +531,7 @@ std::string toml_basic_string(const std::string& v) {
 
 std::string scenario_toml(const Scenario& s) {
   static const std::set<std::string> strings = {"preset", "maze", "model", "walls", "stop_after", "relay_rule",
-                                                "relay_motion"};
+                                                "relay_motion", "faults"};
   std::string out;
   for (const ParamInfo& k : scenario_keys()) {
     const std::string v = get_param(s, k.key);
@@ -450,6 +552,7 @@ std::optional<ScenarioCheck> check_scenario_key(const Scenario& s) {
   if (s.maze_file.empty() && !find_preset(s.preset)) return ScenarioCheck{"preset", "unknown preset '" + s.preset + "'"};
   if (s.radio.range <= 0) return ScenarioCheck{"range", "must be positive, got " + fmt_double(s.radio.range)};
   if (auto c = weights_out_of_range(s)) return c;
+  if (const std::string f = check_faults(s.faults, s.agents); !f.empty()) return ScenarioCheck{"faults", f};
   return std::nullopt;
 }
 

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "launcher/fault_schedule.h"
 #include "agent/energy.h"
 #include "agent/model.h"
 #include "relay/relay_rules.h"
@@ -44,6 +45,8 @@ struct Scenario {
   RelayRules relay;
   // Ticks from discovery before an open chain fails; 0 = only max_ticks.
   int64_t max_relay_ticks = 0;
+  // What goes wrong, and when (launcher/fault_schedule.h); none by default.
+  std::vector<FaultSpec> faults;
 };
 
 // "file:line:col: message", one line.

@@ -118,6 +118,7 @@ class AgentNode {
   int first_, count_;
   Faults faults_;
   int64_t crash_at_, stall_at_;
+  int64_t discovered_at_ = -1, closed_at_ = -1;  // the ticks whose orders said so
   dds::Participant p_;
   dds::Topic<antsar_Setup> setup_t_;
   dds::Topic<antsar_Orders> orders_t_;
@@ -145,10 +146,10 @@ class AgentNode {
   int64_t tick_ = -1;
   bool done_ = false;
   uint64_t samples_in_ = 0, accepted_ = 0, rejected_ = 0, filtered_ = 0;
-  // What made this process's ticks differ from antsar sim's: messages still
-  // missing at a deadline, and messages the fault layer lost, delayed or
-  // duplicated.
-  uint64_t missing_ = 0, faults_acted_ = 0;
+  // What made this process's ticks differ from antsar sim's: samples too
+  // late for their tick, messages still missing at a deadline, and messages
+  // the fault layer lost, delayed or duplicated.
+  uint64_t missing_ = 0, faults_acted_ = 0, late_ = 0;
   Clk::time_point last_status_{};
 };
 
@@ -231,6 +232,7 @@ void AgentNode::take_one(const antsar_Pheromone& m) {
   if (m.receiver != dds::kBroadcast && !hosts(m.receiver)) return;  // someone else's catch-up
   if (m.tick < tick_) {
     ++filtered_;  // too late for its tick (lockstep deadline passed)
+    ++late_;
     return;
   }
   Inbound in{m.sender, m.receiver, m.kind, m.tick, {}};
@@ -374,6 +376,8 @@ void AgentNode::receive_pheromones(int64_t tick) {
 }
 
 void AgentNode::apply(const OrdersMsg& o) {
+  if (o.orders.discovered) discovered_at_ = o.tick;
+  if (o.orders.closed) closed_at_ = o.tick;
   for (auto& hp : team_) {
     Hosted& h = *hp;
     if (!h.alive) continue;
@@ -518,6 +522,7 @@ void AgentNode::report() {
     r.samples_accepted = first ? accepted_ : 0;
     r.samples_rejected = first ? rejected_ : 0;
     r.samples_filtered = first ? filtered_ : 0;
+    r.samples_late = first ? late_ : 0;
     r.messages_missing = first ? missing_ : 0;
     r.faults_acted = first ? faults_acted_ : 0;
     r.hovers = h.hovers;
@@ -555,6 +560,9 @@ int AgentNode::run() {
       if (t.reports_due) send_home_reports(tick_);
       await_orders(tick_);
     }
+    if (tick_ > 0)
+      emu::act_on_faults(s_, Role::Agent, first_, count_, tick_, discovered_at_ == tick_, closed_at_ == tick_,
+                         "antsar-agent");
     if (crash_at_ >= 0 && tick_ >= crash_at_) {
       std::fprintf(stderr, "antsar-agent %d: crashing at tick %lld as told (--crash-at-tick)\n", first_,
                    static_cast<long long>(tick_));
@@ -610,6 +618,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "antsar-agent: error: --ids %s: not a range of agent ids below %d\n", ids.c_str(), s.agents);
       return 2;
     }
+    faults.add_windows(s.faults);
     AgentNode node(opt, s, first, count, faults, crash_at, stall_at);
     return node.run();
   } catch (const std::exception& e) {

@@ -6,6 +6,9 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
+
+#include "launcher/fault_schedule.h"
 
 namespace antsar::emu {
 
@@ -15,8 +18,18 @@ struct Faults {
   int delay_ms = 0;        // extra latency before a received message is merged
   int jitter_ms = 0;       // uniform +- jitter on top of delay
   uint64_t seed = 1;
+  // Windows of ticks [from, until) in which each setting is raised to the
+  // window's own (the scenario's `loss ... from T1 to T2` faults).
+  struct Window {
+    int64_t from = 0, until = 0;
+    double loss = 0.0, duplicate = 0.0;
+    int delay_ms = 0, jitter_ms = 0;
+  };
+  std::vector<Window> windows;
+  // Adds a window for every Loss fault of the schedule.
+  void add_windows(const std::vector<FaultSpec>& faults);
 
-  bool any() const { return loss > 0 || duplicate > 0 || delay_ms > 0 || jitter_ms > 0; }
+  bool any() const { return loss > 0 || duplicate > 0 || delay_ms > 0 || jitter_ms > 0 || !windows.empty(); }
   bool lost(int sender, int receiver, int64_t tick, int kind) const;
   bool duplicated(int sender, int receiver, int64_t tick, int kind) const;
   int delay(int sender, int receiver, int64_t tick, int kind) const;

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <sys/prctl.h>
 #include <unistd.h>
+#include <cstdio>
+#include <sys/wait.h>
 
 #include "idl/bind.h"
 #include "launcher/network.h"
@@ -167,6 +169,55 @@ bool valid_world_tick(const antsar_WorldTick& t, int first, int count, int agent
     if (!ids_ok(a.neighbours) || !ids_ok(a.newcomers)) return false;
   }
   return true;
+}
+
+namespace {
+
+// Stops this process for `ms` milliseconds: a forked helper (which only
+// sleeps and signals) sends the SIGCONT.
+void pause_self(int ms) {
+  const pid_t me = getpid();
+  const pid_t helper = fork();
+  if (helper == 0) {
+    timespec t{ms / 1000, static_cast<long>(ms % 1000) * 1000000L};
+    while (nanosleep(&t, &t) != 0) {
+    }
+    kill(me, SIGCONT);
+    _exit(0);
+  }
+  if (helper < 0) return;  // no helper, no pause: it would never end
+  raise(SIGSTOP);
+  waitpid(helper, nullptr, 0);
+}
+
+}  // namespace
+
+void act_on_faults(const Scenario& s, Role role, int first, int count, int64_t tick, bool discovered_now,
+                   bool closed_now, const char* program) {
+  const auto mine = [&](const FaultSpec& f, int index) {
+    if (f.kind == FaultSpec::Kind::KillAgents) {
+      if (role != Role::Agent) return false;
+      for (int a : fault_agents(f, s.agents, s.seed, index))
+        if (a >= first && a < first + count) return true;
+      return false;
+    }
+    if (f.kind == FaultSpec::Kind::Loss) return false;
+    switch (f.process) {
+      case FaultSpec::Process::World: return role == Role::World;
+      case FaultSpec::Process::Relay: return role == Role::Relay;
+      case FaultSpec::Process::Agent: return role == Role::Agent && f.agent >= first && f.agent < first + count;
+    }
+    return false;
+  };
+  for (size_t k = 0; k < s.faults.size(); ++k) {
+    const FaultSpec& f = s.faults[k];
+    if (!f.due(tick, discovered_now, closed_now) || !mine(f, static_cast<int>(k) + 1)) continue;
+    std::fprintf(stderr, "%s: fault '%s' acts at tick %lld\n", program, format_fault(f).c_str(),
+                 static_cast<long long>(tick));
+    std::fflush(stderr);
+    if (f.kind == FaultSpec::Kind::Pause) pause_self(f.ms);
+    else raise(SIGKILL);
+  }
 }
 
 bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, int height) {

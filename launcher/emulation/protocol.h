@@ -69,6 +69,17 @@ void watch_parent(int parent_pid);
 // must be up, in that order, before the agent processes start.
 enum class Role { World, Relay, Agent };
 
+// The scenario's faults that are this process's to act on, at the end of
+// tick `tick` (after its orders; discovered_now / closed_now: they said
+// so): SIGKILLs itself for a kill of its role (or, an agent process, of
+// one of its agents), or stops itself for a pause (a helper process sends
+// SIGCONT when the pause is over). Each is logged first, naming `program`.
+// first, count: the agents an agent process hosts (the world and the
+// relay host none).
+void act_on_faults(const Scenario& s, Role role, int first, int count, int64_t tick, bool discovered_now,
+                   bool closed_now, const char* program);
+
+
 // The participant of one process, on the project's loopback-only config;
 // then writes o.ready_file (if named), so a launcher can start what needs it.
 // With o.secure_dir: secured with the identity of the role (an agent

@@ -47,7 +47,11 @@ Backend engine_backend() {
   b.metric_names = metric_names();
   b.check = [](const std::string& key, const std::string& value) {
     Scenario s;
-    return set_param(s, key, value);
+    std::string err = set_param(s, key, value);
+    for (const FaultSpec& f : s.faults)
+      if (err.empty() && f.needs_processes())
+        err = "faults: '" + format_fault(f) + "' acts on processes or DDS messages: --engine dds only";
+    return err;
   };
   b.canonical = [keys = b.param_keys](const Params& params) {
     Scenario s = apply(params);

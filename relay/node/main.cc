@@ -162,6 +162,7 @@ int run(const ProcessOptions& opt, int per_process) {
       }
       const Orders o = mission.after_tick(t.tick, pos, alive, reports);
       publish(orders, opt.run, t.tick, mission, o, counters);
+      emu::act_on_faults(s, Role::Relay, 0, 0, t.tick, o.discovered, o.closed, "antsar-relay");
     });
     if (done) break;
     deadline = after_ms(std::max(opt.timeout_ms * 4, 30000));

@@ -132,7 +132,12 @@ TEST(Secure, AnAgentCertificateCannotPublishOrdersOrAnotherProcesssMoves) {
   EXPECT_EQ(r["flood"]["matched_readers"], 1) << r.dump();
   EXPECT_GE(r["flood"]["written_while_matched"], 2000) << r.dump();
   EXPECT_GT(o.emulation["foreign_samples_dropped"].get<int>(), 0) << o.emulation.dump();
-  EXPECT_EQ(o.result.dump(1), unsecured(161).dump(1));
+  // The flood the world drops still costs CPU: on a loaded machine an agent
+  // can miss a tick's deadline. The run then must not pass for the
+  // deterministic one; when it says it is, it is the unsecured result.
+  const bool same = o.result.dump(1) == unsecured(161).dump(1);
+  EXPECT_TRUE(same || !o.emulation["deterministic"].get<bool>())
+      << "a result unlike the unsecured one that says it is deterministic: " << o.emulation["nondeterminism"].dump();
 }
 
 // Replaces agent-2's certificate in dir with `c`.

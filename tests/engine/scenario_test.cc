@@ -49,7 +49,7 @@ TEST(Scenario, TomlSetsEveryKindOfValue) {
 // path holding any character must come back the same (found by
 // tests/fuzz/fuzz_scenario: a line break came back as an empty path).
 TEST(Scenario, TomlTextOfAScenarioParsesBackToTheSameScenario) {
-  for (const std::string path : {std::string("mazes/a b.maze"), std::string("\n"), std::string("a\nb"),
+  for (const std::string& path : {std::string("mazes/a b.maze"), std::string("\n"), std::string("a\nb"),
                                  std::string("q\"uote\\back"), std::string("tab\there\x01\x7f"),
                                  std::string("caf\xc3\xa9")}) {
     Scenario s;

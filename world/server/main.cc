@@ -627,6 +627,18 @@ RunResult WorldServer::assemble(int64_t ticks) {
   for (int i = 0; i < n(); ++i)
     if (reports_in_[i].have) states[i] = static_cast<AgentState>(std::min<uint8_t>(reports_in_[i].r.state, 4));
   finish_result(r, s_, grid_, world_.positions(), world_.visits(), states);
+  // The schedule as it acted: the tick each fault was due at, as this world
+  // saw the run (-1: never reached); for a kill, how many of its agents
+  // the world found dead.
+  for (size_t k = 0; k < s_.faults.size(); ++k) {
+    const FaultSpec& f = s_.faults[k];
+    RunResult::FaultRecord rec{format_fault(f), -1, fault_agents(f, n(), s_.seed, static_cast<int>(k) + 1), 0};
+    if (f.kind == FaultSpec::Kind::KillAgents && f.when == FaultSpec::When::Discovery) rec.tick = o.discovery_tick;
+    else if (f.kind == FaultSpec::Kind::KillAgents && f.when == FaultSpec::When::Closure) rec.tick = o.closed_tick;
+    else if (f.tick <= ticks) rec.tick = f.tick;
+    for (int a : rec.agents) rec.killed += std::count(deaths_.begin(), deaths_.end(), a) > 0;
+    r.faults.push_back(std::move(rec));
+  }
 
   nlohmann::json e;
   const double wall = std::chrono::duration<double>(Clk::now() - run_start_).count();
@@ -671,8 +683,9 @@ RunResult WorldServer::assemble(int64_t ticks) {
   // Honest determinism: every way this run's ticks can differ from antsar
   // sim's, counted. The run is the deterministic one (deterministic: true)
   // only in lockstep with every count 0.
-  uint64_t messages_missing = 0, faults_acted = 0;
+  uint64_t messages_missing = 0, faults_acted = 0, samples_late = 0;
   for (const Report& rep : reports_in_) {
+    samples_late += rep.r.samples_late;
     messages_missing += rep.r.messages_missing;
     faults_acted += rep.r.faults_acted;
   }
@@ -680,7 +693,7 @@ RunResult WorldServer::assemble(int64_t ticks) {
                               {"agent_hovers", agent_hovers},
                               {"medium_messages_missing", medium_missing_},
                               {"agent_messages_missing", messages_missing},
-                              {"pheromone_samples_late", samples_filtered},
+                              {"pheromone_samples_late", samples_late},
                               {"relay_reports_missing", last_orders_.reports_missing},
                               {"agents_dead", deaths_.size()},
                               {"final_reports_missing", missing},
@@ -737,6 +750,8 @@ int WorldServer::run() {
       }
     }
     phase = last_orders_.phase;
+    emu::act_on_faults(s_, Role::World, 0, 0, tick, last_orders_.tick == tick && last_orders_.orders.discovered,
+                       last_orders_.tick == tick && last_orders_.orders.closed, "antsar-world");
     if (out_.progress) progress(tick, phase, false);
     if (opt_.clock == Clock::Free && tick >= s_.max_ticks && phase != Phase::Done) {
       failure_ = "max_ticks reached";

@@ -1,0 +1,74 @@
+// A run's fault schedule: what goes wrong and when, as data (the scenario
+// key `faults`, or [[faults]] tables in a scenario file). Both engines read
+// the same schedule: antsar sim acts on the faults that are about agents
+// (kill), antsar run on every kind, each process acting on its own part (an
+// agent process kills or pauses itself, the world and the relay likewise,
+// the receiving side applies a loss window).
+//
+// The text form, faults separated by ';' (also what get_param gives back):
+//   kill 3,7 at 120             agents 3 and 7 die at the end of tick 120
+//   kill 30% at discovery       a seeded 30% of the team die when T is found
+//   kill 5 at closure           agent 5 dies when the relay chain closes
+//   kill relay at 200           (also: kill world at 200)
+//   pause world at 200 for 1500ms   (also: pause relay ..., pause agent 4 ...)
+//   loss 0.3 from 100 to 400    pheromone loss raised to 0.3 for ticks 100..399;
+//                               also: delay 50ms, jitter 10ms, duplicate 0.1
+// A fault "at" a tick acts after that tick's orders: the agent took part in
+// the tick and is gone from the next one.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace antsar {
+
+// One line: "fault N: reason" (N counts from 1).
+class FaultError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct FaultSpec {
+  enum class Kind { KillAgents, KillProcess, Pause, Loss };
+  enum class When { Tick, Discovery, Closure };
+  enum class Process { World, Relay, Agent };
+  Kind kind = Kind::KillAgents;
+  // KillAgents: these ids, or else a seeded share of the team (0 < share <= 1).
+  std::vector<int> agents;
+  double share = 0.0;
+  When when = When::Tick;
+  int64_t tick = 0;   // at (When::Tick); Loss: the first tick of the window
+  int64_t until = 0;  // Loss: the window is [tick, until)
+  // KillProcess, Pause: whose process (an agent's: the process hosting it).
+  Process process = Process::World;
+  int agent = -1;
+  int ms = 0;  // Pause: for how long
+  // Loss: what holds during the window (pheromone messages, per receiver).
+  double loss = 0.0, duplicate = 0.0;
+  int delay_ms = 0, jitter_ms = 0;
+
+  // Whether the fault acts at the end of a tick whose orders did (or did
+  // not) announce discovery / closure. Loss windows are never "due".
+  bool due(int64_t at_tick, bool discovered_now, bool closed_now) const;
+  // Faults only antsar run can act on (processes, DDS messages).
+  bool needs_processes() const { return kind != Kind::KillAgents; }
+};
+
+// Parses the text form; throws FaultError. Empty text: no faults.
+std::vector<FaultSpec> parse_faults(std::string_view text);
+// The canonical text form (parse_faults of it gives the same schedule).
+std::string format_faults(const std::vector<FaultSpec>& faults);
+std::string format_fault(const FaultSpec& f);
+// The ids a KillAgents fault names in a team of `agents`: its list (ids
+// outside the team left out), or round(share x agents) ids drawn by a
+// permutation seeded from (seed, index of the fault): the same in every
+// process and engine.
+std::vector<int> fault_agents(const FaultSpec& f, int agents, uint64_t seed, int index);
+// A problem of the schedule for a team of `agents` (an id or a process
+// outside it), as "fault N: reason"; empty if none.
+std::string check_faults(const std::vector<FaultSpec>& faults, int agents);
+
+}  // namespace antsar

@@ -1,0 +1,149 @@
+// The fault schedule in antsar run (the scenario's `faults`, here given as
+// --faults): one test per kind, each asserting the run's outcome, what the
+// result says about the fault, and that no process of the run is left.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "process_util.h"
+#include "sim_result.h"
+#include "tests/test_mazes.h"
+
+namespace antsar {
+namespace {
+
+using nlohmann::json;
+
+struct FaultRun {
+  int code = -1;
+  json result;
+  std::string log;
+  double seconds = 0;
+};
+
+// antsar run of agents on the U maze (penetrable walls) with `faults`, on
+// its own domain.
+FaultRun run_with(const std::string& faults, int domain, int agents = 10, const std::vector<std::string>& more = {}) {
+  const std::string d = std::to_string(domain);
+  const std::string maze = testing::TempDir() + "faults-umaze-" + d + ".txt";
+  std::ofstream(maze) << test::kUMaze;
+  const std::string json_path = testing::TempDir() + "faults-" + d + ".json";
+  std::remove(json_path.c_str());
+  std::vector<std::string> args = {test::bin("antsar"), "run", "--domain", d, "--json", json_path, "--quiet",
+                                   "--maze", maze, "--agents", std::to_string(agents), "--walls", "penetrable",
+                                   "--faults", faults, "--wall-timeout", "120"};
+  args.insert(args.end(), more.begin(), more.end());
+  const auto start = std::chrono::steady_clock::now();
+  test::Proc p = test::start(args, json_path + ".log");
+  FaultRun r;
+  r.code = test::wait_for(p, std::chrono::seconds(150));
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_TRUE(test::none_left(domain)) << "processes of domain " << domain << " left behind";
+  r.log = test::slurp(json_path + ".log");
+  test::remove_kept_run_folder(r.log);
+  const std::string text = test::slurp(json_path);
+  if (!text.empty()) r.result = json::parse(text);
+  return r;
+}
+
+std::vector<std::string> umaze_flags(int agents, int domain) {
+  const std::string maze = testing::TempDir() + "faults-umaze-" + std::to_string(domain) + ".txt";
+  return {"--maze", maze, "--agents", std::to_string(agents), "--walls", "penetrable", "--preset", "B8"};
+}
+
+TEST(Faults, KillAShareAtDiscoveryDropsExactlyThoseAgents) {
+  const FaultRun r = run_with("kill 30% at discovery", 64);
+  ASSERT_TRUE(r.result.contains("faults")) << r.log;
+  const json& f = r.result["faults"][0];
+  EXPECT_EQ(f["fault"], "kill 30% at discovery");
+  EXPECT_EQ(f["tick"], r.result["phase1"]["ticks"]);
+  ASSERT_EQ(f["agents"].size(), 3u);
+  EXPECT_EQ(f["killed"], 3);
+  std::vector<int> dead;
+  for (const json& d : r.result["emulation"]["dead_agents"]) dead.push_back(d["agent"].get<int>());
+  std::sort(dead.begin(), dead.end());
+  EXPECT_EQ(json(dead), f["agents"]);
+  EXPECT_FALSE(r.result["emulation"]["deterministic"].get<bool>());
+  // Up to discovery the run is the fault-free one: the same agent finds T
+  // at the same tick after the same steps. (The dead never send their last
+  // report, so the energy and maps they had are not in the result.)
+  const json sim = test::sim_result(umaze_flags(10, 64), "faults-sim-64");
+  for (const char* k : {"ticks", "team_steps", "target_agent", "coverage"})
+    EXPECT_EQ(r.result["phase1"][k], sim["phase1"][k]) << k;
+  // antsar sim kills the same agents at the same tick.
+  std::vector<std::string> flags = umaze_flags(10, 64);
+  flags.insert(flags.end(), {"--faults", "kill 30% at discovery"});
+  const json sim_f = test::sim_result(flags, "faults-sim-64k");
+  EXPECT_EQ(sim_f["faults"][0]["agents"], f["agents"]);
+  EXPECT_EQ(sim_f["faults"][0]["tick"], f["tick"]);
+}
+
+TEST(Faults, KillAtATickEndsTheAgentAfterThatTick) {
+  const FaultRun r = run_with("kill 2,5 at 20", 65);
+  ASSERT_TRUE(r.result.contains("emulation")) << r.log;
+  EXPECT_EQ(r.result["faults"][0]["tick"], 20);
+  EXPECT_EQ(r.result["faults"][0]["killed"], 2);
+  for (const json& d : r.result["emulation"]["dead_agents"]) EXPECT_GE(d["tick"].get<int>(), 21);
+  EXPECT_EQ(r.result["emulation"]["dead_agents"].size(), 2u);
+}
+
+TEST(Faults, AnAgentPausedPastTheDeadlineHoversAndTheRunSaysSo) {
+  const FaultRun r = run_with("pause agent 2 at 20 for 900ms", 66, 10, {"--timeout-ms", "300"});
+  ASSERT_TRUE(r.result.contains("emulation")) << r.log;
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.result["faults"][0]["tick"], 20);
+  EXPECT_GE(r.result["emulation"]["nondeterminism"]["moves_past_deadline"].get<int>(), 1);
+  EXPECT_FALSE(r.result["emulation"]["deterministic"].get<bool>());
+  EXPECT_TRUE(r.result["emulation"]["dead_agents"].empty()) << "a pause is not a death";
+}
+
+TEST(Faults, APausedWorldGoesOnAndIsHonestAboutIt) {
+  const FaultRun r = run_with("pause world at 20 for 800ms", 67);
+  ASSERT_TRUE(r.result.contains("emulation")) << r.log;
+  EXPECT_EQ(r.code, 0);
+  EXPECT_GE(r.seconds, 0.8);
+  if (r.result["emulation"]["deterministic"].get<bool>()) {
+    json run = r.result;
+    run.erase("emulation");
+    run.erase("faults");
+    run["scenario"].erase("faults");
+    EXPECT_EQ(run.dump(1), test::sim_result(umaze_flags(10, 67), "faults-sim-67").dump(1));
+  }
+}
+
+TEST(Faults, AKilledRelayEndsTheRunAtOnce) {
+  const FaultRun r = run_with("kill relay at 20", 68);
+  EXPECT_EQ(r.code, 1);
+  ASSERT_TRUE(r.result.is_object()) << r.log;
+  EXPECT_EQ(r.result["reason"], "relay died");
+  EXPECT_LT(r.seconds, 30.0);
+}
+
+TEST(Faults, AKilledWorldEndsTheRunAtOnce) {
+  const FaultRun r = run_with("kill world at 20", 69);
+  EXPECT_EQ(r.code, 1);
+  ASSERT_TRUE(r.result.is_object()) << r.log;
+  EXPECT_EQ(r.result["reason"], "world died");
+  EXPECT_NE(r.log.find("the world-server died"), std::string::npos) << r.log;
+  EXPECT_LT(r.seconds, 30.0);
+}
+
+TEST(Faults, ALossWindowActsOnlyWhileItHolds) {
+  const FaultRun r = run_with("loss 0.5 from 5 to 60", 70);
+  ASSERT_TRUE(r.result.contains("emulation")) << r.log;
+  EXPECT_EQ(r.code, 0);
+  EXPECT_GT(r.result["emulation"]["nondeterminism"]["faults_acted"].get<int>(), 0);
+  EXPECT_FALSE(r.result["emulation"]["deterministic"].get<bool>());
+  // A window after the run's end never holds: the run is the fault-free one.
+  const FaultRun later = run_with("loss 0.5 from 100000 to 100001", 70);
+  ASSERT_TRUE(later.result.contains("emulation")) << later.log;
+  EXPECT_TRUE(later.result["emulation"]["deterministic"].get<bool>()) << later.result["emulation"]["nondeterminism"];
+  EXPECT_EQ(later.result["faults"][0]["tick"], -1);
+  EXPECT_EQ(later.result["ticks"], test::sim_result(umaze_flags(10, 70), "faults-sim-70")["ticks"]);
+}
+
+}  // namespace
+}  // namespace antsar
