@@ -2,6 +2,7 @@
 add_library(antsar_engine
   scenario.cc
   fault_schedule.cc
+  radio_cuts.cc
   scenario_options.cc
   result.cc
   world_state.cc

@@ -8,6 +8,7 @@
 #include "agent/controller.h"
 #include "launcher/fault_schedule.h"
 #include "launcher/medium.h"
+#include "launcher/radio_cuts.h"
 #include "launcher/mission.h"
 #include "launcher/team.h"
 #include "launcher/world_state.h"
@@ -29,7 +30,7 @@ class Engine {
  public:
   Engine(const Scenario& s, const RunOptions& o)
       : scenario_(s), options_(o), grid_(scenario_grid(s)), links_(grid_, s.radio),
-        beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents),
+        cuts_(links_, s.faults), beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents),
         team_(make_team(s, grid_, beacon_, o.wide_maps, o.plain_map_layout)), medium_(links_, s.agents),
         mission_(links_, grid_.base(), grid_.target(), s.agents, mission_limits(s), s.relay),
         reports_([this](int id) { return id >= 0 && id < n() ? &team_[id] : nullptr; }),
@@ -54,6 +55,10 @@ class Engine {
   void share(uint32_t tick);
   void carry_out(const Orders& orders, int64_t tick);
   bool act_on_faults(const Orders& orders, int64_t tick);
+  void use_links(const LinkTable& links) {
+    medium_.relink(links);
+    mission_.relink(links);
+  }
   void note_map_storage(int64_t tick);
   double team_energy() const {
     double e = 0;
@@ -65,6 +70,7 @@ class Engine {
   const RunOptions& options_;
   Grid grid_;
   LinkTable links_;
+  RadioCuts cuts_;  // the links of each tick under the schedule's cuts
   Eigen::ArrayXXd beacon_;
   WorldState world_;
   std::vector<AgentController> team_;
@@ -114,12 +120,14 @@ void Engine::move(uint32_t tick) {
   });
 }
 
-// Kill faults due at the end of this tick (after its orders); true if
-// nobody is left alive.
+// Kill faults due at the end of this tick (after its orders), and the
+// first tick of each cut noted; true if nobody is left alive.
 bool Engine::act_on_faults(const Orders& orders, int64_t tick) {
   for (size_t k = 0; k < r_.faults.size(); ++k) {
     RunResult::FaultRecord& rec = r_.faults[k];
-    if (rec.tick >= 0 || !scenario_.faults[k].due(tick, orders.discovered, orders.closed)) continue;
+    const FaultSpec& f = scenario_.faults[k];
+    if (rec.tick < 0 && f.kind == FaultSpec::Kind::Cut && f.holds(tick)) rec.tick = tick;  // the window began
+    if (rec.tick >= 0 || !f.due(tick, orders.discovered, orders.closed)) continue;
     rec.tick = tick;
     for (int a : rec.agents) {
       rec.killed += alive_[a];
@@ -286,6 +294,7 @@ RunResult Engine::run() {
   while (mission_.phase() != Phase::Done) {
     ++tick;
     const auto t = static_cast<uint32_t>(tick);
+    if (cuts_.any()) use_links(cuts_.at(tick));
     move(t);
     if (scenario_.sharing) share(t);
     const Orders orders = mission_.after_tick(tick, world_.positions(), alive_, reports_);

@@ -70,10 +70,13 @@ class Reader {
     const std::string& got = next(std::string(word).c_str());
     if (got != word) fail("expected '" + std::string(word) + "', got '" + got + "'");
   }
+  // A tick; "at" ticks count from 1 (the first tick), a window may start at 0.
   int64_t tick(const char* what) {
     const std::string& t = next(what);
+    const int64_t lo = std::string_view(what) == "at" ? 1 : 0;
     int64_t v = 0;
-    if (!whole(t, 0, kMaxTick, v)) fail(std::string(what) + " must be a tick 0.." + std::to_string(kMaxTick) + ", got '" + t + "'");
+    if (!whole(t, lo, kMaxTick, v))
+      fail(std::string(what) + " must be a tick " + std::to_string(lo) + ".." + std::to_string(kMaxTick) + ", got '" + t + "'");
     return v;
   }
   int millis(const char* what) {
@@ -131,7 +134,7 @@ void read_when(Reader& r, FaultSpec& f) {
 FaultSpec parse_one(std::string_view text, int index) {
   Reader r(words(text), index);
   FaultSpec f;
-  const std::string kind = r.next("a kind (kill, pause or loss)");
+  const std::string kind = r.next("a kind (kill, pause, loss or cut)");
   if (kind == "kill") {
     const std::string& who = r.next("whom to kill (ids like 3,7, a share like 30%, relay or world)");
     if (who == "world" || who == "relay") {
@@ -181,8 +184,38 @@ FaultSpec parse_one(std::string_view text, int index) {
     r.expect("to");
     f.until = r.tick("to");
     if (f.until <= f.tick) r.fail("the window must end after it starts (from " + std::to_string(f.tick) + " to " + std::to_string(f.until) + ")");
+  } else if (kind == "cut") {
+    f.kind = FaultSpec::Kind::Cut;
+    const std::string g = r.next("where (x=N, y=N or rect=X0,Y0,X1,Y1)");
+    const auto num = [&](std::string_view t) {
+      int64_t v = 0;
+      if (!whole(t, 0, 65535, v)) r.fail("a cut's cells must be 0..65535, got '" + g + "'");
+      return static_cast<int>(v);
+    };
+    if (g.rfind("x=", 0) == 0 || g.rfind("y=", 0) == 0) {
+      f.cut = g[0];
+      f.at = num(std::string_view(g).substr(2));
+    } else if (g.rfind("rect=", 0) == 0) {
+      f.cut = 'r';
+      std::vector<int> v;
+      std::string_view rest = std::string_view(g).substr(5);
+      while (!rest.empty()) {
+        const size_t comma = rest.find(',');
+        v.push_back(num(rest.substr(0, comma)));
+        rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+      }
+      if (v.size() != 4 || v[0] > v[2] || v[1] > v[3]) r.fail("rect must be X0,Y0,X1,Y1 with X0 <= X1, Y0 <= Y1, got '" + g + "'");
+      f.x0 = v[0], f.y0 = v[1], f.x1 = v[2], f.y1 = v[3];
+    } else {
+      r.fail("a cut is x=N, y=N or rect=X0,Y0,X1,Y1, got '" + g + "'");
+    }
+    r.expect("from");
+    f.tick = r.tick("from");
+    r.expect("to");
+    f.until = r.tick("to");
+    if (f.until <= f.tick) r.fail("the window must end after it starts (from " + std::to_string(f.tick) + " to " + std::to_string(f.until) + ")");
   } else {
-    r.fail("unknown kind '" + kind + "' (kill, pause or loss)");
+    r.fail("unknown kind '" + kind + "' (kill, pause, loss or cut)");
   }
   if (!r.done()) r.fail("unexpected '" + r.next("") + "' after the fault");
   return f;
@@ -203,8 +236,15 @@ std::string process_text(const FaultSpec& f) {
 
 }  // namespace
 
+bool FaultSpec::cuts(int ax, int ay, int bx, int by) const {
+  if (cut == 'x') return (ax < at) != (bx < at);
+  if (cut == 'y') return (ay < at) != (by < at);
+  const auto in = [this](int x, int y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; };
+  return in(ax, ay) != in(bx, by);
+}
+
 bool FaultSpec::due(int64_t at_tick, bool discovered_now, bool closed_now) const {
-  if (kind == Kind::Loss) return false;
+  if (kind == Kind::Loss || kind == Kind::Cut) return false;
   if (kind != Kind::KillAgents || when == When::Tick) return at_tick == tick;
   return when == When::Discovery ? discovered_now : closed_now;
 }
@@ -241,6 +281,14 @@ std::string format_fault(const FaultSpec& f) {
       break;
     case FaultSpec::Kind::Pause:
       s = "pause " + process_text(f) + " at " + std::to_string(f.tick) + " for " + std::to_string(f.ms) + "ms";
+      break;
+    case FaultSpec::Kind::Cut:
+      s = "cut ";
+      if (f.cut == 'r')
+        s += "rect=" + std::to_string(f.x0) + "," + std::to_string(f.y0) + "," + std::to_string(f.x1) + "," + std::to_string(f.y1);
+      else
+        s += std::string(1, f.cut) + "=" + std::to_string(f.at);
+      s += " from " + std::to_string(f.tick) + " to " + std::to_string(f.until);
       break;
     case FaultSpec::Kind::Loss:
       s = "loss " + fmt(f.loss);

@@ -13,6 +13,10 @@
 //   pause world at 200 for 1500ms   (also: pause relay ..., pause agent 4 ...)
 //   loss 0.3 from 100 to 400    pheromone loss raised to 0.3 for ticks 100..399;
 //                               also: delay 50ms, jitter 10ms, duplicate 0.1
+//   cut x=20 from 100 to 400    no radio link between cells west of x = 20 and
+//                               the others (also y=N; rect=X0,Y0,X1,Y1: no link
+//                               leaves the rectangle), for sharing and relay
+//                               alike, in both engines
 // A fault "at" a tick acts after that tick's orders: the agent took part in
 // the tick and is gone from the next one.
 #pragma once
@@ -32,7 +36,7 @@ class FaultError : public std::runtime_error {
 };
 
 struct FaultSpec {
-  enum class Kind { KillAgents, KillProcess, Pause, Loss };
+  enum class Kind { KillAgents, KillProcess, Pause, Loss, Cut };
   enum class When { Tick, Discovery, Closure };
   enum class Process { World, Relay, Agent };
   Kind kind = Kind::KillAgents;
@@ -40,8 +44,8 @@ struct FaultSpec {
   std::vector<int> agents;
   double share = 0.0;
   When when = When::Tick;
-  int64_t tick = 0;   // at (When::Tick); Loss: the first tick of the window
-  int64_t until = 0;  // Loss: the window is [tick, until)
+  int64_t tick = 0;   // at (When::Tick); Loss, Cut: the first tick of the window
+  int64_t until = 0;  // Loss, Cut: the window is [tick, until)
   // KillProcess, Pause: whose process (an agent's: the process hosting it).
   Process process = Process::World;
   int agent = -1;
@@ -49,12 +53,19 @@ struct FaultSpec {
   // Loss: what holds during the window (pheromone messages, per receiver).
   double loss = 0.0, duplicate = 0.0;
   int delay_ms = 0, jitter_ms = 0;
+  // Cut: 'x' or 'y' (a line between at - 1 and at) or 'r' (the inclusive
+  // rectangle x0,y0 .. x1,y1).
+  char cut = 0;
+  int at = 0, x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  // Whether a Cut parts the cells (x, y) and (bx, by).
+  bool cuts(int ax, int ay, int bx, int by) const;
+  bool holds(int64_t at_tick) const { return at_tick >= tick && at_tick < until; }
 
   // Whether the fault acts at the end of a tick whose orders did (or did
   // not) announce discovery / closure. Loss windows are never "due".
   bool due(int64_t at_tick, bool discovered_now, bool closed_now) const;
   // Faults only antsar run can act on (processes, DDS messages).
-  bool needs_processes() const { return kind != Kind::KillAgents; }
+  bool needs_processes() const { return kind != Kind::KillAgents && kind != Kind::Cut; }
 };
 
 // Parses the text form; throws FaultError. Empty text: no faults.

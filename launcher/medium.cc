@@ -8,7 +8,15 @@ Medium::Medium(const LinkTable& links, int agents)
     : links_(&links), n_(agents), words_((static_cast<size_t>(std::max(agents, 0)) + 63) / 64),
       cell_now_(agents, -1), cell_before_(agents, -1), slot_now_(links.grid().size(), -1),
       slot_before_(links.grid().size(), -1), heard_(agents, 0), fresh_begin_(agents + 1, 0), now_(agents) {
+  links_ = nullptr;
+  relink(links);
+}
+
+void Medium::relink(const LinkTable& links) {
+  if (&links == links_) return;
+  links_ = &links;
   const int cells = links.grid().size();
+  linked_cells_.clear();
   linked_cells_begin_.assign(static_cast<size_t>(cells) + 1, 0);
   for (int c = 0; c < cells; ++c) {
     linked_cells_begin_[c] = linked_cells_.size();

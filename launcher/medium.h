@@ -23,6 +23,10 @@ class Medium {
  public:
   Medium(const LinkTable& links, int agents);
 
+  // From the next update on, links come from `links` (a table of the same
+  // grid, which must outlive its use here): a radio cut begins or ends.
+  void relink(const LinkTable& links);
+
   // Recomputes who is in range among agents with participating[i] true.
   void update(std::span<const Cell> positions, const std::vector<bool>& participating);
 

@@ -57,6 +57,9 @@ class Mission {
   // Returns the orders for this tick; states() then holds the states after
   // them, and phase() is Done when every released agent is home, a limit
   // has passed, or no moving agent is left to close the chain.
+  // From the next tick on, the relay's graph uses `links` (a table of the
+  // same grid, which must outlive its use here): a radio cut.
+  void relink(const LinkTable& links) { links_ = &links; }
   Orders after_tick(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive,
                     const AgentReports& reports);
   // Whether after_tick() of a tick at which these agents stand on T (or

@@ -263,7 +263,8 @@ const std::vector<Key>& keys() {
       Key k;
       k.info = {"faults", "fault schedule, faults separated by ';': kill 3,7 at 120 | kill 30% at discovery|closure | "
                           "kill relay|world at T | pause world|relay|agent N at T for MSms | "
-                          "loss P [delay MSms] [jitter MSms] [duplicate P] from T1 to T2 (default none)"};
+                          "loss P [delay MSms] [jitter MSms] [duplicate P] from T1 to T2 | "
+                          "cut x=N|y=N|rect=X0,Y0,X1,Y1 from T1 to T2 (default none)"};
       k.set = [](Scenario& s, std::string_view v) -> std::string {
         try {
           s.faults = parse_faults(v);
@@ -385,8 +386,8 @@ namespace {
 //   kind = "pause", process = "world" | "relay" | 4 (an agent), at = 200, ms = 1500
 //   kind = "loss", loss = 0.3, delay_ms, jitter_ms, duplicate, from = 100, to = 400
 std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::string& source) {
-  static const std::set<std::string> known = {"kind", "agents", "share", "at", "process", "ms", "loss",
-                                              "delay_ms", "jitter_ms", "duplicate", "from", "to"};
+  static const std::set<std::string> known = {"kind", "agents", "share", "at", "process", "ms", "loss", "delay_ms",
+                                              "jitter_ms", "duplicate", "from", "to", "x", "y", "rect"};
   std::vector<FaultSpec> out;
   for (size_t k = 0; k < tables.size(); ++k) {
     const toml::table& t = *tables[k].as_table();
@@ -398,7 +399,16 @@ std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::st
     for (const auto& [name, node] : t) {
       const std::string key(name.str());
       if (!known.count(key)) return fail(node, "unknown key '" + key + "'");
-      if (key == "agents") {
+      if (key == "rect") {
+        const toml::array* a = node.as_array();
+        std::string xy;
+        for (size_t i = 0; a && i < a->size(); ++i) {
+          if (!(*a)[i].is_integer()) a = nullptr;
+          else xy += (i ? "," : "") + std::to_string((*a)[i].as_integer()->get());
+        }
+        if (!a || a->size() != 4) return fail(node, "rect must be [x0, y0, x1, y1]");
+        v[key] = xy;
+      } else if (key == "agents") {
         const toml::array* a = node.as_array();
         if (!a || a->empty()) return fail(node, "agents must be a list of ids, like [3, 7]");
         std::string ids;
@@ -439,9 +449,14 @@ std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::st
       if (!get("jitter_ms").empty()) text += " jitter " + get("jitter_ms") + "ms";
       if (!get("duplicate").empty()) text += " duplicate " + get("duplicate");
       text += " from " + get("from") + " to " + get("to");
+    } else if (kind == "cut") {
+      const std::string where_ = !get("rect").empty() ? "rect=" + get("rect")
+                                 : !get("x").empty()  ? "x=" + get("x")
+                                                      : "y=" + get("y");
+      text = "cut " + where_ + " from " + get("from") + " to " + get("to");
     } else {
-      throw ScenarioError(at + "faults: fault " + std::to_string(k + 1) + ": kind must be kill, pause or loss, got '" +
-                          kind + "'");
+      throw ScenarioError(at + "faults: fault " + std::to_string(k + 1) +
+                          ": kind must be kill, pause, loss or cut, got '" + kind + "'");
     }
     try {
       std::vector<FaultSpec> one = parse_faults(text);

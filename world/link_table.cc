@@ -54,6 +54,20 @@ LinkTable::LinkTable(const Grid& grid, const RadioParams& params) : grid_(&grid)
   }
 }
 
+LinkTable LinkTable::without(const std::function<bool(int a, int b)>& cut) const {
+  LinkTable t;
+  t.grid_ = grid_;
+  t.params_ = params_;
+  t.offsets_.assign(offsets_.size(), 0);
+  const int cells = static_cast<int>(offsets_.size()) - 1;
+  for (int c = 0; c < cells; ++c) {
+    for (const Link& l : links(c))
+      if (l.cell == c || !cut(std::min(c, l.cell), std::max(c, l.cell))) t.links_.push_back(l);
+    t.offsets_[c + 1] = static_cast<uint32_t>(t.links_.size());
+  }
+  return t;
+}
+
 double LinkTable::cost(int a, int b) const {
   const auto l = links(a);
   auto it = std::lower_bound(l.begin(), l.end(), b, [](const Link& k, int v) { return k.cell < v; });

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -29,11 +30,16 @@ class LinkTable {
   // Cost of the link between grid indices a and b, or a negative number if
   // none (binary search in a's list).
   double cost(int a, int b) const;
+  // A copy without the links between cells a != b for which cut(a, b) (grid
+  // indices, asked with a < b): a radio partition. Every cell
+  // keeps its link to itself, and the copy stays symmetric and sorted.
+  LinkTable without(const std::function<bool(int a, int b)>& cut) const;
   const Grid& grid() const { return *grid_; }
   const RadioParams& params() const { return params_; }
 
  private:
-  const Grid* grid_;
+  LinkTable() = default;
+  const Grid* grid_ = nullptr;
   RadioParams params_;
   std::vector<uint32_t> offsets_;  // size grid.size() + 1
   std::vector<Link> links_;

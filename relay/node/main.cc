@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <spdlog/spdlog.h>
 
+#include "launcher/radio_cuts.h"
 #include "launcher/emulation/protocol.h"
 #include "launcher/team.h"
 #include "world/link_table.h"
@@ -94,6 +95,7 @@ int run(const ProcessOptions& opt, int per_process) {
   const Grid grid = scenario_grid(s);
   const LinkTable links(grid, s.radio);
   Mission mission(links, grid.base(), grid.target(), s.agents, mission_limits(s), s.relay);
+  RadioCuts cuts(links, s.faults);  // the relay graph's links under the schedule's cuts
   ReportTable reports(s.agents, per_process);
   Counters counters;
 
@@ -160,6 +162,7 @@ int run(const ProcessOptions& opt, int per_process) {
           spdlog::warn("antsar-relay: tick {}: {} agents' reports missing (taken as no way home)", t.tick, missing);
         }
       }
+      if (cuts.any()) mission.relink(cuts.at(t.tick));
       const Orders o = mission.after_tick(t.tick, pos, alive, reports);
       publish(orders, opt.run, t.tick, mission, o, counters);
       emu::act_on_faults(s, Role::Relay, 0, 0, t.tick, o.discovered, o.closed, "antsar-relay");

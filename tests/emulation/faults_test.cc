@@ -145,5 +145,30 @@ TEST(Faults, ALossWindowActsOnlyWhileItHolds) {
   EXPECT_EQ(later.result["ticks"], test::sim_result(umaze_flags(10, 70), "faults-sim-70")["ticks"]);
 }
 
+// A radio cut is data both engines apply the same way: the lockstep run
+// equals antsar sim's field for field, and says it is deterministic.
+TEST(Faults, ARadioCutGivesAntsarSimsResult) {
+  const std::string faults = "cut x=13 from 20 to 400; cut rect=1,1,6,6 from 500 to 700";
+  const std::vector<std::string> flags = {"--preset", "M1", "--agents", "12", "--walls", "impenetrable", "--max-ticks",
+                                          "1500", "--faults", faults};
+  const std::string json_path = testing::TempDir() + "faults-71.json";
+  std::vector<std::string> args = {test::bin("antsar"), "run", "--domain", "71", "--json", json_path, "--quiet",
+                                   "--wall-timeout", "120"};
+  args.insert(args.end(), flags.begin(), flags.end());
+  test::Proc p = test::start(args, json_path + ".log");
+  test::wait_for(p, std::chrono::seconds(150));
+  EXPECT_TRUE(test::none_left(71));
+  const std::string text = test::slurp(json_path);
+  ASSERT_FALSE(text.empty()) << test::slurp(json_path + ".log");
+  json run = json::parse(text);
+  EXPECT_TRUE(run["emulation"]["deterministic"].get<bool>()) << run["emulation"]["nondeterminism"];
+  run.erase("emulation");
+  const json sim = test::sim_result(flags, "faults-sim-71");
+  EXPECT_EQ(run.dump(1), sim.dump(1));
+  // And the cut changed the run.
+  std::vector<std::string> plain(flags.begin(), flags.end() - 2);
+  EXPECT_NE(sim["messages"], test::sim_result(plain, "faults-sim-71-plain")["messages"]);
+}
+
 }  // namespace
 }  // namespace antsar

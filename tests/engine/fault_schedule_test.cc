@@ -10,6 +10,7 @@
 #include "launcher/fault_schedule.h"
 #include "launcher/result.h"
 #include "launcher/scenario.h"
+#include "world/link_table.h"
 
 namespace antsar {
 namespace {
@@ -27,9 +28,10 @@ TEST(FaultSchedule, EveryKindReadsAndPrintsBackTheSame) {
   const std::string text =
       "kill 3,7 at 120; kill 30% at discovery; kill 5 at closure; kill relay at 200; kill world at 9; "
       "pause world at 200 for 1500ms; pause relay at 3 for 1ms; pause agent 4 at 10 for 800ms; "
-      "loss 0.3 from 100 to 400; loss 0.5 delay 50ms jitter 10ms duplicate 0.1 from 1 to 2";
+      "loss 0.3 from 100 to 400; loss 0.5 delay 50ms jitter 10ms duplicate 0.1 from 1 to 2; "
+      "cut x=12 from 5 to 50; cut y=3 from 0 to 1; cut rect=2,3,10,12 from 7 to 9";
   const std::vector<FaultSpec> f = parse_faults(text);
-  ASSERT_EQ(f.size(), 10u);
+  ASSERT_EQ(f.size(), 13u);
   EXPECT_EQ(format_faults(f), text);
   EXPECT_EQ(f[0].kind, FaultSpec::Kind::KillAgents);
   EXPECT_EQ(f[0].agents, (std::vector<int>{3, 7}));
@@ -46,14 +48,23 @@ TEST(FaultSchedule, EveryKindReadsAndPrintsBackTheSame) {
   EXPECT_EQ(f[9].jitter_ms, 10);
   EXPECT_DOUBLE_EQ(f[9].duplicate, 0.1);
   EXPECT_EQ(f[9].until, 2);
+  EXPECT_TRUE(f[10].cuts(11, 0, 12, 0));
+  EXPECT_FALSE(f[10].cuts(12, 0, 20, 9));
+  EXPECT_TRUE(f[12].cuts(2, 3, 1, 3)) << "leaves the rectangle";
+  EXPECT_FALSE(f[12].cuts(2, 3, 10, 12)) << "both inside";
+  EXPECT_FALSE(f[12].cuts(0, 0, 11, 13)) << "both outside";
+  EXPECT_TRUE(f[10].holds(5) && f[10].holds(49) && !f[10].holds(50) && !f[10].holds(4));
   // Spacing and empty entries do not matter.
   EXPECT_EQ(format_faults(parse_faults("  kill  2  at 5 ;; ")), "kill 2 at 5");
   EXPECT_TRUE(parse_faults("").empty());
 }
 
 TEST(FaultSchedule, BadTextIsOneLineNamingTheFault) {
-  EXPECT_EQ(error_of("kill 2 at 5; explode 3"), "fault 2: unknown kind 'explode' (kill, pause or loss)");
-  EXPECT_EQ(error_of("kill 2 at soon"), "fault 1: at must be a tick 0..2147483647, got 'soon'");
+  EXPECT_EQ(error_of("kill 2 at 5; explode 3"), "fault 2: unknown kind 'explode' (kill, pause, loss or cut)");
+  EXPECT_EQ(error_of("cut z=3 from 1 to 2"), "fault 1: a cut is x=N, y=N or rect=X0,Y0,X1,Y1, got 'z=3'");
+  EXPECT_EQ(error_of("cut rect=5,1,2,3 from 1 to 2"), "fault 1: rect must be X0,Y0,X1,Y1 with X0 <= X1, Y0 <= Y1, got 'rect=5,1,2,3'");
+  EXPECT_EQ(error_of("kill 2 at soon"), "fault 1: at must be a tick 1..2147483647, got 'soon'");
+  EXPECT_EQ(error_of("kill 2 at 0"), "fault 1: at must be a tick 1..2147483647, got '0'");
   EXPECT_EQ(error_of("kill 0% at 3"), "fault 1: share must be a percentage in (0, 100], got '0%'");
   EXPECT_EQ(error_of("kill 2,x at 3"), "fault 1: agents must be ids 0..65534 separated by commas, or a share like 30%, got '2,x'");
   EXPECT_EQ(error_of("kill 2 at 3 now"), "fault 1: unexpected 'now' after the fault");
@@ -99,11 +110,13 @@ TEST(FaultSchedule, ScenarioTablesGiveTheTextFormAndRoundTrip) {
       "[[faults]]\nkind = \"kill\"\nshare = 0.3\nat = \"discovery\"\n"
       "[[faults]]\nkind = \"pause\"\nprocess = 4\nat = 10\nms = 800\n"
       "[[faults]]\nkind = \"pause\"\nprocess = \"world\"\nat = 10\nms = 80\n"
-      "[[faults]]\nkind = \"loss\"\nloss = 0.5\ndelay_ms = 50\nfrom = 1\nto = 2\n",
+      "[[faults]]\nkind = \"loss\"\nloss = 0.5\ndelay_ms = 50\nfrom = 1\nto = 2\n"
+      "[[faults]]\nkind = \"cut\"\nrect = [1, 2, 3, 4]\nfrom = 1\nto = 2\n"
+      "[[faults]]\nkind = \"cut\"\nx = 9\nfrom = 1\nto = 2\n",
       "t.toml");
   EXPECT_EQ(get_param(s, "faults"),
             "kill 3,7 at 120; kill 30% at discovery; pause agent 4 at 10 for 800ms; pause world at 10 for 80ms; "
-            "loss 0.5 delay 50ms from 1 to 2");
+            "loss 0.5 delay 50ms from 1 to 2; cut rect=1,2,3,4 from 1 to 2; cut x=9 from 1 to 2");
   const Scenario back = parse_scenario(scenario_toml(s), "back.toml");
   EXPECT_EQ(get_param(back, "faults"), get_param(s, "faults"));
 }
@@ -119,7 +132,8 @@ TEST(FaultSchedule, TableErrorsAreLocated) {
   };
   EXPECT_EQ(error("[[faults]]\nkind = \"kill\"\nagents = [1]\nat = 5\nwhen = 3\n"),
             "f.toml:5:8: faults: fault 1: unknown key 'when'");
-  EXPECT_EQ(error("[[faults]]\nkind = \"melt\"\n"), "f.toml:1:1: faults: fault 1: kind must be kill, pause or loss, got 'melt'");
+  EXPECT_EQ(error("[[faults]]\nkind = \"melt\"\n"),
+            "f.toml:1:1: faults: fault 1: kind must be kill, pause, loss or cut, got 'melt'");
   EXPECT_EQ(error("agents = 4\n[[faults]]\nkind = \"kill\"\nagents = [9]\nat = 5\n"),
             "f.toml:2:1: faults: fault 1: agent 9 is not in a team of 4");
 }
@@ -171,6 +185,49 @@ TEST(FaultSchedule, SimEndsWhenEveryAgentIsGone) {
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.reason, "every agent is gone");
   EXPECT_EQ(r.ticks, 25);
+}
+
+// A partition across M1's middle for the whole search: no radio link
+// crosses x = 13, for sharing and for the relay alike.
+TEST(FaultSchedule, ACutPartsTheRadioInSim) {
+  const RunResult clean = sim("");
+  const RunResult cut = sim("cut x=13 from 0 to 100000");
+  EXPECT_NE(cut.messages.sent, clean.messages.sent);
+  EXPECT_EQ(result_json(cut), result_json(sim("cut x=13 from 0 to 100000"))) << "deterministic";
+  if (cut.phase2.closed) {
+    for (size_t k = 1; k < cut.phase2.route_cells.size(); ++k)
+      EXPECT_EQ(cut.phase2.route_cells[k - 1].x < 13, cut.phase2.route_cells[k].x < 13) << "a route link across the cut";
+  }
+  ASSERT_EQ(cut.faults.size(), 1u);
+  EXPECT_EQ(cut.faults[0].tick, 1) << "the first tick of a window from 0";
+  // A window that never holds changes nothing but the fault's own record.
+  const RunResult never = sim("cut x=13 from 90000 to 90001");
+  EXPECT_EQ(never.faults[0].tick, -1);
+  nlohmann::json a = nlohmann::json::parse(result_json(never)), b = nlohmann::json::parse(result_json(clean));
+  a.erase("faults");
+  a["scenario"].erase("faults");
+  EXPECT_EQ(a.dump(1), b.dump(1));
+}
+
+TEST(FaultSchedule, ALinkTableWithoutACutIsSymmetricAndKeepsSelfLinks) {
+  Scenario s;
+  const Grid g = scenario_grid(s);
+  const LinkTable all(g, s.radio);
+  const FaultSpec f = parse_faults("cut x=10 from 0 to 1")[0];
+  const LinkTable part = all.without([&](int a, int b) {
+    return f.cuts(a % g.width(), a / g.width(), b % g.width(), b / g.width());
+  });
+  int removed = 0;
+  for (int c = 0; c < g.size(); ++c) {
+    for (const LinkTable::Link& l : all.links(c)) {
+      const bool across = (c % g.width() < 10) != (l.cell % g.width() < 10);
+      EXPECT_EQ(part.cost(c, l.cell) >= 0, !across);
+      EXPECT_EQ(part.cost(c, l.cell), part.cost(l.cell, c));
+      removed += across;
+    }
+    if (g.open(Cell{c % g.width(), c / g.width()})) EXPECT_GE(part.cost(c, c), 0.0) << "self link of " << c;
+  }
+  EXPECT_GT(removed, 0);
 }
 
 TEST(FaultSchedule, SimRefusesFaultsOnlyProcessesHave) {

@@ -17,6 +17,7 @@
 
 #include "launcher/emulation/protocol.h"
 #include "launcher/medium.h"
+#include "launcher/radio_cuts.h"
 #include "launcher/result.h"
 #include "launcher/svg.h"
 #include "launcher/team.h"
@@ -54,7 +55,7 @@ struct Report {
 class WorldServer {
  public:
   WorldServer(const ProcessOptions& opt, const Scenario& s, const Outputs& out)
-      : opt_(opt), s_(s), out_(out), grid_(scenario_grid(s)), links_(grid_, s.radio),
+      : opt_(opt), s_(s), out_(out), grid_(scenario_grid(s)), links_(grid_, s.radio), cuts_(links_, s.faults),
         beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents), medium_(links_, s.agents),
         p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
         report_t_(p_), result_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_),
@@ -91,6 +92,7 @@ class WorldServer {
   Outputs out_;
   Grid grid_;
   LinkTable links_;
+  RadioCuts cuts_;  // the links of each tick under the schedule's cuts (the medium's)
   Eigen::ArrayXXd beacon_;
   WorldState world_;
   Medium medium_;
@@ -635,7 +637,7 @@ RunResult WorldServer::assemble(int64_t ticks) {
     RunResult::FaultRecord rec{format_fault(f), -1, fault_agents(f, n(), s_.seed, static_cast<int>(k) + 1), 0};
     if (f.kind == FaultSpec::Kind::KillAgents && f.when == FaultSpec::When::Discovery) rec.tick = o.discovery_tick;
     else if (f.kind == FaultSpec::Kind::KillAgents && f.when == FaultSpec::When::Closure) rec.tick = o.closed_tick;
-    else if (f.tick <= ticks) rec.tick = f.tick;
+    else if (std::max<int64_t>(f.tick, 1) <= ticks) rec.tick = std::max<int64_t>(f.tick, 1);  // ticks count from 1
     for (int a : rec.agents) rec.killed += std::count(deaths_.begin(), deaths_.end(), a) > 0;
     r.faults.push_back(std::move(rec));
   }
@@ -724,6 +726,7 @@ int WorldServer::run() {
   int64_t tick = 0;
   while (phase != Phase::Done) {
     tick_ = ++tick;
+    if (cuts_.any()) medium_.relink(cuts_.at(tick));
     collect_moves(tick);
     for (int i = 0; i < n(); ++i) {
       done[i] = Dir::Stay;
