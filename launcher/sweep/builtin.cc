@@ -2,6 +2,9 @@
 // write (`antsar sweep --show NAME` prints one to start a variant from).
 #include "launcher/sweep/experiment.h"
 
+#include <string>
+#include <vector>
+
 namespace antsar::sweep {
 
 namespace {
@@ -272,6 +275,84 @@ layouts = 10
 repetitions = 5
 )TOML";
 
+constexpr const char* kFaults = R"TOML(name = "faults"
+title = "Faults in-process: agents killed at discovery, a radio partition"
+description = """The chain under faults antsar sim can act on, iAA with 100 agents and penetrable \
+walls on M1 and M3: 10% or 30% of the team killed when the victim is found, the base's corner \
+(cells 0..8 x 0..8) cut off by radio for the first 500 ticks, and both. Per cell: the share of \
+chains closed within 30000 ticks of discovery, ticks to find, Phase II ticks, messages. The \
+kinds only processes have (loss, delay, pauses) are in faults-dds."""
+layouts = 5
+repetitions = 2
+metrics = ["success_share", "phase1.ticks", "phase2.ticks", "messages.sent_per_agent"]
+success = "phase2.closed"
+
+[fixed]
+model = "iAA"
+agents = 100
+walls = "penetrable"
+stop_after = "relay"
+max_relay_ticks = 30000
+
+[grid]
+preset = ["M1", "M3"]
+faults = ["", "kill 10% at discovery", "kill 30% at discovery", "cut rect=0,0,8,8 from 0 to 500",
+          "kill 30% at discovery; cut rect=0,0,8,8 from 0 to 500"]
+
+[[figure]]
+name = "faults_inproc"
+title = "Chains closed and Phase II ticks under faults"
+kind = "bars"
+x = "preset"
+series = ["faults"]
+y = ["success_share", "phase2.ticks"]
+)TOML";
+
+// The DDS fault matrix: every combination of loss, delay, agents killed at
+// discovery and a partition, as one fault schedule per cell.
+const std::string& faults_dds() {
+  static const std::string toml = [] {
+    std::string cells;
+    for (const char* loss : {"", "loss 0.1", "loss 0.3", "loss 0.5"})
+      for (const char* delay : {"", "50", "200"})
+        for (const char* kill : {"", "kill 10% at discovery", "kill 30% at discovery"})
+          for (const bool cut : {false, true}) {
+            std::vector<std::string> f;
+            std::string l = loss;
+            if (*delay) l = (l.empty() ? "loss 0" : l) + " delay " + delay + "ms";
+            if (!l.empty()) f.push_back(l + " from 0 to 2147483647");
+            if (*kill) f.push_back(kill);
+            if (cut) f.push_back("cut rect=0,0,8,8 from 0 to 300");
+            std::string one;
+            for (const std::string& x : f) one += (one.empty() ? "" : "; ") + x;
+            cells += (cells.empty() ? "\"" : ",\n          \"") + one + "\"";
+          }
+    return std::string(R"TOML(name = "faults-dds"
+title = "The fault matrix over DDS (antsar sweep faults-dds --engine dds)"
+description = """Loss 0/10/30/50% and delay 0/50/200 ms on pheromone traffic, 0/10/30% of \
+agents killed at discovery, and the base's corner cut off by radio for the first 300 ticks: every \
+combination, iAA with 20 agents on B8 with penetrable walls, each run an antsar run emulation. \
+Per cell: the share of chains closed, ticks to find, Phase II ticks, messages."""
+layouts = 1
+repetitions = 2
+metrics = ["success_share", "phase1.ticks", "phase2.ticks", "messages.sent_per_agent"]
+success = "phase2.closed"
+
+[fixed]
+preset = "B8"
+model = "iAA"
+agents = 20
+walls = "penetrable"
+stop_after = "relay"
+max_relay_ticks = 30000
+
+[grid]
+faults = [)TOML") + cells + R"TOML(]
+)TOML";
+  }();
+  return toml;
+}
+
 }  // namespace
 
 const std::vector<Builtin>& builtins() {
@@ -292,6 +373,10 @@ const std::vector<Builtin>& builtins() {
       {"relay-rules-M2", "relay-rules on M2 only", kRelayRulesM2},
       {"relay-rules-M3", "relay-rules on M3 only", kRelayRulesM3},
       {"paper", "table1 to relay at the paper's scale (50 runs per setting: 10 layouts x 5 reps)", kPaper},
+      {"faults", "in-process: 0/10/30% killed at discovery, a radio partition, M1/M3, 100 agents: chains "
+                 "closed, ticks", kFaults},
+      {"faults-dds", "with --engine dds: loss x delay x killed x partition, B8, 20 agents (72 cells)",
+       faults_dds().c_str()},
   };
   return list;
 }

@@ -82,6 +82,11 @@ std::string run_once(const EmulationOptions& o, const Scenario& s, nlohmann::jso
 Backend emulation_backend(const EmulationOptions& options) {
   Backend b = engine_backend();
   b.name = "dds";
+  // Every fault kind: the emulation acts on those only processes have too.
+  b.check = [](const std::string& key, const std::string& value) {
+    Scenario s;
+    return set_param(s, key, value);
+  };
   b.run = [inproc = b.run, keys = b.param_keys, names = b.metric_names, options](
               const Params& params, int layout, uint64_t seed, Kind kind) {
     Scenario s = sweep_scenario(params, layout, seed);

@@ -78,8 +78,13 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 }
 
 std::string render_svg(const ChartData& c) {
-  const double W = 760, H = 460;
-  const double ml = 84, mr = 190, mt = 48, mb = 70;
+  // The legend's column widens the canvas for long series names (about 7 px
+  // a character at 12 px): a fault schedule names a series in full.
+  size_t longest = 0;
+  for (const auto& sr : c.series) longest = std::max(longest, sr.name.size());
+  const double mr = std::max(190.0, 44.0 + 7.0 * static_cast<double>(longest));
+  const double W = 570 + mr, H = 460;
+  const double ml = 84, mt = 48, mb = 70;
   const double pw = W - ml - mr, ph = H - mt - mb;
   const size_t nx = c.x.size();
   const size_t ns = c.series.size();

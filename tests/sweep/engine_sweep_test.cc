@@ -13,6 +13,7 @@
 
 #include "launcher/result.h"
 #include "launcher/scenario.h"
+#include "launcher/sweep/emulation_backend.h"
 #include "launcher/sweep/engine_backend.h"
 #include "launcher/sweep/experiment.h"
 #include "launcher/sweep/plan.h"
@@ -85,10 +86,16 @@ class EngineSweep : public ::testing::Test {
   fs::path root_;
 };
 
+// Every built-in is valid for the engine it is made for: the in-process
+// one, or (a name ending in -dds) the emulation, whose runs are antsar run.
 TEST_F(EngineSweep, BuiltinsAreValidForTheEngine) {
-  Backend b = engine_backend();
+  const Backend inproc = engine_backend();
+  const Backend dds = emulation_backend({});
   for (const auto& builtin : builtins()) {
     SCOPED_TRACE(builtin.name);
+    const bool over_dds = std::string_view(builtin.name).ends_with("-dds");
+    const Backend& b = over_dds ? dds : inproc;
+    if (over_dds) EXPECT_THROW(load_experiment(builtin.name, inproc), SweepError) << "refused in-process";
     Experiment e = load_experiment(builtin.name, b);
     Plan plan = make_plan(e, b);
     EXPECT_FALSE(plan.runs.empty());

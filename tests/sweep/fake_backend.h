@@ -17,17 +17,18 @@ inline Backend fake_backend(std::map<std::string, int>* calls = nullptr) {
   Backend b;
   b.name = "fake";
   b.param_keys = {"preset", "layout", "agents", "model", "walls", "target", "seed", "max_ticks", "stop_after",
-                  "relay_rule", "relay_motion", "max_relay_ticks"};
+                  "relay_rule", "relay_motion", "max_relay_ticks", "faults", "sharing"};
   b.metric_names = {"found",           "ok",
                     "phase1.ticks",    "phase1.team_steps",
                     "phase1.team_energy", "phase1.coverage", "phase1.mapped_coverage",
                     "phase2.closed",   "phase2.ticks",    "phase2.hops",     "phase2.cost",
                     "phase2.stopped",  "phase2.ticks_per_path", "path_length",
-                    "complexity",      "open_cells"};
+                    "complexity",      "open_cells",      "messages.sent_per_agent"};
   static const std::map<std::string, std::string> defaults = {
       {"preset", "M1"}, {"layout", "0"},         {"agents", "100"},      {"model", "iAA"},
       {"walls", "impenetrable"}, {"target", ""}, {"seed", "1"}, {"max_ticks", "100000"},
-      {"stop_after", "return"}, {"relay_rule", "home"}, {"relay_motion", "recruit"}, {"max_relay_ticks", "0"}};
+      {"stop_after", "return"}, {"relay_rule", "home"}, {"relay_motion", "recruit"}, {"max_relay_ticks", "0"},
+      {"faults", ""}, {"sharing", "true"}};
   b.check = [](const std::string& k, const std::string& v) -> std::string {
     if (!defaults.count(k)) return "unknown key";
     if (k == "preset" && v != "M1" && v != "M2" && v != "M3" && v != "M4" && v != "M5" &&
