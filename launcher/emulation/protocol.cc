@@ -8,8 +8,9 @@
 #include <cstdlib>
 #include <sys/prctl.h>
 #include <unistd.h>
-#include <cstdio>
 #include <sys/wait.h>
+
+#include <spdlog/spdlog.h>
 
 #include "idl/bind.h"
 #include "launcher/network.h"
@@ -212,9 +213,8 @@ void act_on_faults(const Scenario& s, Role role, int first, int count, int64_t t
   for (size_t k = 0; k < s.faults.size(); ++k) {
     const FaultSpec& f = s.faults[k];
     if (!f.due(tick, discovered_now, closed_now) || !mine(f, static_cast<int>(k) + 1)) continue;
-    std::fprintf(stderr, "%s: fault '%s' acts at tick %lld\n", program, format_fault(f).c_str(),
-                 static_cast<long long>(tick));
-    std::fflush(stderr);
+    spdlog::warn("{}: fault '{}' acts at tick {}", program, format_fault(f), tick);
+    spdlog::default_logger()->flush();
     if (f.kind == FaultSpec::Kind::Pause) pause_self(f.ms);
     else raise(SIGKILL);
   }
