@@ -193,6 +193,7 @@ void AgentNode::write_status(bool force) {
   for (auto& h : team_) {
     antsar_AgentStatus st{};
     st.id = static_cast<uint16_t>(h->ctrl.id());
+    st.run = opt_.run;
     st.pid = static_cast<uint32_t>(getpid());
     st.state = static_cast<uint8_t>(h->ctrl.state());
     st.tick = static_cast<int32_t>(tick_);
@@ -423,6 +424,7 @@ void AgentNode::send_moves(int64_t tick) {
     if (!h.alive) continue;
     antsar_Move m{};
     m.id = static_cast<uint16_t>(h.ctrl.id());
+    m.run = opt_.run;
     m.tick = static_cast<int32_t>(tick);
     m.dir = static_cast<uint8_t>(h.ctrl.decide(h.sense));
     m.energy = h.ctrl.energy();

@@ -121,6 +121,7 @@ int run(const ProcessOptions& opt, int per_process) {
   antsar_AgentStatus ready{};
   ready.id = kRelayStatusId;
   ready.pid = static_cast<uint32_t>(getpid());
+  ready.run = opt.run;
   status.write(ready);
 
   std::vector<Cell> pos(s.agents);

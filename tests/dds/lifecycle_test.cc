@@ -28,7 +28,7 @@ TEST(DdsLifecycle, TwoParticipantsInOneProcess) {
   EXPECT_EQ(move_out.matched().current, 1u);
   EXPECT_EQ(move_in.matched().current, 1u);
 
-  move_out.write(antsar_Move{12, 5, 3, 9.5, 1});
+  move_out.write(antsar_Move{12, 0, 5, 3, 9.5, 1});
   EXPECT_TRUE(testing::take_until<antsar_Move>(move_in, 5000ms, [](const antsar_Move& m, const SampleInfo& i) {
     EXPECT_TRUE(i.new_instance);
     return m.id == 12 && m.tick == 5 && m.dir == 3;
@@ -53,7 +53,7 @@ TEST(DdsLifecycle, ChildrenTolerateParticipantDeletedFirst) {
   EXPECT_FALSE(r.alive());
   EXPECT_FALSE(t.alive());
   try {
-    w.write(antsar_Move{1, 1, 1, 1, 1});
+    w.write(antsar_Move{1, 0, 1, 1, 1, 1});
     FAIL() << "write on a deleted writer";
   } catch (const Error& e) {
     EXPECT_LT(e.code(), 0);
@@ -142,7 +142,7 @@ TEST(DdsLifecycle, ReadThenTake) {
   Writer<antsar_Move> w(p, t);
   Reader<antsar_Move> r(p, t);
   ASSERT_TRUE(w.wait_for_readers(1, 5s));
-  for (uint16_t i = 0; i < 200; ++i) w.write(antsar_Move{i, 1, 0, 0, 0});  // > one batch
+  for (uint16_t i = 0; i < 200; ++i) w.write(antsar_Move{i, 0, 1, 0, 0, 0});  // > one batch
   const auto deadline = std::chrono::steady_clock::now() + 5s;
   size_t n = 0;  // read_all reads one batch per call; NOT_READ: only new ones
   while (n < 200 && std::chrono::steady_clock::now() < deadline) {

@@ -20,7 +20,7 @@ int agent_status_child(dds_domainid_t domain, int ready_fd) {
   Participant p(domain);
   Topic<antsar_AgentStatus> t(p);
   Writer<antsar_AgentStatus> w(p, t);  // topic_qos::agent_status(): 1 s lease
-  antsar_AgentStatus s{kAgentId, static_cast<uint32_t>(getpid()), 1, 0, 0, 0, 0};
+  antsar_AgentStatus s{kAgentId, 0, static_cast<uint32_t>(getpid()), 1, 0, 0, 0, 0};
   w.write(s);
   testing::signal_ready(ready_fd);
   for (;;) pause();  // until SIGKILLed
@@ -74,12 +74,12 @@ TEST(DdsLiveliness, DeletedWriterInSameProcessGivesNoWritersAndInstanceState) {
   Participant a(d), b(d);
   Topic<antsar_AgentStatus> ta(a), tb(b);
   Reader<antsar_AgentStatus> r(b, tb);
-  antsar_AgentStatus key{3, 0, 0, 0, 0, 0, 0};
+  antsar_AgentStatus key{3, 0, 0, 0, 0, 0, 0, 0};
   EXPECT_EQ(r.instance_state(key), std::nullopt);  // never seen
   {
     Writer<antsar_AgentStatus> w(a, ta);  // agent_status(): autodispose off
     ASSERT_TRUE(w.wait_for_readers(1, 5s));
-    antsar_AgentStatus s{3, 1, 2, 3, 4, 5, 6};
+    antsar_AgentStatus s{3, 0, 1, 2, 3, 4, 5, 6};
     w.write(s);
     ASSERT_TRUE(r.wait_for(5s));
     EXPECT_EQ(r.instance_state(key), InstanceState::kAlive);
@@ -99,7 +99,7 @@ TEST(DdsLiveliness, DisposeGivesDisposed) {
   Writer<antsar_Move> w(p, t);
   Reader<antsar_Move> r(p, t);
   ASSERT_TRUE(w.wait_for_readers(1, 5s));
-  antsar_Move m{4, 1, 0, 1.0, 0};
+  antsar_Move m{4, 0, 1, 0, 1.0, 0};
   w.write(m);
   w.dispose(m);
   bool disposed = testing::take_until<antsar_Move>(

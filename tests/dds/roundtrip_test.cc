@@ -69,11 +69,12 @@ TEST(DdsRoundTrip, Move) {
   Reader<antsar_Move> r(p, t);
   ASSERT_TRUE(w.wait_for_readers(1, 5s));
   for (uint16_t id = 1; id <= 3; ++id) {
-    antsar_Move m{id, 7, static_cast<uint8_t>(id % 5), 100.0 - id, 2};
+    antsar_Move m{id, 9, 7, static_cast<uint8_t>(id % 5), 100.0 - id, 2};
     w.write(m);
   }
   std::vector<uint16_t> seen;
   take_until<antsar_Move>(r, 5000ms, [&](const antsar_Move& m, const SampleInfo&) {
+    EXPECT_EQ(m.run, 9u);
     EXPECT_EQ(m.tick, 7);
     EXPECT_EQ(m.dir, m.id % 5);
     EXPECT_DOUBLE_EQ(m.energy, 100.0 - m.id);
@@ -83,7 +84,7 @@ TEST(DdsRoundTrip, Move) {
   });
   EXPECT_EQ(seen, (std::vector<uint16_t>{1, 2, 3}));
   // keyed: three instances
-  antsar_Move key{2, 0, 0, 0, 0};
+  antsar_Move key{2, 0, 0, 0, 0, 0};
   EXPECT_NE(r.lookup(key), DDS_HANDLE_NIL);
 }
 
@@ -130,10 +131,11 @@ TEST(DdsRoundTrip, AgentStatus) {
   Writer<antsar_AgentStatus> w(p, t);
   Reader<antsar_AgentStatus> r(p, t);
   ASSERT_TRUE(w.wait_for_readers(1, 5s));
-  antsar_AgentStatus s{5, 4242, 3, 99, 100, 200, 300};
+  antsar_AgentStatus s{5, 77, 4242, 3, 99, 100, 200, 300};
   w.write(s);
   EXPECT_TRUE(take_until<antsar_AgentStatus>(r, 5000ms, [](const antsar_AgentStatus& x, const SampleInfo& i) {
     EXPECT_EQ(x.id, 5);
+    EXPECT_EQ(x.run, 77u);
     EXPECT_EQ(x.pid, 4242u);
     EXPECT_EQ(x.state, 3);
     EXPECT_EQ(x.tick, 99);

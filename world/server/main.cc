@@ -142,7 +142,7 @@ class WorldServer {
   int64_t steps_at_disc_ = 0;
   double coverage_at_disc_ = 0;
   std::vector<Cell> route_cells_;
-  uint64_t hovers_ = 0, bad_moves_ = 0, bad_orders_ = 0;
+  uint64_t hovers_ = 0, bad_moves_ = 0, bad_orders_ = 0, other_run_ = 0;
   std::string nondeterminism_;  // why the run may differ from antsar sim's ("": it does not)
   // Samples from a writer that is no agent process's, whose ids are not
   // its process's, or of a participant that does not hold the partition
@@ -213,6 +213,10 @@ void WorldServer::take_launcher_deaths() {
 void WorldServer::poll_status() {
   take_launcher_deaths();
   status_.take_all([&](const antsar_AgentStatus& st, const dds::SampleInfo& info) {
+    if (info.valid && st.run != opt_.run) {
+      ++other_run_;  // another run's process on this domain
+      return;
+    }
     if (st.id == kRelayStatusId) {
       relay_ready_ = info.instance_state == dds::InstanceState::kAlive;
       return;
@@ -313,6 +317,10 @@ void WorldServer::collect_moves(int64_t tick) {
         return;
       }
       if (!from_owner(moves_, info, m.id, m.id)) return;
+      if (m.run != opt_.run) {
+        ++other_run_;  // its own process, but another run's (a second run on this domain)
+        return;
+      }
       last_energy_[m.id] = m.energy;
       last_heard_[m.id] = Clk::now();
       suspect_[m.id] = false;
@@ -660,6 +668,7 @@ RunResult WorldServer::assemble(int64_t ticks) {
   e["hovers"] = hovers_;
   e["bad_moves"] = bad_moves_;
   e["foreign_samples_dropped"] = foreign_;
+  e["other_run_samples_dropped"] = other_run_;
   e["bad_orders"] = bad_orders_;
   e["relay_reports_rejected"] = last_orders_.reports_rejected;
   e["relay_reports_missing"] = last_orders_.reports_missing;
