@@ -131,6 +131,21 @@ void read_when(Reader& r, FaultSpec& f) {
   }
 }
 
+// "rect=X0,Y0,X1,Y1" into f's rectangle.
+void read_rect(Reader& r, const std::string& g, FaultSpec& f) {
+  std::vector<int> v;
+  std::string_view rest = std::string_view(g).substr(5);
+  while (!rest.empty()) {
+    const size_t comma = rest.find(',');
+    int64_t x = 0;
+    if (!whole(rest.substr(0, comma), 0, 65535, x)) r.fail("a rectangle's cells must be 0..65535, got '" + g + "'");
+    v.push_back(static_cast<int>(x));
+    rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+  }
+  if (v.size() != 4 || v[0] > v[2] || v[1] > v[3]) r.fail("rect must be X0,Y0,X1,Y1 with X0 <= X1, Y0 <= Y1, got '" + g + "'");
+  f.x0 = v[0], f.y0 = v[1], f.x1 = v[2], f.y1 = v[3];
+}
+
 FaultSpec parse_one(std::string_view text, int index) {
   Reader r(words(text), index);
   FaultSpec f;
@@ -184,6 +199,12 @@ FaultSpec parse_one(std::string_view text, int index) {
     r.expect("to");
     f.until = r.tick("to");
     if (f.until <= f.tick) r.fail("the window must end after it starts (from " + std::to_string(f.tick) + " to " + std::to_string(f.until) + ")");
+    if (r.take("in")) {
+      const std::string g = r.next("a region (rect=X0,Y0,X1,Y1)");
+      if (g.rfind("rect=", 0) != 0) r.fail("a loss region is rect=X0,Y0,X1,Y1, got '" + g + "'");
+      f.cut = 'r';
+      read_rect(r, g, f);
+    }
   } else if (kind == "cut") {
     f.kind = FaultSpec::Kind::Cut;
     const std::string g = r.next("where (x=N, y=N or rect=X0,Y0,X1,Y1)");
@@ -197,15 +218,7 @@ FaultSpec parse_one(std::string_view text, int index) {
       f.at = num(std::string_view(g).substr(2));
     } else if (g.rfind("rect=", 0) == 0) {
       f.cut = 'r';
-      std::vector<int> v;
-      std::string_view rest = std::string_view(g).substr(5);
-      while (!rest.empty()) {
-        const size_t comma = rest.find(',');
-        v.push_back(num(rest.substr(0, comma)));
-        rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
-      }
-      if (v.size() != 4 || v[0] > v[2] || v[1] > v[3]) r.fail("rect must be X0,Y0,X1,Y1 with X0 <= X1, Y0 <= Y1, got '" + g + "'");
-      f.x0 = v[0], f.y0 = v[1], f.x1 = v[2], f.y1 = v[3];
+      read_rect(r, g, f);
     } else {
       r.fail("a cut is x=N, y=N or rect=X0,Y0,X1,Y1, got '" + g + "'");
     }
@@ -235,6 +248,10 @@ std::string process_text(const FaultSpec& f) {
 }
 
 }  // namespace
+
+bool FaultSpec::inside(int x, int y) const {
+  return cut != 'r' || (x >= x0 && x <= x1 && y >= y0 && y <= y1);
+}
 
 bool FaultSpec::cuts(int ax, int ay, int bx, int by) const {
   if (cut == 'x') return (ax < at) != (bx < at);
@@ -296,6 +313,8 @@ std::string format_fault(const FaultSpec& f) {
       if (f.jitter_ms) s += " jitter " + std::to_string(f.jitter_ms) + "ms";
       if (f.duplicate > 0) s += " duplicate " + fmt(f.duplicate);
       s += " from " + std::to_string(f.tick) + " to " + std::to_string(f.until);
+      if (f.cut == 'r')
+        s += " in rect=" + std::to_string(f.x0) + "," + std::to_string(f.y0) + "," + std::to_string(f.x1) + "," + std::to_string(f.y1);
       break;
   }
   return s;

@@ -12,7 +12,9 @@
 //   kill relay at 200           (also: kill world at 200)
 //   pause world at 200 for 1500ms   (also: pause relay ..., pause agent 4 ...)
 //   loss 0.3 from 100 to 400    pheromone loss raised to 0.3 for ticks 100..399;
-//                               also: delay 50ms, jitter 10ms, duplicate 0.1
+//                               also: delay 50ms, jitter 10ms, duplicate 0.1;
+//                               ... in rect=X0,Y0,X1,Y1: only for receivers (a
+//                               duplicate: senders) standing in the rectangle
 //   cut x=20 from 100 to 400    no radio link between cells west of x = 20 and
 //                               the others (also y=N; rect=X0,Y0,X1,Y1: no link
 //                               leaves the rectangle), for sharing and relay
@@ -54,12 +56,14 @@ struct FaultSpec {
   double loss = 0.0, duplicate = 0.0;
   int delay_ms = 0, jitter_ms = 0;
   // Cut: 'x' or 'y' (a line between at - 1 and at) or 'r' (the inclusive
-  // rectangle x0,y0 .. x1,y1).
+  // rectangle x0,y0 .. x1,y1); Loss: 'r' when it holds only in the rectangle.
   char cut = 0;
   int at = 0, x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   // Whether a Cut parts the cells (x, y) and (bx, by).
   bool cuts(int ax, int ay, int bx, int by) const;
   bool holds(int64_t at_tick) const { return at_tick >= tick && at_tick < until; }
+  // Loss: whether a cell is in its region (every cell, without one).
+  bool inside(int x, int y) const;
 
   // Whether the fault acts at the end of a tick whose orders did (or did
   // not) announce discovery / closure. Loss windows are never "due".

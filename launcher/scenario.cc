@@ -449,6 +449,7 @@ std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::st
       if (!get("jitter_ms").empty()) text += " jitter " + get("jitter_ms") + "ms";
       if (!get("duplicate").empty()) text += " duplicate " + get("duplicate");
       text += " from " + get("from") + " to " + get("to");
+      if (!get("rect").empty()) text += " in rect=" + get("rect");
     } else if (kind == "cut") {
       const std::string where_ = !get("rect").empty() ? "rect=" + get("rect")
                                  : !get("x").empty()  ? "x=" + get("x")

@@ -266,7 +266,7 @@ void AgentNode::send_pheromones(int64_t tick) {
     out.push_back({sender, static_cast<uint16_t>(receiver), kind, first, n});
     ++h.sent;
     h.bytes += message_bytes(static_cast<int64_t>(n));
-    if (faults_.duplicated(sender, receiver, tick, kind)) {
+    if (faults_.duplicated(sender, receiver, tick, kind, h.sense.pos)) {
       out.push_back(out.back());
       ++faults_acted_;
     }
@@ -323,10 +323,10 @@ void AgentNode::receive_pheromones(int64_t tick) {
     if (!h.alive) continue;
     const int me = h.ctrl.id();
     for (int j : h.neighbours)
-      if (!faults_.lost(j, me, tick, dds::kPheromoneDeposit)) expected[k].insert({j, dds::kPheromoneDeposit});
+      if (!faults_.lost(j, me, tick, dds::kPheromoneDeposit, h.sense.pos)) expected[k].insert({j, dds::kPheromoneDeposit});
       else ++faults_acted_;
     for (int j : h.newcomers)
-      if (!faults_.lost(j, me, tick, dds::kPheromoneCatchUp)) expected[k].insert({j, dds::kPheromoneCatchUp});
+      if (!faults_.lost(j, me, tick, dds::kPheromoneCatchUp, h.sense.pos)) expected[k].insert({j, dds::kPheromoneCatchUp});
       else ++faults_acted_;
   }
   auto missing = [&] {
@@ -350,11 +350,11 @@ void AgentNode::receive_pheromones(int64_t tick) {
             ++filtered_;
             continue;
           }
-          if (faults_.lost(m.sender, me, tick, m.kind)) continue;
+          if (faults_.lost(m.sender, me, tick, m.kind, h.sense.pos)) continue;
           // Every accepted copy is merged (the merge is idempotent); only
           // the first one counts.
           if (expected[k].erase({m.sender, m.kind}) > 0) ++accepted_;
-          const int d = faults_.delay(m.sender, me, tick, m.kind);
+          const int d = faults_.delay(m.sender, me, tick, m.kind, h.sense.pos);
           if (d > 0) {
             ++faults_acted_;
             delayed_.push_back({Clk::now() + std::chrono::milliseconds(d), me, m.entries});

@@ -19,10 +19,10 @@ double unit(uint64_t h) { return static_cast<double>(h >> 11) * 0x1.0p-53; }
 
 // The settings in force at `tick`: the base ones, each raised by every
 // window that holds the tick.
-Faults::Window in_force(const Faults& f, int64_t tick) {
-  Faults::Window w{0, 0, f.loss, f.duplicate, f.delay_ms, f.jitter_ms};
+Faults::Window in_force(const Faults& f, int64_t tick, Cell where) {
+  Faults::Window w{0, 0, f.loss, f.duplicate, f.delay_ms, f.jitter_ms, {}};
   for (const Faults::Window& x : f.windows) {
-    if (tick < x.from || tick >= x.until) continue;
+    if (tick < x.from || tick >= x.until || !x.region.inside(where.x, where.y)) continue;
     w.loss = std::max(w.loss, x.loss);
     w.duplicate = std::max(w.duplicate, x.duplicate);
     w.delay_ms = std::max(w.delay_ms, x.delay_ms);
@@ -35,21 +35,21 @@ Faults::Window in_force(const Faults& f, int64_t tick) {
 
 void Faults::add_windows(const std::vector<FaultSpec>& faults) {
   for (const FaultSpec& f : faults)
-    if (f.kind == FaultSpec::Kind::Loss) windows.push_back({f.tick, f.until, f.loss, f.duplicate, f.delay_ms, f.jitter_ms});
+    if (f.kind == FaultSpec::Kind::Loss) windows.push_back({f.tick, f.until, f.loss, f.duplicate, f.delay_ms, f.jitter_ms, f});
 }
 
-bool Faults::lost(int sender, int receiver, int64_t tick, int kind) const {
-  const double p = in_force(*this, tick).loss;
+bool Faults::lost(int sender, int receiver, int64_t tick, int kind, Cell where) const {
+  const double p = in_force(*this, tick, where).loss;
   return p > 0 && unit(hash(seed, sender, receiver, tick, kind, 1)) < p;
 }
 
-bool Faults::duplicated(int sender, int receiver, int64_t tick, int kind) const {
-  const double p = in_force(*this, tick).duplicate;
+bool Faults::duplicated(int sender, int receiver, int64_t tick, int kind, Cell where) const {
+  const double p = in_force(*this, tick, where).duplicate;
   return p > 0 && unit(hash(seed, sender, receiver, tick, kind, 2)) < p;
 }
 
-int Faults::delay(int sender, int receiver, int64_t tick, int kind) const {
-  const Window w = in_force(*this, tick);
+int Faults::delay(int sender, int receiver, int64_t tick, int kind, Cell where) const {
+  const Window w = in_force(*this, tick, where);
   int d = w.delay_ms;
   if (w.jitter_ms > 0) {
     const uint64_t span = 2 * static_cast<uint64_t>(w.jitter_ms) + 1;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "launcher/fault_schedule.h"
+#include "world/cell.h"
 
 namespace antsar::emu {
 
@@ -24,15 +25,18 @@ struct Faults {
     int64_t from = 0, until = 0;
     double loss = 0.0, duplicate = 0.0;
     int delay_ms = 0, jitter_ms = 0;
+    FaultSpec region;  // where it holds (FaultSpec::inside)
   };
   std::vector<Window> windows;
   // Adds a window for every Loss fault of the schedule.
   void add_windows(const std::vector<FaultSpec>& faults);
 
   bool any() const { return loss > 0 || duplicate > 0 || delay_ms > 0 || jitter_ms > 0 || !windows.empty(); }
-  bool lost(int sender, int receiver, int64_t tick, int kind) const;
-  bool duplicated(int sender, int receiver, int64_t tick, int kind) const;
-  int delay(int sender, int receiver, int64_t tick, int kind) const;
+  // `where`: the receiver's cell (a duplicate: the sender's), for windows
+  // with a region.
+  bool lost(int sender, int receiver, int64_t tick, int kind, Cell where = {}) const;
+  bool duplicated(int sender, int receiver, int64_t tick, int kind, Cell where = {}) const;
+  int delay(int sender, int receiver, int64_t tick, int kind, Cell where = {}) const;
 };
 
 }  // namespace antsar::emu

@@ -145,6 +145,19 @@ TEST(Faults, ALossWindowActsOnlyWhileItHolds) {
   EXPECT_EQ(later.result["ticks"], test::sim_result(umaze_flags(10, 70), "faults-sim-70")["ticks"]);
 }
 
+// A loss window with a region acts only on receivers standing in it: none
+// ever stands on the U maze's wall corner, every agent stands in the
+// whole maze.
+TEST(Faults, ALossRegionActsOnlyInsideIt) {
+  const FaultRun corner = run_with("loss 1 from 1 to 100000 in rect=0,0,0,0", 72);
+  ASSERT_TRUE(corner.result.contains("emulation")) << corner.log;
+  EXPECT_EQ(corner.result["emulation"]["nondeterminism"]["faults_acted"], 0);
+  EXPECT_TRUE(corner.result["emulation"]["deterministic"].get<bool>());
+  const FaultRun all = run_with("loss 0.5 from 1 to 100000 in rect=0,0,22,4", 72);
+  ASSERT_TRUE(all.result.contains("emulation")) << all.log;
+  EXPECT_GT(all.result["emulation"]["nondeterminism"]["faults_acted"].get<int>(), 0);
+}
+
 // A radio cut is data both engines apply the same way: the lockstep run
 // equals antsar sim's field for field, and says it is deterministic.
 TEST(Faults, ARadioCutGivesAntsarSimsResult) {

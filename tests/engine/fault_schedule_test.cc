@@ -29,9 +29,10 @@ TEST(FaultSchedule, EveryKindReadsAndPrintsBackTheSame) {
       "kill 3,7 at 120; kill 30% at discovery; kill 5 at closure; kill relay at 200; kill world at 9; "
       "pause world at 200 for 1500ms; pause relay at 3 for 1ms; pause agent 4 at 10 for 800ms; "
       "loss 0.3 from 100 to 400; loss 0.5 delay 50ms jitter 10ms duplicate 0.1 from 1 to 2; "
-      "cut x=12 from 5 to 50; cut y=3 from 0 to 1; cut rect=2,3,10,12 from 7 to 9";
+      "cut x=12 from 5 to 50; cut y=3 from 0 to 1; cut rect=2,3,10,12 from 7 to 9; "
+      "loss 1 from 3 to 4 in rect=0,0,5,5";
   const std::vector<FaultSpec> f = parse_faults(text);
-  ASSERT_EQ(f.size(), 13u);
+  ASSERT_EQ(f.size(), 14u);
   EXPECT_EQ(format_faults(f), text);
   EXPECT_EQ(f[0].kind, FaultSpec::Kind::KillAgents);
   EXPECT_EQ(f[0].agents, (std::vector<int>{3, 7}));
@@ -54,6 +55,8 @@ TEST(FaultSchedule, EveryKindReadsAndPrintsBackTheSame) {
   EXPECT_FALSE(f[12].cuts(2, 3, 10, 12)) << "both inside";
   EXPECT_FALSE(f[12].cuts(0, 0, 11, 13)) << "both outside";
   EXPECT_TRUE(f[10].holds(5) && f[10].holds(49) && !f[10].holds(50) && !f[10].holds(4));
+  EXPECT_TRUE(f[13].inside(5, 0) && !f[13].inside(6, 0));
+  EXPECT_TRUE(f[8].inside(1000, 1000)) << "a window without a region holds everywhere";
   // Spacing and empty entries do not matter.
   EXPECT_EQ(format_faults(parse_faults("  kill  2  at 5 ;; ")), "kill 2 at 5");
   EXPECT_TRUE(parse_faults("").empty());
@@ -112,11 +115,13 @@ TEST(FaultSchedule, ScenarioTablesGiveTheTextFormAndRoundTrip) {
       "[[faults]]\nkind = \"pause\"\nprocess = \"world\"\nat = 10\nms = 80\n"
       "[[faults]]\nkind = \"loss\"\nloss = 0.5\ndelay_ms = 50\nfrom = 1\nto = 2\n"
       "[[faults]]\nkind = \"cut\"\nrect = [1, 2, 3, 4]\nfrom = 1\nto = 2\n"
-      "[[faults]]\nkind = \"cut\"\nx = 9\nfrom = 1\nto = 2\n",
+      "[[faults]]\nkind = \"cut\"\nx = 9\nfrom = 1\nto = 2\n"
+      "[[faults]]\nkind = \"loss\"\nloss = 1\nfrom = 1\nto = 2\nrect = [0, 0, 4, 4]\n",
       "t.toml");
   EXPECT_EQ(get_param(s, "faults"),
             "kill 3,7 at 120; kill 30% at discovery; pause agent 4 at 10 for 800ms; pause world at 10 for 80ms; "
-            "loss 0.5 delay 50ms from 1 to 2; cut rect=1,2,3,4 from 1 to 2; cut x=9 from 1 to 2");
+            "loss 0.5 delay 50ms from 1 to 2; cut rect=1,2,3,4 from 1 to 2; cut x=9 from 1 to 2; "
+            "loss 1 from 1 to 2 in rect=0,0,4,4");
   const Scenario back = parse_scenario(scenario_toml(s), "back.toml");
   EXPECT_EQ(get_param(back, "faults"), get_param(s, "faults"));
 }
