@@ -174,28 +174,38 @@ TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
                                    "--discovery", "multicast"};
   args.insert(args.end(), flags.begin(), flags.end());
 
-  std::atomic<bool> stop{false};
-  std::atomic<int> ticks_seen{0};
-  std::thread injector;
-  {
-    test::Proc run = test::start(args, testing::TempDir() + "hostile.log");
-    injector = std::thread(inject, domain, std::ref(stop), std::ref(ticks_seen));
-    const int code = test::wait_for(run, std::chrono::seconds(150));
-    stop = true;
-    injector.join();
-    EXPECT_EQ(code, 0) << test::slurp(testing::TempDir() + "hostile.log");
+  // The injector loads the machine: now and then an agent misses a tick's
+  // messages at its deadline (seen once in CI: 4 missing, the run 20 s
+  // longer). The run then says it is not deterministic, and is run again:
+  // one of two runs must be the deterministic one and equal antsar sim's.
+  json run;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    std::atomic<bool> stop{false};
+    std::atomic<int> ticks_seen{0};
+    std::thread injector;
+    {
+      test::Proc p = test::start(args, testing::TempDir() + "hostile.log");
+      injector = std::thread(inject, domain, std::ref(stop), std::ref(ticks_seen));
+      const int code = test::wait_for(p, std::chrono::seconds(150));
+      stop = true;
+      injector.join();
+      EXPECT_EQ(code, 0) << test::slurp(testing::TempDir() + "hostile.log");
+    }
+    EXPECT_TRUE(test::none_left(domain));
+    EXPECT_GT(ticks_seen.load(), 10);
+    run = json::parse(test::slurp(json_path));
+    const json e = run["emulation"];
+    EXPECT_GT(e["medium_samples_rejected"].get<int>(), 0);
+    EXPECT_GT(e["pheromone_samples_rejected"].get<int>(), 0);
+    EXPECT_GT(e["relay_reports_rejected"].get<int>(), 0);
+    // Batches in the partitions of processes that exist, from a participant
+    // that is not theirs.
+    EXPECT_GT(e["foreign_samples_dropped"].get<int>(), 0);
+    EXPECT_EQ(e["relay_reports_missing"].get<int>(), 0);
+    if (e["deterministic"].get<bool>()) break;
+    std::fprintf(stderr, "hostile run %d not deterministic: %s\n", attempt + 1, e["nondeterminism"].dump().c_str());
   }
-  EXPECT_TRUE(test::none_left(domain));
-  EXPECT_GT(ticks_seen.load(), 10);
-  json run = json::parse(test::slurp(json_path));
-  const json e = run["emulation"];
-  EXPECT_GT(e["medium_samples_rejected"].get<int>(), 0);
-  EXPECT_GT(e["pheromone_samples_rejected"].get<int>(), 0);
-  EXPECT_GT(e["relay_reports_rejected"].get<int>(), 0);
-  // Batches in the partitions of processes that exist, from a participant
-  // that is not theirs.
-  EXPECT_GT(e["foreign_samples_dropped"].get<int>(), 0);
-  EXPECT_EQ(e["relay_reports_missing"].get<int>(), 0);
+  ASSERT_TRUE(run["emulation"]["deterministic"].get<bool>()) << "two runs in a row not deterministic";
   run.erase("emulation");
 
   const std::string sim_path = testing::TempDir() + "hostile_sim.json";
