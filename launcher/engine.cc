@@ -78,6 +78,7 @@ class Engine {
   Mission mission_;
   ControllerReports reports_;
   std::vector<bool> alive_, participating_;
+  bool any_dead_ = false;  // a kill fault has acted
   std::vector<Dir> dirs_;
   std::vector<PheromoneInbox> inbox_;     // per receiver: what it is offered this tick
   std::vector<int64_t> sizes_;            // per receiver: bytes of the catch-ups it was sent
@@ -109,6 +110,14 @@ void for_each_agent(int n, int threads, Fn fn) {
 
 // A dead agent (a kill fault) stays where it fell and spends nothing.
 void Engine::move(uint32_t tick) {
+  if (!any_dead_) {  // the common case, without a test per agent
+    for_each_agent(n(), options_.threads, [&](int i) { dirs_[i] = team_[i].decide(world_.sense(i)); });
+    for (int i = 0; i < n(); ++i) {
+      if (team_[i].state() != AgentState::Home) dirs_[i] = world_.apply(i, dirs_[i]);
+    }
+    for_each_agent(n(), options_.threads, [&](int i) { team_[i].moved(dirs_[i], world_.position(i), tick); });
+    return;
+  }
   for_each_agent(n(), options_.threads, [&](int i) {
     if (alive_[i]) dirs_[i] = team_[i].decide(world_.sense(i));
   });
@@ -132,6 +141,7 @@ bool Engine::act_on_faults(const Orders& orders, int64_t tick) {
     for (int a : rec.agents) {
       rec.killed += alive_[a];
       alive_[a] = false;
+      any_dead_ = true;
     }
   }
   return std::find(alive_.begin(), alive_.end(), true) == alive_.end();
