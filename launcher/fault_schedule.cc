@@ -285,7 +285,7 @@ std::string format_fault(const FaultSpec& f) {
     case FaultSpec::Kind::KillAgents: {
       s = "kill ";
       if (f.agents.empty()) {
-        s += fmt(f.share * 100.0) + "%";
+        s += fmt(std::round(f.share * 100.0 * 1e9) / 1e9) + "%";  // 7%, not 7.000000000000001%
       } else {
         for (size_t k = 0; k < f.agents.size(); ++k) s += (k ? "," : "") + std::to_string(f.agents[k]);
       }

@@ -421,7 +421,8 @@ std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::st
         const auto x = node.is_number() ? node.value<double>() : std::nullopt;
         if (!x) return fail(node, "share must be a number in (0, 1]");
         char b[32];
-        const auto r = std::to_chars(b, b + sizeof b, *x * 100.0);  // shortest: 0.3 -> 30
+        // Shortest text of the percentage, rounded to 1e-9 %: 0.07 -> 7 (not 7.000000000000001).
+        const auto r = std::to_chars(b, b + sizeof b, std::round(*x * 100.0 * 1e9) / 1e9);
         v[key] = std::string(b, r.ptr) + "%";
       } else if (const auto text = node.value<std::string>(); text && node.is_string()) {
         v[key] = *text;

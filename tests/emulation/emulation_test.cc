@@ -162,14 +162,19 @@ TEST(Emulation, ThirtyPercentKilledAtOnceAreAllDroppedEveryTime) {
   const int domain = 175;
   for (int trial = 0; trial < 5; ++trial) {
     const std::string json_path = temp("kill30-" + std::to_string(trial) + ".json");
+    const std::string logs = temp("kill30-logs-" + std::to_string(trial));
+    fs::remove_all(logs);
     test::Proc p = test::start({bin("antsar"), "run", "--domain", std::to_string(domain), "--preset", "M1",
                                 "--agents", "20", "--seed", std::to_string(trial + 1), "--quiet", "--json", json_path,
-                                "--wall-timeout", "90"},
+                                "--wall-timeout", "90", "--log-dir", logs},
                                temp("kill30.log"));
     const std::vector<std::string> agents = {"antsar-agent", "--domain " + std::to_string(domain) + " "};
-    for (int i = 0; i < 500 && test::processes_with(agents).size() < 20; ++i)
+    // Into the search: the world has matched everyone (its log says so),
+    // and a run of these lasts over a second from there (a fixed sleep
+    // after start-up once came after the end of a fast run).
+    for (int i = 0; i < 1500 && test::slurp(logs + "/world.log").find("matched in") == std::string::npos; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // past start-up, into the search
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
     std::vector<pid_t> pids = test::processes_with(agents);
     ASSERT_EQ(pids.size(), 20u) << "trial " << trial;
     std::vector<int> killed;
@@ -193,6 +198,7 @@ TEST(Emulation, ThirtyPercentKilledAtOnceAreAllDroppedEveryTime) {
     std::sort(dropped.begin(), dropped.end());
     EXPECT_EQ(dropped, killed) << "trial " << trial;
     EXPECT_GT(run["emulation"]["ticks_per_second"].get<double>(), 20.0) << "trial " << trial;
+    fs::remove_all(logs);
   }
 }
 

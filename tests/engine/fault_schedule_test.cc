@@ -111,6 +111,7 @@ TEST(FaultSchedule, ScenarioTablesGiveTheTextFormAndRoundTrip) {
       "agents = 10\n"
       "[[faults]]\nkind = \"kill\"\nagents = [3, 7]\nat = 120\n"
       "[[faults]]\nkind = \"kill\"\nshare = 0.3\nat = \"discovery\"\n"
+      "[[faults]]\nkind = \"kill\"\nshare = 0.07\nat = 3\n"
       "[[faults]]\nkind = \"pause\"\nprocess = 4\nat = 10\nms = 800\n"
       "[[faults]]\nkind = \"pause\"\nprocess = \"world\"\nat = 10\nms = 80\n"
       "[[faults]]\nkind = \"loss\"\nloss = 0.5\ndelay_ms = 50\nfrom = 1\nto = 2\n"
@@ -119,7 +120,7 @@ TEST(FaultSchedule, ScenarioTablesGiveTheTextFormAndRoundTrip) {
       "[[faults]]\nkind = \"loss\"\nloss = 1\nfrom = 1\nto = 2\nrect = [0, 0, 4, 4]\n",
       "t.toml");
   EXPECT_EQ(get_param(s, "faults"),
-            "kill 3,7 at 120; kill 30% at discovery; pause agent 4 at 10 for 800ms; pause world at 10 for 80ms; "
+            "kill 3,7 at 120; kill 30% at discovery; kill 7% at 3; pause agent 4 at 10 for 800ms; pause world at 10 for 80ms; "
             "loss 0.5 delay 50ms from 1 to 2; cut rect=1,2,3,4 from 1 to 2; cut x=9 from 1 to 2; "
             "loss 1 from 1 to 2 in rect=0,0,4,4");
   const Scenario back = parse_scenario(scenario_toml(s), "back.toml");
