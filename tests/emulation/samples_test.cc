@@ -13,14 +13,6 @@
 namespace antsar::emu {
 namespace {
 
-template <class Seq, class T>
-void point(Seq& seq, std::vector<T>& v) {
-  seq._buffer = v.data();
-  seq._length = static_cast<uint32_t>(v.size());
-  seq._maximum = seq._length;
-  seq._release = false;
-}
-
 constexpr int kAgents = 10, kW = 8, kH = 6;
 constexpr uint32_t kCells = kW * kH;
 
@@ -31,11 +23,11 @@ TEST(PheromoneSample, DepositsAndCatchUpsOfTheTeamOnTheGridPass) {
   m.tick = 7;
   m.receiver = dds::kBroadcast;
   m.kind = dds::kPheromoneDeposit;
-  point(m.entries, one);
+  dds::borrow(m.entries, one);
   EXPECT_TRUE(valid_pheromone(m, 7, kAgents, kCells));
   m.kind = dds::kPheromoneCatchUp;
   m.receiver = 9;
-  point(m.entries, many);
+  dds::borrow(m.entries, many);
   EXPECT_TRUE(valid_pheromone(m, 7, kAgents, kCells));
 }
 
@@ -47,7 +39,7 @@ TEST(PheromoneSample, EachMalformedFieldIsRefused) {
     m.tick = 7;
     m.receiver = 4;
     m.kind = dds::kPheromoneCatchUp;
-    point(m.entries, e);
+    dds::borrow(m.entries, e);
     return m;
   };
   ASSERT_TRUE(valid_pheromone(base(), 7, kAgents, kCells));
@@ -66,14 +58,14 @@ TEST(PheromoneSample, EachMalformedFieldIsRefused) {
   EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "a deposit to one agent";
   std::vector<antsar_PheromoneEntry> two{{1, 1.0f}, {2, 1.0f}};
   m.receiver = dds::kBroadcast;
-  point(m.entries, two);
+  dds::borrow(m.entries, two);
   EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "a deposit of two cells";
   for (const antsar_PheromoneEntry bad : {antsar_PheromoneEntry{kCells, 1.0f}, antsar_PheromoneEntry{1, -1.0f},
                                           antsar_PheromoneEntry{1, std::numeric_limits<float>::infinity()},
                                           antsar_PheromoneEntry{1, std::nanf("")}}) {
     std::vector<antsar_PheromoneEntry> v{{0, 1.0f}, bad};
     m = base();
-    point(m.entries, v);
+    dds::borrow(m.entries, v);
     EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "entry cell " << bad.cell << " value " << bad.value;
   }
 }
@@ -95,12 +87,12 @@ struct OrdersSample {
     wire();
   }
   void wire() {
-    point(m.stop, stop);
-    point(m.hold, hold);
-    point(m.release, release);
-    point(m.resume, resume);
-    point(m.route, route);
-    point(m.states, states);
+    dds::borrow(m.stop, stop);
+    dds::borrow(m.hold, hold);
+    dds::borrow(m.release, release);
+    dds::borrow(m.resume, resume);
+    dds::borrow(m.route, route);
+    dds::borrow(m.states, states);
   }
   bool valid() { wire(); return valid_orders(m, 42, kAgents, kW, kH); }
 };
@@ -139,11 +131,11 @@ TEST(WorldTickSample, OnlyAWholeTickOfTheProcessesAgentsOnTheGridPasses) {
     a[k].y = static_cast<int16_t>(k);
     a[k].done = 4;
     a[k].open_mask = 15;
-    point(a[k].neighbours, nb);
-    point(a[k].newcomers, none);
+    dds::borrow(a[k].neighbours, nb);
+    dds::borrow(a[k].newcomers, none);
   }
   antsar_WorldTick t{};
-  point(t.agents, a);
+  dds::borrow(t.agents, a);
   EXPECT_TRUE(valid_world_tick(t, 4, 2, kAgents, kW, kH));
   EXPECT_FALSE(valid_world_tick(t, 4, 3, kAgents, kW, kH)) << "an agent missing";
   EXPECT_FALSE(valid_world_tick(t, 3, 2, kAgents, kW, kH)) << "ids not the process's";
@@ -154,7 +146,7 @@ TEST(WorldTickSample, OnlyAWholeTickOfTheProcessesAgentsOnTheGridPasses) {
   EXPECT_FALSE(valid_world_tick(t, 4, 2, kAgents, kW, kH)) << "no such move";
   a[1].done = 0;
   std::vector<uint16_t> stranger{kAgents};
-  point(a[1].newcomers, stranger);
+  dds::borrow(a[1].newcomers, stranger);
   EXPECT_FALSE(valid_world_tick(t, 4, 2, kAgents, kW, kH)) << "a newcomer outside the team";
 }
 
@@ -175,7 +167,7 @@ TEST(HomeReportsSample, ReportsOfTheSendersBlockAreTakenOthersRefusedWhole) {
   m.run = 42;
   m.tick = 3;
   m.first = 5;
-  point(m.agents, r);
+  dds::borrow(m.agents, r);
   ASSERT_TRUE(table.take(m, 42, 3, kW, kH));
   EXPECT_EQ(table.home_distance(5), 12);
   EXPECT_EQ(table.home_distance(6), kUnreachable);

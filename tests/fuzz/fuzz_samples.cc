@@ -20,14 +20,6 @@ namespace {
 
 using namespace antsar;
 
-template <class Seq, class T>
-void point(Seq& seq, std::vector<T>& v) {
-  seq._buffer = v.data();
-  seq._length = static_cast<uint32_t>(v.size());
-  seq._maximum = seq._length;
-  seq._release = false;
-}
-
 std::vector<uint16_t> ids(FuzzedDataProvider& in, int agents) {
   std::vector<uint16_t> v(in.ConsumeIntegralInRange<size_t>(0, 8));
   // Mostly ids of the team, sometimes anything.
@@ -46,7 +38,7 @@ void pheromone(FuzzedDataProvider& in, int agents, int cells) {
     x.cell = in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, cells) : in.ConsumeIntegral<uint32_t>();
     x.value = in.ConsumeFloatingPoint<float>();
   }
-  point(m.entries, e);
+  dds::borrow(m.entries, e);
   if (!emu::valid_pheromone(m, 1, agents, static_cast<uint32_t>(cells))) return;
   std::vector<float> map(cells, 0.0f);
   std::vector<int> heard(agents, 0);
@@ -78,10 +70,10 @@ void world_tick(FuzzedDataProvider& in, int agents, int width, int height) {
     x.alive = in.ConsumeBool();
     x.sharing = in.ConsumeBool();
     x.on_target = in.ConsumeBool();
-    point(x.neighbours, lists.emplace_back(ids(in, agents)));
-    point(x.newcomers, lists.emplace_back(ids(in, agents)));
+    dds::borrow(x.neighbours, lists.emplace_back(ids(in, agents)));
+    dds::borrow(x.newcomers, lists.emplace_back(ids(in, agents)));
   }
-  point(t.agents, a);
+  dds::borrow(t.agents, a);
   (void)emu::home_reports_due(t);
   if (!emu::valid_world_tick(t, first, count, agents, width, height)) return;
   std::vector<int> cell(static_cast<size_t>(width) * height, 0), seen(agents, 0);
@@ -110,7 +102,7 @@ void home_reports(FuzzedDataProvider& in, int agents, int width, int height) {
     x.point_y = in.ConsumeIntegralInRange<int16_t>(-1, static_cast<int16_t>(height));
     x.point_distance = in.ConsumeIntegral<int32_t>();
   }
-  point(m.agents, r);
+  dds::borrow(m.agents, r);
   emu::ReportTable table(agents, per);
   if (!table.take(m, 1, 2, width, height)) return;
   const int64_t cells = static_cast<int64_t>(width) * height;
@@ -134,12 +126,12 @@ void orders(FuzzedDataProvider& in, int agents, int width, int height) {
                         resume = ids(in, agents), route = ids(in, agents);
   std::vector<uint8_t> states(in.ConsumeBool() ? agents : in.ConsumeIntegralInRange(0, agents + 1));
   for (auto& s : states) s = in.ConsumeIntegralInRange<uint8_t>(0, 5);
-  point(m.stop, stop);
-  point(m.hold, hold);
-  point(m.release, release);
-  point(m.resume, resume);
-  point(m.route, route);
-  point(m.states, states);
+  dds::borrow(m.stop, stop);
+  dds::borrow(m.hold, hold);
+  dds::borrow(m.release, release);
+  dds::borrow(m.resume, resume);
+  dds::borrow(m.route, route);
+  dds::borrow(m.states, states);
   m.target_agent = in.ConsumeIntegralInRange<int32_t>(-2, agents);
   m.has_point = in.ConsumeBool();
   m.point_x = in.ConsumeIntegralInRange<int16_t>(-1, static_cast<int16_t>(width));
