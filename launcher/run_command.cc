@@ -563,21 +563,26 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   }
   // Give the others a moment to finish their reports, then end them all.
   end_children(kids, std::chrono::milliseconds(world_status >= 0 ? 3000 : 500));
+  // A process whose death ends the run (the relay, a killed world): a result
+  // that says so, written like the world's, with the logs kept; exit 1.
+  const auto died = [&](const char* name, const std::string& role, int status) {
+    std::fprintf(stderr, "antsar run: the %s died (%s); the run ends: %s died\n", name, describe(status).c_str(),
+                 role.c_str());
+    const nlohmann::json j = {{"ok", false},
+                              {"found", false},
+                              {"reason", role + " died"},
+                              {"emulation", {{role + "_status", describe(status)}}}};
+    std::ofstream(json_file) << j.dump(2) << "\n";
+    if (rs.json == "-") std::cout << j.dump(2) << "\n";
+    return 1;
+  };
   int code;
   bool never_started = false;  // its logs are kept
   if (!refused.empty()) {
     std::fprintf(stderr, "antsar run: error: %s; every process ended\n", refused.c_str());
     code = 2;
   } else if (relay_died) {
-    // A result that says what happened, and the logs kept.
-    std::fprintf(stderr, "antsar run: the relay died (%s); the run ends: relay died\n", describe(relay_status).c_str());
-    nlohmann::json j = {{"ok", false},
-                        {"found", false},
-                        {"reason", "relay died"},
-                        {"emulation", {{"relay_status", describe(relay_status)}}}};
-    std::ofstream(json_file) << j.dump(2) << "\n";
-    if (rs.json == "-") std::cout << j.dump(2) << "\n";
-    code = 1;
+    code = died("relay", "relay", relay_status);
   } else if (stuck) {
     code = 2;
   } else if (interrupted || timed_out) {
@@ -591,18 +596,9 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
                  kids.size(), failed, failed ? "; see their logs" : "");
     code = failed ? 1 : 0;
   } else if (WIFSIGNALED(world_status) && WTERMSIG(world_status) == SIGKILL) {
-    // Killed (a fault of the schedule, or from outside): a result that says
-    // so, and the logs kept, as for the relay.
-    std::fprintf(stderr, "antsar run: the world-server died (%s); the run ends: world died\n",
-                 describe(world_status).c_str());
-    nlohmann::json j = {{"ok", false},
-                        {"found", false},
-                        {"reason", "world died"},
-                        {"emulation", {{"world_status", describe(world_status)}}}};
-    std::ofstream(json_file) << j.dump(2) << "\n";
-    if (rs.json == "-") std::cout << j.dump(2) << "\n";
+    // Killed (a fault of the schedule, or from outside), as for the relay.
     world_died = true;
-    code = 1;
+    code = died("world-server", "world", world_status);
   } else if (!WIFEXITED(world_status) || WEXITSTATUS(world_status) > 1) {
     // Its own error line, if its output went to a file.
     const std::string why = rs.quiet ? last_said(logs + "/world.log", "error: ") : "";
