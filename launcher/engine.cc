@@ -52,6 +52,8 @@ class Engine {
  private:
   int n() const { return scenario_.agents; }
   void move(uint32_t tick);
+  template <bool kAnyDead>
+  void move_team(uint32_t tick);
   void share(uint32_t tick);
   void carry_out(const Orders& orders, int64_t tick);
   bool act_on_faults(const Orders& orders, int64_t tick);
@@ -109,23 +111,24 @@ void for_each_agent(int n, int threads, Fn fn) {
 }
 
 // A dead agent (a kill fault) stays where it fell and spends nothing.
+// Until a kill has acted no agent is tested for it (kAnyDead false): that
+// test alone cost the no-sharing benchmark 4.6%.
 void Engine::move(uint32_t tick) {
-  if (!any_dead_) {  // the common case, without a test per agent
-    for_each_agent(n(), options_.threads, [&](int i) { dirs_[i] = team_[i].decide(world_.sense(i)); });
-    for (int i = 0; i < n(); ++i) {
-      if (team_[i].state() != AgentState::Home) dirs_[i] = world_.apply(i, dirs_[i]);
-    }
-    for_each_agent(n(), options_.threads, [&](int i) { team_[i].moved(dirs_[i], world_.position(i), tick); });
-    return;
-  }
+  if (any_dead_) move_team<true>(tick);
+  else move_team<false>(tick);
+}
+
+template <bool kAnyDead>
+void Engine::move_team(uint32_t tick) {
+  const auto live = [this](int i) { return !kAnyDead || alive_[i]; };
   for_each_agent(n(), options_.threads, [&](int i) {
-    if (alive_[i]) dirs_[i] = team_[i].decide(world_.sense(i));
+    if (live(i)) dirs_[i] = team_[i].decide(world_.sense(i));
   });
   for (int i = 0; i < n(); ++i) {
-    if (alive_[i] && team_[i].state() != AgentState::Home) dirs_[i] = world_.apply(i, dirs_[i]);
+    if (live(i) && team_[i].state() != AgentState::Home) dirs_[i] = world_.apply(i, dirs_[i]);
   }
   for_each_agent(n(), options_.threads, [&](int i) {
-    if (alive_[i]) team_[i].moved(dirs_[i], world_.position(i), tick);
+    if (live(i)) team_[i].moved(dirs_[i], world_.position(i), tick);
   });
 }
 
