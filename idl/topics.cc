@@ -38,6 +38,8 @@ Qos delivery() { return Qos().reliable(DDS_SECS(1)).keep_last(8).volatile_durabi
 
 Qos home_reports() { return Qos().reliable(DDS_SECS(1)).keep_last(4).volatile_durability(); }
 
+Qos lockstep_reader(Qos writers) { return writers.keep_all(); }
+
 Qos agent_report() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
 
 }  // namespace antsar::dds::topic_qos

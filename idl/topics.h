@@ -58,6 +58,12 @@ Qos orders();        // reliable, keep_last 8
 Qos agent_report();  // reliable, keep_last 1 per id, transient_local
 Qos delivery();      // reliable, keep_last 8 (give it a partition per process)
 Qos home_reports();  // reliable, keep_last 4 per process
+// The reader of a lockstep stream (ticks, deliveries, moves, orders, home
+// reports): the writers' QoS, keeping every sample until it is taken. With
+// their keep_last a burst of other writers' samples (a flood) would push a
+// tick's own sample out of the reader before it is read. Writers keep their
+// depth, so a reader that never acknowledges cannot block them.
+Qos lockstep_reader(Qos writers);
 }  // namespace topic_qos
 
 #define ANTSAR_DDS_TOPIC_TRAITS(Type, qosfn)                                     \

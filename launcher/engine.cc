@@ -281,9 +281,9 @@ void Engine::carry_out(const Orders& orders, int64_t tick) {
   const ChainBuilder& chain = mission_.chain();
   r_.phase2.closed = true;
   r_.phase2.ticks = tick - mission_.discovery_tick();
-  r_.phase2.route = chain.route();
+  r_.phase2.route = mission_.closed_route();
   r_.phase2.hops = static_cast<int>(chain.route().size());
-  r_.phase2.cost = chain.route_cost();
+  r_.phase2.cost = mission_.closed_route_cost();
   r_.phase2.stopped = mission_.stopped_count();
   r_.phase2.energy = energy_at_close_ - energy_at_discovery_;
   for (int a : chain.route()) r_.phase2.route_cells.push_back(world_.position(a));
@@ -341,6 +341,7 @@ RunResult Engine::run() {
   r_.phase2.stopped = mission_.stopped_count();
   r_.total_energy = team_energy();
   r_.engine.map_storage = r_.engine.widened_at_tick >= 0 ? "32-bit" : "16-bit";
+  r_.repairs = mission_.repairs();
   finish_result(r_, scenario_, grid_, world_.positions(), world_.visits(), mission_.states());
   return r_;
 }

@@ -13,6 +13,7 @@ const char* phase_name(Phase p) {
     case Phase::Relay: return "relay";
     case Phase::Return: return "return";
     case Phase::Done: return "done";
+    case Phase::Repair: return "repair";
   }
   return "?";
 }
@@ -43,7 +44,7 @@ Mission::Mission(const LinkTable& links, Cell base, Cell target, int agents, Mis
       chain_(agents, rules), states_(agents, AgentState::Searching), dead_(agents, false) {}
 
 bool Mission::wants_reports(std::span<const Cell> positions, const std::vector<bool>& alive) const {
-  if (phase_ == Phase::Relay) return true;
+  if (phase_ == Phase::Relay || phase_ == Phase::Repair) return true;
   if (phase_ != Phase::Search) return false;
   for (int a = 0; a < agents_; ++a)
     if (alive[a] && states_[a] == AgentState::Searching && positions[a] == target_) return true;
@@ -55,11 +56,19 @@ int Mission::stopped_count() const {
 }
 
 // Dead agents leave the chain; if T's agent dies before the chain closes,
-// the chain starts over: stopped agents resume the search.
-void Mission::note_deaths(const std::vector<bool>& alive, Orders& orders) {
-  for (int a = 0; a < agents_; ++a) {
-    if (alive[a] || dead_[a]) continue;
-    dead_[a] = true;
+// the chain starts over: stopped agents resume the search. After it
+// closed, a dead route agent breaks the route (repair).
+void Mission::note_deaths(int64_t tick, const std::vector<bool>& alive, Orders& orders) {
+  // Every death of the tick first: an agent a cut frees may be dying too.
+  std::vector<int> newly;
+  for (int a = 0; a < agents_; ++a)
+    if (!alive[a] && !dead_[a]) newly.push_back(a);
+  for (int a : newly) dead_[a] = true;
+  for (int a : newly) {
+    if (phase_ == Phase::Return || phase_ == Phase::Repair) {
+      break_route(a, tick, orders);
+      continue;
+    }
     if (phase_ != Phase::Relay) continue;
     for (int s : chain_.drop(a)) {
       if (dead_[s]) continue;
@@ -73,8 +82,49 @@ void Mission::note_deaths(const std::vector<bool>& alive, Orders& orders) {
   }
 }
 
+void Mission::release(int agent, Orders& orders) {
+  orders.release.push_back(agent);
+  states_[agent] = AgentState::Returning;  // Home at once if already at S (after_tick)
+}
+
+// A dead route agent opens the chain at the break; one dying while it is
+// open cuts it as in Phase II, and the agents it frees fly home.
+void Mission::break_route(int agent, int64_t tick, Orders& orders) {
+  if (chain_.reopen(agent)) {
+    repairs_.push_back({agent, tick, -1, {}});
+    phase_ = Phase::Repair;
+    return;
+  }
+  if (phase_ != Phase::Repair) return;  // not on the route
+  for (int a : chain_.drop(agent))
+    if (!dead_[a]) release(a, orders);
+}
+
+// One tick of a repair: replacements are stopped from the agents flying
+// home; once the route links up, its agents hold and every other holder
+// flies home.
+void Mission::repair(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive,
+                     const AgentReports& reports, Orders& orders) {
+  std::vector<bool> flying(agents_);
+  for (int a = 0; a < agents_; ++a) flying[a] = alive[a] && states_[a] == AgentState::Returning;
+  for (int a : chain_.step(AgentGraph(*links_, positions, base_, alive), flying, reports, positions)) {
+    orders.hold.push_back(a);
+    states_[a] = AgentState::Holding;
+  }
+  if (!chain_.closed()) return;
+  std::vector<bool> on_route(agents_, false);
+  for (int a : chain_.route()) on_route[a] = true;
+  for (int a = 0; a < agents_; ++a)  // the holders the repair kept or stopped (not the stranded)
+    if (!dead_[a] && chain_.stopped()[a] && !on_route[a]) release(a, orders);
+  repairs_.back().repaired = tick;
+  repairs_.back().route = chain_.route();
+  phase_ = Phase::Return;
+}
+
 void Mission::close(int64_t tick, Orders& orders) {
   closed_tick_ = tick;
+  closed_route_ = chain_.route();
+  closed_route_cost_ = chain_.route_cost();
   orders.closed = true;
   std::vector<bool> on_route(agents_, false);
   for (int a : chain_.route()) on_route[a] = true;
@@ -84,8 +134,7 @@ void Mission::close(int64_t tick, Orders& orders) {
       orders.hold.push_back(a);
       states_[a] = AgentState::Holding;
     } else {
-      orders.release.push_back(a);
-      states_[a] = AgentState::Returning;  // Home at once if already at S (below)
+      release(a, orders);
     }
   }
   phase_ = Phase::Return;
@@ -98,7 +147,7 @@ Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const 
   // What moved() did this tick: a returning agent that reached S is home.
   for (int a = 0; a < agents_; ++a)
     if (states_[a] == AgentState::Returning && positions[a] == base_) states_[a] = AgentState::Home;
-  note_deaths(alive, orders);
+  note_deaths(tick, alive, orders);
   if (phase_ == Phase::Search) {
     int found = -1;
     for (int a = 0; a < agents_ && found < 0; ++a)
@@ -126,6 +175,10 @@ Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const 
     if (chain_.closed()) close(tick, orders);
     else orders.relay_point = chain_.relay_point();
   }
+  // Not on the tick the route broke: the agents' reports for a repair are
+  // asked for from the next tick on (the relay process waits for them only
+  // when wants_reports() said so before the tick).
+  if (phase_ == Phase::Repair && repairs_.back().broke != tick) repair(tick, positions, alive, reports, orders);
   // release() of an agent standing on S makes it home at once.
   for (int a : orders.release)
     if (positions[a] == base_) states_[a] = AgentState::Home;
@@ -143,11 +196,11 @@ void Mission::settle(int64_t tick, const std::vector<bool>& alive) {
   if (discovery_tick_ >= 0 &&
       (limits_.last == Phase::Search || (limits_.last == Phase::Relay && closed_tick_ >= 0)))
     return end(tick, "ok");  // the last phase asked for is reached
-  if (phase_ == Phase::Return) {
+  if (phase_ == Phase::Return || phase_ == Phase::Repair) {
     bool all_home = true;
     for (int a = 0; a < agents_; ++a)
       if (alive[a] && states_[a] == AgentState::Returning) all_home = false;
-    if (all_home) return end(tick, "ok");
+    if (all_home) return end(tick, phase_ == Phase::Return ? "ok" : "the route broke and could not be repaired");
   }
   if (phase_ == Phase::Relay) {
     bool moving = false;
@@ -159,6 +212,7 @@ void Mission::settle(int64_t tick, const std::vector<bool>& alive) {
   if (tick >= limits_.max_ticks) {
     if (phase_ == Phase::Search) return end(tick, "max_ticks reached before discovery");
     if (phase_ == Phase::Relay) return end(tick, "max_ticks reached before the chain closed");
+    if (phase_ == Phase::Repair) return end(tick, "max_ticks reached with the route broken");
     return end(tick, "max_ticks reached before every agent returned");
   }
 }

@@ -13,12 +13,16 @@
 #include <vector>
 
 #include "agent/controller.h"
+#include "launcher/route_repair.h"
 #include "relay/chain_builder.h"
 #include "world/link_table.h"
 
 namespace antsar {
 
-enum class Phase : uint8_t { Search = 0, Relay = 1, Return = 2, Done = 3 };
+// Repair (beyond the paper): Return with the route broken by a dead route
+// agent; replacements are stopped from the agents flying home (4 on the
+// wire, after Done, so the first four keep their numbers).
+enum class Phase : uint8_t { Search = 0, Relay = 1, Return = 2, Done = 3, Repair = 4 };
 const char* phase_name(Phase p);
 // "search" -> Search, "relay" -> Relay, anything else -> Return.
 Phase last_phase(const std::string& stop_after);
@@ -63,7 +67,8 @@ class Mission {
   Orders after_tick(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive,
                     const AgentReports& reports);
   // Whether after_tick() of a tick at which these agents stand on T (or
-  // not) will ask for reports: the relay process waits for them only then.
+  // not) will ask for reports: the relay process waits for them only then
+  // (Phase II, a repair, or a searching agent on T).
   bool wants_reports(std::span<const Cell> positions, const std::vector<bool>& alive) const;
   // A released agent whose map knew no way home holds instead.
   void stranded(int agent) { states_[agent] = AgentState::Holding; }
@@ -78,8 +83,25 @@ class Mission {
   const ChainBuilder& chain() const { return chain_; }
   int stopped_count() const;
 
+  // Route repairs (beyond the paper): a route agent died after the chain
+  // closed (`broke`: the tick its death was seen); the live route agents
+  // hold, and the agents still flying home that pass the stopping rule
+  // from the break are stopped (told to hold) until the route links up
+  // again (`repaired`: that tick, -1 while broken), with the new `route`.
+  // Every released agent keeps flying home meanwhile; the run ends as ever
+  // when all of them are home, then with the reason "the route broke and
+  // could not be repaired" if it is still broken.
+  const std::vector<RouteRepair>& repairs() const { return repairs_; }
+  // The route as the chain first closed (empty before), and its cost.
+  const std::vector<int>& closed_route() const { return closed_route_; }
+  double closed_route_cost() const { return closed_route_cost_; }
+
  private:
-  void note_deaths(const std::vector<bool>& alive, Orders& orders);
+  void note_deaths(int64_t tick, const std::vector<bool>& alive, Orders& orders);
+  void break_route(int agent, int64_t tick, Orders& orders);
+  void repair(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive,
+              const AgentReports& reports, Orders& orders);
+  void release(int agent, Orders& orders);
   void close(int64_t tick, Orders& orders);
   void settle(int64_t tick, const std::vector<bool>& alive);
   void end(int64_t tick, std::string reason);
@@ -95,6 +117,9 @@ class Mission {
   std::vector<bool> dead_;
   std::string reason_;
   int64_t discovery_tick_ = -1, closed_tick_ = -1, done_tick_ = -1;
+  std::vector<RouteRepair> repairs_;
+  std::vector<int> closed_route_;
+  double closed_route_cost_ = 0.0;
 };
 
 }  // namespace antsar

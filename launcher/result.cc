@@ -55,6 +55,12 @@ void finish_result(RunResult& r, const Scenario& s, const Grid& grid, std::span<
   r.visits.assign(visits.begin(), visits.end());
 }
 
+double repair_ticks(const RunResult& r) {
+  double t = 0;
+  for (const RouteRepair& x : r.repairs) t += static_cast<double>((x.repaired >= 0 ? x.repaired : r.ticks) - x.broke);
+  return t;
+}
+
 std::vector<std::pair<std::string, double>> flat_metrics(const RunResult& r) {
   return {
       {"found", r.found ? 1.0 : 0.0},
@@ -82,6 +88,8 @@ std::vector<std::pair<std::string, double>> flat_metrics(const RunResult& r) {
       {"complexity", static_cast<double>(r.complexity)},
       {"path_length", static_cast<double>(r.path_length)},
       {"phase2.ticks_per_path", ticks_per_path(r)},
+      {"repair.count", static_cast<double>(r.repairs.size())},
+      {"repair.ticks", repair_ticks(r)},
   };
 }
 
@@ -144,6 +152,13 @@ std::string result_json(const RunResult& r, int indent) {
     }
     j["faults"] = f;
   }
+  if (!r.repairs.empty()) {
+    nlohmann::json f = nlohmann::json::array();
+    for (const RouteRepair& x : r.repairs)
+      f.push_back({{"agent", x.agent}, {"broke", x.broke}, {"repaired", x.repaired},
+                   {"ticks", x.repaired >= 0 ? x.repaired - x.broke : -1}, {"route", x.route}});
+    j["repairs"] = f;
+  }
   if (!r.extra_json.empty()) j["emulation"] = nlohmann::json::parse(r.extra_json);
   return j.dump(indent);
 }
@@ -184,6 +199,15 @@ std::string result_summary(const RunResult& r) {
     std::snprintf(buf, sizeof buf, "return:   %d agents home in %lld ticks, energy %.1f\n", r.ret.released,
                   static_cast<long long>(r.ret.ticks), r.ret.energy);
     o << buf;
+  }
+  for (const RouteRepair& x : r.repairs) {
+    o << "repair:   route agent " << x.agent << " lost at tick " << x.broke << ": ";
+    if (x.repaired < 0) o << "never repaired\n";
+    else {
+      o << "repaired in " << x.repaired - x.broke << " ticks, route";
+      for (int a : x.route) o << ' ' << a;
+      o << " -> S\n";
+    }
   }
   for (const auto& f : r.faults) {
     o << "fault:    " << f.fault << ": ";

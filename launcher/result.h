@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "agent/controller.h"
+#include "launcher/route_repair.h"
 #include "launcher/scenario.h"
 #include "world/cell.h"
 #include "world/grid.h"
@@ -86,6 +87,11 @@ struct RunResult {
   };
   std::vector<FaultRecord> faults;
 
+  // Route repairs after the chain closed, in order (in the JSON as
+  // "repairs" when there are any, each with its ticks: repaired - broke, or
+  // -1 if it never linked up).
+  std::vector<RouteRepair> repairs;
+
   // Extra JSON object text (e.g. the emulation's own figures), written
   // under "emulation" when not empty.
   std::string extra_json;
@@ -105,6 +111,10 @@ struct RunResult {
 // states, and visit counts.
 void finish_result(RunResult& r, const Scenario& s, const Grid& grid, std::span<const Cell> positions,
                    std::span<const uint32_t> visits, std::span<const AgentState> states);
+
+// Ticks the route spent broken, summed over the repairs (one never repaired
+// counts to the run's end).
+double repair_ticks(const RunResult& r);
 
 // Flat (name, value) metrics for tables: found, phase1.ticks, ... in a fixed order.
 std::vector<std::pair<std::string, double>> flat_metrics(const RunResult& r);

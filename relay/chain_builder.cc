@@ -39,14 +39,18 @@ std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>
                                     const AgentReports& reports, std::span<const Cell> positions) {
   std::vector<int> newly;
   if (closed_ || last_ < 0 || target_agent_ < 0) return newly;
+  if (repairing_) {
+    close(g, /*any_agent=*/false);  // the stopped agents may link up already
+    if (closed_) return newly;
+  }
   refresh_last(reports);
   const std::vector<int> depth = depths(g);
   const bool by_home = rules_.rule == RelayRule::Home;
-  while (!g.linked(last_, g.base())) {
+  while (!reaches_home(g)) {
     // The home distance a candidate must not exceed, from L's report:
     // Home, strictly below L's; Recruit, at most its point's, unless the
     // candidate stands on the point (the Home limit stays).
-    const bool has_point = rules_.motion == RelayMotion::Recruit && point_[last_];
+    const bool has_point = rules_.motion == RelayMotion::Recruit && point_[last_] && !repairing_;
     const int home_limit = !by_home ? kUnreachable : home_[last_] == kUnreachable ? -1 : home_[last_] - 1;
     const int limit = has_point ? std::min(home_limit, point_[last_]->home_distance) : home_limit;
     const bool limited = by_home || has_point;
@@ -81,6 +85,14 @@ std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>
   return newly;
 }
 
+// L links to S, or (in repair) to an anchor.
+bool ChainBuilder::reaches_home(const AgentGraph& g) const {
+  if (g.linked(last_, g.base())) return true;
+  for (int a : anchors_)
+    if (g.linked(last_, a)) return true;
+  return false;
+}
+
 void ChainBuilder::close(const AgentGraph& g, bool any_agent) {
   std::vector<bool> usable;
   if (!any_agent) {
@@ -92,18 +104,41 @@ void ChainBuilder::close(const AgentGraph& g, bool any_agent) {
   route_.assign(r.nodes.begin(), r.nodes.end() - 1);  // drop S
   route_cost_ = r.cost;
   closed_ = true;
+  repairing_ = false;
+  anchors_.clear();
+}
+
+bool ChainBuilder::reopen(int dead) {
+  const auto it = std::find(route_.begin(), route_.end(), dead);
+  if (!closed_ || it == route_.end()) return false;
+  std::fill(stopped_.begin(), stopped_.end(), false);
+  order_.assign(route_.begin(), it);
+  anchors_.assign(it + 1, route_.end());
+  for (int a : order_) stopped_[a] = true;
+  for (int a : anchors_) stopped_[a] = true;
+  last_ = order_.empty() ? -1 : order_.back();  // -1: T's agent died, step() does nothing
+  closed_ = false;
+  repairing_ = true;
+  route_.clear();
+  route_cost_ = 0.0;
+  return true;
 }
 
 std::vector<int> ChainBuilder::drop(int agent) {
   std::vector<int> freed;
   if (agent < 0 || agent >= static_cast<int>(stopped_.size()) || closed_) return freed;
+  if (const auto a = std::find(anchors_.begin(), anchors_.end(), agent); a != anchors_.end()) {
+    anchors_.erase(a);
+    stopped_[agent] = false;
+    return freed;
+  }
   const auto it = std::find(order_.begin(), order_.end(), agent);
   if (it == order_.end()) return freed;
   for (auto k = it + 1; k != order_.end(); ++k) freed.push_back(*k);
   for (auto k = it; k != order_.end(); ++k) stopped_[*k] = false;
   order_.erase(it, order_.end());
   last_ = order_.empty() ? -1 : order_.back();
-  if (agent == target_agent_) target_agent_ = -1;
+  if (agent == target_agent_ && !repairing_) target_agent_ = -1;  // in a repair: last() is -1
   return freed;
 }
 

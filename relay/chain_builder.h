@@ -56,12 +56,29 @@ class ChainBuilder {
   // was T's agent, nothing is stopped any more (target_agent() is -1 and
   // step() does nothing): the caller restarts the search. Returns the live
   // agents that are no longer stopped, in stopping order.
+  // During a repair, an anchor that dies only stops being stopped, and T's
+  // agent dying leaves target_agent() as it was (last() is -1).
   std::vector<int> drop(int agent);
+
+  // Route repair (beyond the paper): a closed chain one of whose route
+  // agents, `dead`, died opens again at the break. The live route agents
+  // stay stopped: those from T's agent to the break keep their order and the
+  // last of them is L; those beyond it, towards S, are anchors. step() then
+  // stops agents by the same rule (the relay point is not used: the agents
+  // that may be stopped are flying home) until L links to S or to an
+  // anchor, and the new route is the cheapest over the stopped agents. If
+  // `dead` is T's agent, nothing can repair it (last() is -1; target_agent()
+  // still names the agent that found T).
+  // False, with nothing changed, if the chain is not closed or `dead` is not
+  // on its route.
+  bool reopen(int dead);
+  bool repairing() const { return repairing_; }
 
  private:
   void stop(int agent, const AgentReports& reports);
   void refresh_last(const AgentReports& reports);
   void close(const AgentGraph& g, bool any_agent);
+  bool reaches_home(const AgentGraph& g) const;
 
   RelayRules rules_;
   std::vector<bool> stopped_;
@@ -73,6 +90,8 @@ class ChainBuilder {
   int target_agent_ = -1;
   int last_ = -1;
   bool closed_ = false;
+  bool repairing_ = false;
+  std::vector<int> anchors_;  // in repair: live route agents beyond the break
   std::vector<int> route_;
   double route_cost_ = 0.0;
 };

@@ -74,7 +74,7 @@ class AgentNode {
             int64_t stall_at)
       : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
         p_(make_participant(opt, Role::Agent, first)), setup_t_(p_), orders_t_(p_), move_t_(p_),
-        status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_), orders_(p_, orders_t_),
+        status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_), orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders())),
         delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)),
         pher_out_(p_, delivery_t_, mine(dds::topic_qos::pheromone())), moves_(p_, move_t_, mine(dds::topic_qos::move())),
         status_(p_, status_t_, mine(dds::topic_qos::agent_status())),
@@ -93,7 +93,9 @@ class AgentNode {
   dds::Qos mine(dds::Qos q) const { return q.partition(sender_partition(first_)); }
   // The world's ticks come the same way (Delivery.view), each with this
   // process's agents only.
-  static dds::Qos delivery_qos(int first) { return dds::topic_qos::delivery().partition(delivery_partition(first)); }
+  static dds::Qos delivery_qos(int first) {
+    return dds::topic_qos::lockstep_reader(dds::topic_qos::delivery()).partition(delivery_partition(first));
+  }
   bool hosts(int id) const { return id >= first_ && id < first_ + count_; }
   Hosted& agent(int id) { return *team_[id - first_]; }
   void await_setup();
@@ -110,7 +112,7 @@ class AgentNode {
   bool await_orders(int64_t tick);
   void apply(const OrdersMsg& o);
   void send_moves(int64_t tick);
-  void send_home_reports(int64_t tick);
+  void send_home_reports(int64_t tick, bool repairing);
   void report();
 
   const ProcessOptions& opt_;
@@ -149,7 +151,7 @@ class AgentNode {
   // What made this process's ticks differ from antsar sim's: samples too
   // late for their tick, messages still missing at a deadline, and messages
   // the fault layer lost, delayed or duplicated.
-  uint64_t missing_ = 0, faults_acted_ = 0, late_ = 0;
+  uint64_t missing_ = 0, faults_acted_ = 0, late_ = 0, views_missing_ = 0;
   Clk::time_point last_status_{};
 };
 
@@ -436,12 +438,16 @@ void AgentNode::send_moves(int64_t tick) {
 // What each searching or stopped agent computed from its own map, for the
 // relay's stopping rule (a stopped agent may be L, or be resumed); the relay
 // point only under recruiting motion.
-void AgentNode::send_home_reports(int64_t tick) {
+void AgentNode::send_home_reports(int64_t tick, bool repairing) {
   std::vector<antsar_HomeReport> out;
   for (auto& hp : team_) {
     Hosted& h = *hp;
     const AgentState st = h.ctrl.state();
-    if (!h.alive || (st != AgentState::Searching && st != AgentState::Stopped)) continue;
+    // In a repair the agents flying home are the replacements, and every
+    // agent reports: the relay's mirror learns of an agent's arrival home
+    // a tick late, and waits for a report from each it thinks is flying.
+    const bool asked = repairing || st == AgentState::Searching || st == AgentState::Stopped;
+    if (!h.alive || !asked) continue;
     antsar_HomeReport r{};
     r.id = static_cast<uint16_t>(h.ctrl.id());
     const int d = h.ctrl.home_distance();
@@ -483,6 +489,12 @@ void AgentNode::take_view(const antsar_Delivery& d) {
     for (const auto& a : dds::view(t.agents))
       v.agents.push_back({a.id, Cell{a.x, a.y}, a.done, a.open_mask, a.rssi, a.on_target, a.alive, a.sharing,
                           dds::to_vector(a.neighbours), dds::to_vector(a.newcomers)});
+  }
+  // Ticks come one by one: a gap is a view this process never got (a
+  // flood pushed it out of the reader, or the world's writer gave up).
+  if (t.tick > last + 1) {
+    views_missing_ += static_cast<uint64_t>(t.tick - last - 1);
+    spdlog::warn("agents {}+: the views of ticks {}..{} never came", first_, last + 1, t.tick - 1);
   }
   views_.push_back(std::move(v));
 }
@@ -526,6 +538,7 @@ void AgentNode::report() {
     r.samples_filtered = first ? filtered_ : 0;
     r.samples_late = first ? late_ : 0;
     r.messages_missing = first ? missing_ : 0;
+    r.views_missing = first ? views_missing_ : 0;
     r.faults_acted = first ? faults_acted_ : 0;
     r.hovers = h.hovers;
     dds::borrow(r.known_at_discovery, h.known_at_disc);
@@ -559,7 +572,7 @@ int AgentNode::run() {
       send_pheromones(tick_);
       receive_pheromones(tick_);
       merge_delayed(tick_, false);
-      if (t.reports_due) send_home_reports(tick_);
+      if (t.reports_due) send_home_reports(tick_, t.phase == static_cast<uint8_t>(Phase::Repair));
       await_orders(tick_);
     }
     if (tick_ > 0)

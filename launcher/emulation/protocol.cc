@@ -153,6 +153,7 @@ OrdersMsg orders_from_idl(const antsar_Orders& m) {
   if (m.has_point) o.orders.relay_point = Cell{m.point_x, m.point_y};
   o.reports_rejected = m.reports_rejected;
   o.reports_missing = m.reports_missing;
+  for (const auto& r : dds::view(m.repairs)) o.repairs.push_back({r.agent, r.broke, r.repaired, ints(r.route)});
   return o;
 }
 
@@ -221,7 +222,7 @@ void act_on_faults(const Scenario& s, Role role, int first, int count, int64_t t
 }
 
 bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, int height) {
-  if (m.run != run || m.states._length != static_cast<uint32_t>(agents) || m.phase > static_cast<uint8_t>(Phase::Done))
+  if (m.run != run || m.states._length != static_cast<uint32_t>(agents) || m.phase > static_cast<uint8_t>(Phase::Repair))
     return false;
   for (uint8_t st : dds::view(m.states))
     if (st > static_cast<uint8_t>(AgentState::Home)) return false;
@@ -231,6 +232,8 @@ bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, i
     return true;
   };
   if (!ids_ok(m.stop) || !ids_ok(m.hold) || !ids_ok(m.release) || !ids_ok(m.resume) || !ids_ok(m.route)) return false;
+  for (const auto& r : dds::view(m.repairs))
+    if (r.agent >= agents || r.broke < 0 || r.repaired < -1 || !ids_ok(r.route)) return false;
   if (m.target_agent < -1 || m.target_agent >= agents) return false;
   return !m.has_point || (m.point_x >= 0 && m.point_y >= 0 && m.point_x < width && m.point_y < height);
 }
@@ -245,7 +248,7 @@ bool valid_pheromone(const antsar_Pheromone& m, int64_t tick, int agents, uint32
 }
 
 bool home_reports_due(const antsar_WorldTick& t) {
-  if (t.phase == static_cast<uint8_t>(Phase::Relay)) return true;
+  if (t.phase == static_cast<uint8_t>(Phase::Relay) || t.phase == static_cast<uint8_t>(Phase::Repair)) return true;
   if (t.phase != static_cast<uint8_t>(Phase::Search)) return false;
   for (const auto& a : dds::view(t.agents))
     if (a.alive && a.sharing && a.on_target) return true;

@@ -161,6 +161,7 @@ struct OrdersMsg {
   double route_cost = 0;
   std::string reason;
   uint64_t reports_rejected = 0, reports_missing = 0;
+  std::vector<RouteRepair> repairs;
 };
 OrdersMsg orders_from_idl(const antsar_Orders& m);
 

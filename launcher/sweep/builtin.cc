@@ -279,25 +279,29 @@ constexpr const char* kFaults = R"TOML(name = "faults"
 title = "Faults in-process: agents killed at discovery, a radio partition"
 description = """The chain under faults antsar sim can act on, iAA with 100 agents and penetrable \
 walls on M1 and M3: 10% or 30% of the team killed when the victim is found, the base's corner \
-(cells 0..8 x 0..8) cut off by radio for the first 500 ticks, and both. Per cell: the share of \
-chains closed within 30000 ticks of discovery, ticks to find, Phase II ticks, messages. The \
-kinds only processes have (loss, delay, pauses) are in faults-dds."""
+(cells 0..8 x 0..8) cut off by radio for the first 500 ticks, both, and 10% or 30% killed when \
+the chain closes (route repair). Per cell: the share of chains closed within 30000 ticks of \
+discovery, ticks to find, Phase II ticks, the share of runs that end ok (every released agent \
+home, the route whole), ticks with the route broken, messages. The kinds only processes have \
+(loss, delay, pauses) are in faults-dds."""
 layouts = 5
 repetitions = 2
-metrics = ["success_share", "phase1.ticks", "phase2.ticks", "messages.sent_per_agent"]
+metrics = ["success_share", "phase1.ticks", "phase2.ticks", "ok", "repair.count", "repair.ticks",
+           "messages.sent_per_agent"]
 success = "phase2.closed"
 
 [fixed]
 model = "iAA"
 agents = 100
 walls = "penetrable"
-stop_after = "relay"
+stop_after = "return"
 max_relay_ticks = 30000
 
 [grid]
 preset = ["M1", "M3"]
 faults = ["", "kill 10% at discovery", "kill 30% at discovery", "cut rect=0,0,8,8 from 0 to 500",
-          "kill 30% at discovery; cut rect=0,0,8,8 from 0 to 500"]
+          "kill 30% at discovery; cut rect=0,0,8,8 from 0 to 500", "kill 10% at closure",
+          "kill 30% at closure"]
 
 [[figure]]
 name = "faults_inproc"

@@ -25,6 +25,15 @@ namespace fs = std::filesystem;
 // A metric's value in the result JSON: "phase1.ticks" is j["phase1"]["ticks"];
 // the maze figures sit under "maze". NaN if absent.
 double metric(const nlohmann::json& j, const std::string& name) {
+  if (name == "repair.count" || name == "repair.ticks") {  // from the list (absent: none)
+    const nlohmann::json none = nlohmann::json::array();
+    const nlohmann::json& list = j.contains("repairs") ? j["repairs"] : none;
+    if (name == "repair.count") return static_cast<double>(list.size());
+    double t = 0;
+    for (const nlohmann::json& x : list)
+      t += x["ticks"].get<double>() >= 0 ? x["ticks"].get<double>() : j["ticks"].get<double>() - x["broke"].get<double>();
+    return t;
+  }
   const nlohmann::json* node = &j;
   std::string path = name == "complexity" || name == "open_cells" || name == "path_length" ? "maze." + name : name;
   std::stringstream parts(path);

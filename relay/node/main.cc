@@ -41,9 +41,22 @@ void publish(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mi
   msg.discovery_tick = static_cast<int32_t>(m.discovery_tick());
   msg.closed_tick = static_cast<int32_t>(m.closed_tick());
   msg.stopped = m.stopped_count();
-  const auto route = to_u16(m.chain().closed() ? m.chain().route() : std::vector<int>{});
+  const auto route = to_u16(m.closed_route());
   dds::borrow(msg.route, route);
-  msg.route_cost = m.chain().closed() ? m.chain().route_cost() : 0.0;
+  msg.route_cost = m.closed_route_cost();
+  std::vector<std::vector<uint16_t>> repair_routes;
+  std::vector<antsar_RouteRepair> repairs;
+  for (const RouteRepair& r : m.repairs()) repair_routes.push_back(to_u16(r.route));
+  for (size_t k = 0; k < m.repairs().size(); ++k) {
+    const RouteRepair& r = m.repairs()[k];
+    antsar_RouteRepair x{};
+    x.agent = static_cast<uint16_t>(r.agent);
+    x.broke = static_cast<int32_t>(r.broke);
+    x.repaired = static_cast<int32_t>(r.repaired);
+    dds::borrow(x.route, repair_routes[k]);
+    repairs.push_back(x);
+  }
+  dds::borrow(msg.repairs, repairs);
   const std::string reason = m.reason();
   dds::borrow(msg.reason, reason);
   msg.reports_rejected = c.bad_reports;
@@ -66,11 +79,15 @@ int await_reports(dds::Reader<antsar_HomeReports>& in, ReportTable& table, const
   // Agents report after the tick's pheromone exchange, which may itself wait
   // timeout_ms: give them as long as the world gives the relay.
   const auto deadline = after_ms(lockstep ? opt.orders_wait_ms() : 0);
+  const bool repairing = mission.phase() == Phase::Repair;
   auto missing = [&] {
     int m = 0;
     for (int a = 0; a < s.agents; ++a) {
       const AgentState st = mission.states()[a];
-      m += alive[a] && (st == AgentState::Searching || st == AgentState::Stopped) && table.reported(a) != tick;
+      // In a repair the agents flying home report too (replacements).
+      const bool asked = st == AgentState::Searching || st == AgentState::Stopped ||
+                         (repairing && st == AgentState::Returning);
+      m += alive[a] && asked && table.reported(a) != tick;
     }
     return m;
   };
@@ -104,8 +121,9 @@ int run(const ProcessOptions& opt, int per_process) {
   dds::Topic<antsar_Orders> orders_topic(p);
   dds::Topic<antsar_AgentStatus> status_topic(p);
   dds::Topic<antsar_HomeReports> reports_topic(p);
-  dds::Reader<antsar_WorldTick> ticks(p, tick_topic);
-  dds::Reader<antsar_HomeReports> home_in(p, reports_topic, dds::topic_qos::home_reports().partition(kAnySender));
+  dds::Reader<antsar_WorldTick> ticks(p, tick_topic, dds::topic_qos::lockstep_reader(dds::topic_qos::tick()));
+  dds::Reader<antsar_HomeReports> home_in(p, reports_topic,
+                                          dds::topic_qos::lockstep_reader(dds::topic_qos::home_reports()).partition(kAnySender));
   dds::Writer<antsar_Orders> orders(p, orders_topic);
   dds::Writer<antsar_AgentStatus> status(p, status_topic, dds::topic_qos::agent_status().partition(kRelayPartition));
   Senders senders;  // whose HomeReports are whose

@@ -183,5 +183,30 @@ TEST(Faults, ARadioCutGivesAntsarSimsResult) {
   EXPECT_NE(sim["messages"], test::sim_result(plain, "faults-sim-71-plain")["messages"]);
 }
 
+// Route repair over DDS: the route agent next to S dies the tick after the
+// chain closed; the relay process asks the agents flying home for their
+// reports and stops a replacement, as antsar sim does.
+TEST(Faults, ADeadRouteAgentIsReplacedAsInAntsarSim) {
+  const int domain = 74;
+  const std::string maze = testing::TempDir() + "faults-umaze-74.txt";
+  std::ofstream(maze) << test::kUMaze;
+  std::vector<std::string> flags = {"--maze", maze, "--agents", "24", "--walls", "impenetrable", "--preset", "B8"};
+  const json base = test::sim_result(flags, "repair-sim-74");
+  const int closed = base["phase1"]["ticks"].get<int>() + base["phase2"]["ticks"].get<int>();
+  const std::string fault = "kill " + std::to_string(base["phase2"]["route"].back().get<int>()) + " at " +
+                            std::to_string(closed + 1);
+  flags.insert(flags.end(), {"--faults", fault});
+  const json sim = test::sim_result(flags, "repair-sim-74k");
+  ASSERT_TRUE(sim.contains("repairs")) << sim.dump();
+  ASSERT_GE(sim["repairs"][0]["repaired"].get<int>(), 0) << sim["repairs"];
+  // One agent a process: a kill ends the process of the agent it names.
+  const FaultRun r = run_with(fault, domain, 24, {"--walls", "impenetrable"});
+  ASSERT_EQ(r.code, 0) << r.log;
+  EXPECT_EQ(r.result["reason"], "ok");
+  EXPECT_EQ(r.result["repairs"], sim["repairs"]);
+  EXPECT_EQ(r.result["phase2"]["route"], sim["phase2"]["route"]);
+  EXPECT_FALSE(r.result["emulation"]["deterministic"].get<bool>()) << "an agent died";
+}
+
 }  // namespace
 }  // namespace antsar

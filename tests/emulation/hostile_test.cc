@@ -218,5 +218,71 @@ TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
   EXPECT_EQ(expected.dump(1), run.dump(1));
 }
 
+// Hears the world's views in every agent process's delivery partition and
+// replays each 40 times into the same partition: copies an agent must take
+// once (their content is the world's own, so whichever copy comes first
+// changes nothing), and more of them than a reader keeping the last 8
+// samples can hold.
+void replay(int domain, int processes, std::atomic<bool>& stop, std::atomic<int>& views_seen) {
+  dds::Participant p(domain, dds::config_xml());
+  dds::Topic<antsar_Delivery> del_t(p);
+  std::vector<std::string> all;
+  std::vector<dds::Writer<antsar_Delivery>> to;
+  for (int f = 0; f < processes; ++f) {
+    all.push_back(emu::delivery_partition(f));
+    to.emplace_back(p, del_t, dds::topic_qos::delivery().partition(all.back()));
+  }
+  dds::Reader<antsar_Delivery> views(p, del_t, dds::topic_qos::delivery().keep_all().partitions(all).ignore_local_participant());
+  while (!stop) {
+    if (!views.wait_for(std::chrono::milliseconds(50))) continue;
+    views.take([&](const antsar_Delivery& d, const dds::SampleInfo&) {
+      // Not the pheromone deliveries: an agent takes every one it is sent.
+      if (d.view._length == 0 || d.first >= processes) return;
+      ++views_seen;
+      for (int k = 0; k < 40; ++k) to[d.first].write(d);
+    });
+  }
+}
+
+// A flood of stale samples in its own delivery stream costs an agent no
+// tick: the run stays deterministic and equal to antsar sim's.
+TEST(Hostile, AFloodOfReplayedTicksLosesNoTick) {
+  const int domain = 73;
+  const std::string maze = testing::TempDir() + "replay_maze.txt";
+  std::ofstream(maze) << test::kUMaze;
+  const std::string json_path = testing::TempDir() + "replay.json";
+  const std::vector<std::string> flags = {"--maze", maze, "--agents", "10", "--walls", "impenetrable"};
+  std::vector<std::string> args = {test::bin("antsar"), "run", "--domain", std::to_string(domain), "--json",
+                                   json_path, "--quiet", "--timeout-ms", "20000", "--wall-timeout", "120",
+                                   "--preset", "M1", "--discovery", "multicast"};
+  args.insert(args.end(), flags.begin(), flags.end());
+  std::atomic<bool> stop{false};
+  std::atomic<int> views_seen{0};
+  std::thread injector;
+  {
+    test::Proc p = test::start(args, testing::TempDir() + "replay.log");
+    injector = std::thread(replay, domain, 10, std::ref(stop), std::ref(views_seen));
+    const int code = test::wait_for(p, std::chrono::seconds(150));
+    stop = true;
+    injector.join();
+    EXPECT_EQ(code, 0) << test::slurp(testing::TempDir() + "replay.log");
+  }
+  EXPECT_TRUE(test::none_left(domain));
+  EXPECT_GT(views_seen.load(), 100);
+  json run = json::parse(test::slurp(json_path));
+  const json e = run["emulation"];
+  EXPECT_EQ(e["nondeterminism"]["agent_views_missing"], 0) << e["nondeterminism"];
+  EXPECT_TRUE(e["deterministic"].get<bool>()) << e["nondeterminism"];
+  run.erase("emulation");
+  const std::string sim_path = testing::TempDir() + "replay_sim.json";
+  std::vector<std::string> sargs = {test::bin("antsar"), "sim", "--json", sim_path, "--quiet"};
+  sargs.insert(sargs.end(), flags.begin(), flags.end());
+  test::Proc sim = test::start(sargs, testing::TempDir() + "replay_sim.log");
+  test::wait_for(sim, std::chrono::seconds(60));
+  json expected = json::parse(test::slurp(sim_path));
+  expected.erase("engine");
+  EXPECT_EQ(expected.dump(1), run.dump(1));
+}
+
 }  // namespace
 }  // namespace antsar

@@ -71,8 +71,9 @@ TEST(PheromoneSample, EachMalformedFieldIsRefused) {
 }
 
 struct OrdersSample {
-  std::vector<uint16_t> stop{1}, hold{2}, release{3}, resume{}, route{1, 2, 3};
+  std::vector<uint16_t> stop{1}, hold{2}, release{3}, resume{}, route{1, 2, 3}, repaired_route{1, 4, 3};
   std::vector<uint8_t> states = std::vector<uint8_t>(kAgents, 0);
+  std::vector<antsar_RouteRepair> repairs = std::vector<antsar_RouteRepair>(1);
   char reason[3] = "ok";
   antsar_Orders m{};
   OrdersSample() {
@@ -84,6 +85,9 @@ struct OrdersSample {
     m.point_x = kW - 1;
     m.point_y = kH - 1;
     m.reason = reason;
+    repairs[0].agent = 2;
+    repairs[0].broke = 4;
+    repairs[0].repaired = -1;
     wire();
   }
   void wire() {
@@ -93,6 +97,8 @@ struct OrdersSample {
     dds::borrow(m.resume, resume);
     dds::borrow(m.route, route);
     dds::borrow(m.states, states);
+    dds::borrow(repairs[0].route, repaired_route);
+    dds::borrow(m.repairs, repairs);
   }
   bool valid() { wire(); return valid_orders(m, 42, kAgents, kW, kH); }
 };
@@ -109,7 +115,12 @@ TEST(OrdersSample, EachMalformedFieldIsRefused) {
   { OrdersSample o; o.m.run = 41; EXPECT_FALSE(o.valid()) << "another run"; }
   { OrdersSample o; o.states.pop_back(); EXPECT_FALSE(o.valid()) << "a state missing"; }
   { OrdersSample o; o.states[4] = 5; EXPECT_FALSE(o.valid()) << "no such state"; }
-  { OrdersSample o; o.m.phase = 4; EXPECT_FALSE(o.valid()) << "no such phase"; }
+  { OrdersSample o; o.m.phase = 4; EXPECT_TRUE(o.valid()) << "repair"; }
+  { OrdersSample o; o.m.phase = 5; EXPECT_FALSE(o.valid()) << "no such phase"; }
+  { OrdersSample o; o.repairs[0].agent = kAgents; EXPECT_FALSE(o.valid()) << "a repair of no agent"; }
+  { OrdersSample o; o.repairs[0].broke = -1; EXPECT_FALSE(o.valid()) << "a repair that never broke"; }
+  { OrdersSample o; o.repairs[0].repaired = -2; EXPECT_FALSE(o.valid()) << "a repair tick that cannot be"; }
+  { OrdersSample o; o.repaired_route.push_back(kAgents); EXPECT_FALSE(o.valid()) << "a repaired route outside the team"; }
   { OrdersSample o; o.stop.push_back(kAgents); EXPECT_FALSE(o.valid()) << "stop outside the team"; }
   { OrdersSample o; o.hold.push_back(kAgents); EXPECT_FALSE(o.valid()) << "hold outside the team"; }
   { OrdersSample o; o.release.push_back(kAgents); EXPECT_FALSE(o.valid()) << "release outside the team"; }

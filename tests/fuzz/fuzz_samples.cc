@@ -119,7 +119,7 @@ void orders(FuzzedDataProvider& in, int agents, int width, int height) {
   antsar_Orders m{};
   m.run = in.ConsumeIntegralInRange<uint64_t>(0, 1);
   m.tick = 1;
-  m.phase = in.ConsumeIntegralInRange<uint8_t>(0, 4);
+  m.phase = in.ConsumeIntegralInRange<uint8_t>(0, 5);
   m.discovered = in.ConsumeBool();
   m.closed = in.ConsumeBool();
   std::vector<uint16_t> stop = ids(in, agents), hold = ids(in, agents), release = ids(in, agents),
@@ -138,6 +138,16 @@ void orders(FuzzedDataProvider& in, int agents, int width, int height) {
   m.point_y = in.ConsumeIntegralInRange<int16_t>(-1, static_cast<int16_t>(height));
   char reason[] = "ok";
   m.reason = reason;
+  std::vector<std::vector<uint16_t>> repair_routes(in.ConsumeIntegralInRange(0, 3));
+  std::vector<antsar_RouteRepair> repairs(repair_routes.size());
+  for (size_t k = 0; k < repairs.size(); ++k) {
+    repairs[k].agent = in.ConsumeIntegralInRange<uint16_t>(0, static_cast<uint16_t>(agents));
+    repairs[k].broke = in.ConsumeIntegralInRange<int32_t>(-1, 100);
+    repairs[k].repaired = in.ConsumeIntegralInRange<int32_t>(-2, 100);
+    repair_routes[k] = ids(in, agents);
+    dds::borrow(repairs[k].route, repair_routes[k]);
+  }
+  dds::borrow(m.repairs, repairs);
   if (!emu::valid_orders(m, 1, agents, width, height)) return;
   const emu::OrdersMsg o = emu::orders_from_idl(m);
   std::vector<int> per_agent(agents, 0);
@@ -145,8 +155,13 @@ void orders(FuzzedDataProvider& in, int agents, int width, int height) {
   for (const auto* v : {&o.orders.stop, &o.orders.hold, &o.orders.release, &o.orders.resume, &o.route})
     for (int id : *v) ++per_agent[id];  // ASan: an id outside the team
   if (o.target_agent >= 0) ++per_agent[o.target_agent];
+  for (const RouteRepair& r : o.repairs) {
+    ++per_agent[r.agent];
+    for (int id : r.route) ++per_agent[id];
+    if (r.broke < 0 || r.repaired < -1) std::abort();
+  }
   if (o.orders.relay_point) ++cell[static_cast<size_t>(o.orders.relay_point->y) * width + o.orders.relay_point->x];
-  if (o.states.size() != static_cast<size_t>(agents) || o.phase > Phase::Done) std::abort();
+  if (o.states.size() != static_cast<size_t>(agents) || o.phase > Phase::Repair) std::abort();
   for (AgentState s : o.states)
     if (s > AgentState::Home) std::abort();
 }

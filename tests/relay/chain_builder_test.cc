@@ -512,5 +512,69 @@ TEST(ChainBuilderRecruit, AnAgentOnThePointPassesThePointLimit) {
   EXPECT_TRUE(far.step(g, only_2, r, pos).empty());
 }
 
+// Route repair: the chain of call B closes over the whole graph (route 0 3
+// 4 5 6 7 8 9). Agent 5 dies: 0, 3, 4 keep their order and 4 is L; 6, 7, 8, 9
+// are anchors. An agent flying home that links L and an anchor is stopped
+// and the new route runs through it.
+TEST(ChainBuilderRepair, ADeadRouteAgentIsReplacedFromTheBreak) {
+  Scene s(hall(), radio(WallModel::Impenetrable));
+  auto pos = layout_b();
+  ChainBuilder cb(kN, kStrict);
+  cb.start(0, AgentGraph(s.links, pos, kS), kNone);
+  ASSERT_EQ(cb.route(), (std::vector<int>{0, 3, 4, 5, 6, 7, 8, 9}));
+  EXPECT_FALSE(cb.reopen(1)) << "agent 1 is not on the route";
+  EXPECT_TRUE(cb.closed());
+  ASSERT_TRUE(cb.reopen(5));
+  EXPECT_FALSE(cb.closed());
+  EXPECT_TRUE(cb.repairing());
+  EXPECT_EQ(cb.last(), 4);
+  EXPECT_EQ(cb.target_agent(), 0);
+  EXPECT_EQ(cb.stopped(), stopped_set({0, 3, 4, 6, 7, 8, 9}));
+  EXPECT_TRUE(cb.route().empty());
+  std::vector<bool> alive(kN, true);
+  alive[5] = false;
+  // Nobody flying home links L: the route stays broken.
+  std::vector<bool> flying(kN, false);
+  flying[10] = flying[11] = true;
+  EXPECT_TRUE(cb.step(AgentGraph(s.links, pos, kS, alive), flying, kNone).empty());
+  EXPECT_FALSE(cb.closed());
+  // 11 flies by where 5 stood: 4 m from L (4) and from the anchor 6.
+  pos[11] = {21, 2};
+  const AgentGraph g(s.links, pos, kS, alive);
+  EXPECT_EQ(cb.step(g, flying, kNone), std::vector<int>{11});
+  ASSERT_TRUE(cb.closed());
+  EXPECT_FALSE(cb.repairing());
+  EXPECT_EQ(cb.route(), (std::vector<int>{0, 3, 4, 11, 6, 7, 8, 9}));
+  expect_route_over_stopped(cb, g);
+}
+
+// In a repair an anchor that dies only leaves the stopped set, a T-side
+// agent cuts the chain as in Phase II, and T's own agent cannot be replaced.
+TEST(ChainBuilderRepair, DeathsDuringARepair) {
+  Scene s(hall(), radio(WallModel::Impenetrable));
+  const auto pos = layout_b();
+  ChainBuilder cb(kN, kStrict);
+  cb.start(0, AgentGraph(s.links, pos, kS), kNone);
+  ASSERT_TRUE(cb.reopen(6));
+  EXPECT_TRUE(cb.drop(8).empty());
+  EXPECT_EQ(cb.stopped(), stopped_set({0, 3, 4, 5, 7, 9}));
+  EXPECT_EQ(cb.drop(3), (std::vector<int>{4, 5}));
+  EXPECT_EQ(cb.last(), 0);
+  EXPECT_EQ(cb.stopped(), stopped_set({0, 7, 9}));
+  EXPECT_EQ(cb.drop(0), std::vector<int>{});
+  EXPECT_EQ(cb.last(), -1);
+  EXPECT_EQ(cb.target_agent(), 0) << "still the agent that found T";
+
+  ChainBuilder lost(kN, kStrict);
+  lost.start(0, AgentGraph(s.links, pos, kS), kNone);
+  ASSERT_TRUE(lost.reopen(0));
+  EXPECT_EQ(lost.last(), -1);
+  EXPECT_EQ(lost.target_agent(), 0) << "still the agent that found T";
+  std::vector<bool> alive(kN, true);
+  alive[0] = false;
+  EXPECT_TRUE(lost.step(AgentGraph(s.links, pos, kS, alive), all_but({0}), kNone).empty());
+  EXPECT_FALSE(lost.closed());
+}
+
 }  // namespace
 }  // namespace antsar

@@ -23,7 +23,8 @@ inline Backend fake_backend(std::map<std::string, int>* calls = nullptr) {
                     "phase1.team_energy", "phase1.coverage", "phase1.mapped_coverage",
                     "phase2.closed",   "phase2.ticks",    "phase2.hops",     "phase2.cost",
                     "phase2.stopped",  "phase2.ticks_per_path", "path_length",
-                    "complexity",      "open_cells",      "messages.sent_per_agent"};
+                    "complexity",      "open_cells",      "messages.sent_per_agent", "repair.count",
+                    "repair.ticks"};
   static const std::map<std::string, std::string> defaults = {
       {"preset", "M1"}, {"layout", "0"},         {"agents", "100"},      {"model", "iAA"},
       {"walls", "impenetrable"}, {"target", ""}, {"seed", "1"}, {"max_ticks", "100000"},

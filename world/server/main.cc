@@ -59,9 +59,9 @@ class WorldServer {
         beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents), medium_(links_, s.agents),
         p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
         report_t_(p_), result_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_),
-        moves_(p_, move_t_, dds::topic_qos::move().partition(kAnySender)),
+        moves_(p_, move_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::move()).partition(kAnySender)),
         status_(p_, status_t_, dds::topic_qos::agent_status().partitions({kAnySender, kRelayPartition})),
-        orders_(p_, orders_t_), reports_(p_, report_t_, dds::topic_qos::agent_report().partition(kAnySender)),
+        orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders())), reports_(p_, report_t_, dds::topic_qos::agent_report().partition(kAnySender)),
         results_(p_, result_t_),
         alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
         move_(s.agents, Dir::Stay), have_move_(s.agents, false), last_energy_(s.agents, 0.0),
@@ -600,6 +600,7 @@ RunResult WorldServer::assemble(int64_t ticks) {
   if (o.closed_tick >= 0) {
     r.phase2.closed = true;
     r.phase2.ticks = o.closed_tick - o.discovery_tick;
+    r.repairs = o.repairs;
     r.phase2.route = o.route;
     r.phase2.route_cells = route_cells_;
     r.phase2.hops = static_cast<int>(o.route.size());
@@ -694,16 +695,18 @@ RunResult WorldServer::assemble(int64_t ticks) {
   // Honest determinism: every way this run's ticks can differ from antsar
   // sim's, counted. The run is the deterministic one (deterministic: true)
   // only in lockstep with every count 0.
-  uint64_t messages_missing = 0, faults_acted = 0, samples_late = 0;
+  uint64_t messages_missing = 0, faults_acted = 0, samples_late = 0, views_missing = 0;
   for (const Report& rep : reports_in_) {
     samples_late += rep.r.samples_late;
     messages_missing += rep.r.messages_missing;
+    views_missing += rep.r.views_missing;
     faults_acted += rep.r.faults_acted;
   }
   const nlohmann::json why = {{"moves_past_deadline", hovers_},
                               {"agent_hovers", agent_hovers},
                               {"medium_messages_missing", medium_missing_},
                               {"agent_messages_missing", messages_missing},
+                              {"agent_views_missing", views_missing},
                               {"pheromone_samples_late", samples_late},
                               {"relay_reports_missing", last_orders_.reports_missing},
                               {"agents_dead", deaths_.size()},
