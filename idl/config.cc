@@ -145,8 +145,20 @@ std::string config_xml(const ConfigOptions& o) {
     domain += "<Tracing><Category>" + xml_escape(o.trace_categories) + "</Category><OutputFile>" +
               xml_escape(o.trace_file) + "</OutputFile></Tracing>";
   const std::string hb =
-      !o.heartbeat_interval.empty() ? o.heartbeat_interval : (o.permille_loss > 0 ? "50 ms" : "");
+      !o.heartbeat_interval.empty() ? o.heartbeat_interval : (o.permille_loss > 0 ? "1 ms" : "");
   if (!hb.empty()) set_element(xml, "HeartbeatInterval", xml_escape(hb));
+  if (o.permille_loss > 0) {
+    // Under loss every lockstep stage waits for a repair: a sample with
+    // nothing after it is seen missing only at a heartbeat, and the NACK
+    // and the retransmission may be lost too. Heartbeats every 1-2 ms (the
+    // 20 ms minsched floor lowered), the NACK at once and re-sent after
+    // 1 ms: 10 agents at 300 permille went 1.0 -> 72 ticks/s (lossless
+    // about 600); larger fragments were slower (one loss takes more).
+    const std::string open = "<HeartbeatInterval>";
+    if (o.heartbeat_interval.empty())  // a given interval keeps Cyclone's floors
+      xml.replace(xml.find(open), open.size(), R"(<HeartbeatInterval min="1 ms" minsched="1 ms" max="2 ms">)");
+    internal += "<NackDelay>0 ms</NackDelay><AutoReschedNackDelay>1 ms</AutoReschedNackDelay>";
+  }
   if (o.discovery == Discovery::Star) make_star(xml, o); else replace_marker(xml, kDiscoveryMarker, "");
   replace_marker(xml, kInternalMarker, internal);
   replace_marker(xml, kDomainMarker, domain);

@@ -53,9 +53,10 @@ struct ConfigOptions {
   std::string trace_categories = "config,discovery";
   // Overrides Internal/HeartbeatInterval (e.g. "100 ms"). Empty: the
   // template's 500 ms without loss (fastest discovery of many processes),
-  // 50 ms with permille_loss > 0 (a reliable sample lost with nothing
-  // after it is repaired about one interval later: with 10 % loss a
-  // request/reply round trip had p90 1 s at 500 ms, 0.1 s at 50 ms).
+  // 1 ms with permille_loss > 0 (a reliable sample lost with nothing
+  // after it is repaired about one interval later), which also brings the
+  // heartbeat floors down to 1 ms and NACKs at once (Internal/NackDelay 0,
+  // AutoReschedNackDelay 1 ms): see config_xml().
   std::string heartbeat_interval;
   // If enabled: a <Security> section naming these files (the secure
   // participant's own checks come first: launcher/security).
@@ -71,8 +72,8 @@ struct ConfigOptions {
 const char* config_template() noexcept;
 
 // The configuration to pass to dds_create_domain(): loopback only, domain
-// id "any", with an <Internal><Test><XmitLossiness> element (and a 50 ms
-// heartbeat, see ConfigOptions) when permille_loss > 0. Throws
+// id "any", with an <Internal><Test><XmitLossiness> element (and fast
+// repair, see ConfigOptions) when permille_loss > 0. Throws
 // std::invalid_argument unless 0 <= permille_loss <= 1000, and for a star
 // whose hub_index is not in -1 .. hubs-1, hubs not in 1..100 or a peer that
 // is not an IPv4 address or host name, an interface name that is not 1-15 letters,

@@ -336,7 +336,8 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   // samples: a short heartbeat repairs their lost fragments sooner (600
   // agents in 30 processes: 1.5 -> 4.7 ticks/s), while one process per agent
   // discovers faster with the shipped 500 ms (100 processes: 5.8 vs 9.3 s).
-  const int heartbeat_ms = rs.heartbeat_ms > 0 ? rs.heartbeat_ms : (per > 1 ? 50 : 0);
+  // Under --dds-loss the configuration's own fast repair (1 ms) is faster.
+  const int heartbeat_ms = rs.heartbeat_ms > 0 ? rs.heartbeat_ms : (per > 1 && rs.dds_loss == 0 ? 50 : 0);
   // Every identity the run needs, checked before anything starts: a bad one
   // names its process, file and reason, and nothing runs.
   std::string secure_dir;

@@ -51,12 +51,18 @@ TEST(DdsConfig, LossElement) {
   const std::string xml = config_xml(100);
   EXPECT_NE(xml.find("<Internal>"), std::string::npos);
   EXPECT_NE(xml.find("<Test><XmitLossiness>100</XmitLossiness></Test>"), std::string::npos);
-  EXPECT_NE(xml.find("<HeartbeatInterval>50 ms</HeartbeatInterval>"), std::string::npos);
+  // Under loss: fast repair.
+  EXPECT_NE(xml.find(R"(<HeartbeatInterval min="1 ms" minsched="1 ms" max="2 ms">1 ms</HeartbeatInterval>)"),
+            std::string::npos);
+  EXPECT_NE(xml.find("<NackDelay>0 ms</NackDelay><AutoReschedNackDelay>1 ms</AutoReschedNackDelay>"), std::string::npos);
+  // Without loss: the template's heartbeat, Cyclone's NACK timing.
   EXPECT_NE(config_xml().find("<HeartbeatInterval>500 ms</HeartbeatInterval>"), std::string::npos);
+  EXPECT_EQ(config_xml().find("NackDelay"), std::string::npos);
   ConfigOptions o;
   o.permille_loss = 100;
   o.heartbeat_interval = "20 ms";
   EXPECT_NE(config_xml(o).find("<HeartbeatInterval>20 ms</HeartbeatInterval>"), std::string::npos);
+  EXPECT_NO_THROW({ Domain d(kDomainBase + 36, config_xml(o)); });
   EXPECT_THROW(config_xml(-1), std::invalid_argument);
   EXPECT_THROW(config_xml(1001), std::invalid_argument);
   // Cyclone accepts it.
