@@ -222,7 +222,8 @@ TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
 // replays each 40 times into the same partition: copies an agent must take
 // once (their content is the world's own, so whichever copy comes first
 // changes nothing), and more of them than a reader keeping the last 8
-// samples can hold.
+// samples can hold. With each, an AgentStatus of another run (as a second
+// run on this domain would send) in that process's partition.
 void replay(int domain, int processes, std::atomic<bool>& stop, std::atomic<int>& views_seen) {
   dds::Participant p(domain, dds::config_xml());
   dds::Topic<antsar_Delivery> del_t(p);
@@ -233,6 +234,10 @@ void replay(int domain, int processes, std::atomic<bool>& stop, std::atomic<int>
     to.emplace_back(p, del_t, dds::topic_qos::delivery().partition(all.back()));
   }
   dds::Reader<antsar_Delivery> views(p, del_t, dds::topic_qos::delivery().keep_all().partitions(all).ignore_local_participant());
+  dds::Topic<antsar_AgentStatus> status_t(p);
+  std::vector<dds::Writer<antsar_AgentStatus>> status;
+  for (int f = 0; f < processes; ++f)
+    status.emplace_back(p, status_t, dds::topic_qos::agent_status().partition(emu::sender_partition(f)));
   while (!stop) {
     if (!views.wait_for(std::chrono::milliseconds(50))) continue;
     views.take([&](const antsar_Delivery& d, const dds::SampleInfo&) {
@@ -240,6 +245,11 @@ void replay(int domain, int processes, std::atomic<bool>& stop, std::atomic<int>
       if (d.view._length == 0 || d.first >= processes) return;
       ++views_seen;
       for (int k = 0; k < 40; ++k) to[d.first].write(d);
+      antsar_AgentStatus other{};
+      other.id = static_cast<uint16_t>(9000 + d.first);  // no agent's instance
+      other.run = d.run + 1;
+      other.tick = d.tick;
+      status[d.first].write(other);
     });
   }
 }
@@ -272,6 +282,7 @@ TEST(Hostile, AFloodOfReplayedTicksLosesNoTick) {
   json run = json::parse(test::slurp(json_path));
   const json e = run["emulation"];
   EXPECT_EQ(e["nondeterminism"]["agent_views_missing"], 0) << e["nondeterminism"];
+  EXPECT_GT(e["other_run_samples_dropped"].get<int>(), 0);
   EXPECT_TRUE(e["deterministic"].get<bool>()) << e["nondeterminism"];
   run.erase("emulation");
   const std::string sim_path = testing::TempDir() + "replay_sim.json";
