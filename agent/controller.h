@@ -129,7 +129,11 @@ class AgentController {
   void set_relay_point(std::optional<Cell> point);
   std::optional<Cell> named_point() const { return point_; }
   void stop() { if (state_ == AgentState::Searching) state_ = AgentState::Stopped; }
-  void resume() { if (state_ == AgentState::Stopped) state_ = AgentState::Searching; }
+  // Back to searching: a stopped agent the chain no longer needs, or one
+  // called out from S to mend a broken route.
+  void resume() {
+    if (state_ == AgentState::Stopped || state_ == AgentState::Home) state_ = AgentState::Searching;
+  }
   void hold() { state_ = AgentState::Holding; }
   // Released at cell `here`: plans the way home over its own known cells.
   // False (and the agent stays put) if its map knows no way.

@@ -92,6 +92,7 @@ void Mission::release(int agent, Orders& orders) {
 void Mission::break_route(int agent, int64_t tick, Orders& orders) {
   if (chain_.reopen(agent)) {
     repairs_.push_back({agent, tick, -1, {}});
+    repair_gave_up_ = false;
     phase_ = Phase::Repair;
     return;
   }
@@ -100,23 +101,53 @@ void Mission::break_route(int agent, int64_t tick, Orders& orders) {
     if (!dead_[a]) release(a, orders);
 }
 
-// One tick of a repair: replacements are stopped from the agents flying
-// home; once the route links up, its agents hold and every other holder
-// flies home.
+// One tick of a repair. The agents that are home are called out again
+// (resume: they search, and fly to L's relay point under recruit); those
+// still flying home go on. Replacements are stopped from the agents called out and those
+// still flying home; once the route links up, its agents hold and every
+// other agent of the repair flies home. With no stop for as many ticks as
+// the maze has open cells (an agent flying along known cells reaches any
+// of them sooner), the repair gives up and sends its agents home.
 void Mission::repair(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive,
                      const AgentReports& reports, Orders& orders) {
-  std::vector<bool> flying(agents_);
-  for (int a = 0; a < agents_; ++a) flying[a] = alive[a] && states_[a] == AgentState::Returning;
-  for (int a : chain_.step(AgentGraph(*links_, positions, base_, alive), flying, reports, positions)) {
+  RouteRepair& r = repairs_.back();
+  if (repair_gave_up_) return;
+  if (chain_.last() < 0) {  // T's agent died: nobody can stand in for it
+    repair_gave_up_ = true;
+    return;
+  }
+  if (repair_progress_ < r.broke) repair_progress_ = tick;
+  for (int a = 0; a < agents_; ++a)
+    if (alive[a] && states_[a] == AgentState::Home) {
+      orders.resume.push_back(a);
+      states_[a] = AgentState::Searching;
+    }
+  std::vector<bool> moving(agents_);
+  for (int a = 0; a < agents_; ++a)
+    moving[a] = alive[a] && (states_[a] == AgentState::Returning || states_[a] == AgentState::Searching);
+  for (int a : chain_.step(AgentGraph(*links_, positions, base_, alive), moving, reports, positions)) {
     orders.hold.push_back(a);
     states_[a] = AgentState::Holding;
+    repair_progress_ = tick;
   }
-  if (!chain_.closed()) return;
+  const bool give_up = !chain_.closed() && tick - repair_progress_ > links_->grid().open_count();
+  if (!chain_.closed() && !give_up) {
+    orders.relay_point = chain_.relay_point();
+    return;
+  }
+  if (give_up) {  // the holders stay (what is left of the route); the others go home
+    for (int a = 0; a < agents_; ++a)
+      if (!dead_[a] && states_[a] == AgentState::Searching) release(a, orders);
+    repair_gave_up_ = true;
+    return;
+  }
   std::vector<bool> on_route(agents_, false);
   for (int a : chain_.route()) on_route[a] = true;
-  for (int a = 0; a < agents_; ++a)  // the holders the repair kept or stopped (not the stranded)
-    if (!dead_[a] && chain_.stopped()[a] && !on_route[a]) release(a, orders);
-  repairs_.back().repaired = tick;
+  for (int a = 0; a < agents_; ++a)  // the repair's holders (not the stranded) and those called out
+    if (!dead_[a] && ((chain_.stopped()[a] && !on_route[a] && states_[a] == AgentState::Holding) ||
+                      states_[a] == AgentState::Searching))
+      release(a, orders);
+  r.repaired = tick;
   repairs_.back().route = chain_.route();
   phase_ = Phase::Return;
 }
@@ -199,7 +230,7 @@ void Mission::settle(int64_t tick, const std::vector<bool>& alive) {
   if (phase_ == Phase::Return || phase_ == Phase::Repair) {
     bool all_home = true;
     for (int a = 0; a < agents_; ++a)
-      if (alive[a] && states_[a] == AgentState::Returning) all_home = false;
+      if (alive[a] && (states_[a] == AgentState::Returning || states_[a] == AgentState::Searching)) all_home = false;
     if (all_home) return end(tick, phase_ == Phase::Return ? "ok" : "the route broke and could not be repaired");
   }
   if (phase_ == Phase::Relay) {

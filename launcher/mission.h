@@ -118,6 +118,8 @@ class Mission {
   std::string reason_;
   int64_t discovery_tick_ = -1, closed_tick_ = -1, done_tick_ = -1;
   std::vector<RouteRepair> repairs_;
+  int64_t repair_progress_ = -1;  // the repair's first tick, then its last stop
+  bool repair_gave_up_ = false;
   std::vector<int> closed_route_;
   double closed_route_cost_ = 0.0;
 };

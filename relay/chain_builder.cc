@@ -46,11 +46,17 @@ std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>
   refresh_last(reports);
   const std::vector<int> depth = depths(g);
   const bool by_home = rules_.rule == RelayRule::Home;
-  while (!reaches_home(g)) {
+  while (true) {
+    if (reaches_home(g)) {
+      close(g, /*any_agent=*/false);
+      // In a repair the anchor L links to may itself be cut off from S
+      // (another route agent died): then stopping goes on.
+      if (closed_ || !repairing_) return newly;
+    }
     // The home distance a candidate must not exceed, from L's report:
     // Home, strictly below L's; Recruit, at most its point's, unless the
     // candidate stands on the point (the Home limit stays).
-    const bool has_point = rules_.motion == RelayMotion::Recruit && point_[last_] && !repairing_;
+    const bool has_point = rules_.motion == RelayMotion::Recruit && point_[last_];
     const int home_limit = !by_home ? kUnreachable : home_[last_] == kUnreachable ? -1 : home_[last_] - 1;
     const int limit = has_point ? std::min(home_limit, point_[last_]->home_distance) : home_limit;
     const bool limited = by_home || has_point;
@@ -81,8 +87,6 @@ std::vector<int> ChainBuilder::step(const AgentGraph& g, const std::vector<bool>
     stop(best, reports);
     newly.push_back(best);
   }
-  close(g, /*any_agent=*/false);
-  return newly;
 }
 
 // L links to S, or (in repair) to an anchor.

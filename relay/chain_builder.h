@@ -64,9 +64,9 @@ class ChainBuilder {
   // agents, `dead`, died opens again at the break. The live route agents
   // stay stopped: those from T's agent to the break keep their order and the
   // last of them is L; those beyond it, towards S, are anchors. step() then
-  // stops agents by the same rule (the relay point is not used: the agents
-  // that may be stopped are flying home) until L links to S or to an
-  // anchor, and the new route is the cheapest over the stopped agents. If
+  // stops agents by the same rule (and L's relay point) until L links to S
+  // or to an anchor, and the new route is the cheapest over the stopped
+  // agents. If
   // `dead` is T's agent, nothing can repair it (last() is -1; target_agent()
   // still names the agent that found T).
   // False, with nothing changed, if the chain is not closed or `dead` is not

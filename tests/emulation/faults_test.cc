@@ -183,9 +183,10 @@ TEST(Faults, ARadioCutGivesAntsarSimsResult) {
   EXPECT_NE(sim["messages"], test::sim_result(plain, "faults-sim-71-plain")["messages"]);
 }
 
-// Route repair over DDS: the route agent next to S dies the tick after the
-// chain closed; the relay process asks the agents flying home for their
-// reports and stops a replacement, as antsar sim does.
+// Route repair over DDS: the second route agent from T dies the tick after
+// the chain closed; the relay process calls the agents that are home out
+// again (resume orders), asks everyone for reports and stops a
+// replacement, as antsar sim does.
 TEST(Faults, ADeadRouteAgentIsReplacedAsInAntsarSim) {
   const int domain = 74;
   const std::string maze = testing::TempDir() + "faults-umaze-74.txt";
@@ -193,7 +194,7 @@ TEST(Faults, ADeadRouteAgentIsReplacedAsInAntsarSim) {
   std::vector<std::string> flags = {"--maze", maze, "--agents", "24", "--walls", "impenetrable", "--preset", "B8"};
   const json base = test::sim_result(flags, "repair-sim-74");
   const int closed = base["phase1"]["ticks"].get<int>() + base["phase2"]["ticks"].get<int>();
-  const std::string fault = "kill " + std::to_string(base["phase2"]["route"].back().get<int>()) + " at " +
+  const std::string fault = "kill " + std::to_string(base["phase2"]["route"][1].get<int>()) + " at " +
                             std::to_string(closed + 1);
   flags.insert(flags.end(), {"--faults", fault});
   const json sim = test::sim_result(flags, "repair-sim-74k");

@@ -1,6 +1,7 @@
 // Route repair (beyond the paper; Mission, launcher/mission.h): a route agent
-// that dies after the chain closed is replaced from the agents flying home,
-// and a break nobody can mend ends the run with its reason.
+// that dies after the chain closed is replaced from the agents flying home
+// or called out from S, and a break nobody can mend ends the run with its
+// reason.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -77,6 +78,30 @@ TEST(RouteRepair, TheAgentNextToSIsReplacedAndEveryoneStillGoesHome) {
   const std::string json = result_json(r);
   EXPECT_NE(json.find("\"repairs\""), std::string::npos);
   EXPECT_NE(result_summary(r).find("repair:   route agent " + std::to_string(last)), std::string::npos);
+}
+
+// A break next to T, far from every agent still flying: the agents that are
+// home are called out again, one stands in, and the others go home again.
+TEST(RouteRepair, AgentsHomeAreCalledOutToMendABreakNearT) {
+  const RunResult base = run_scenario(umaze());
+  ASSERT_TRUE(base.ok) << base.reason;
+  const int second = base.phase2.route[1];
+  const RunResult r = killed_after_closure(base, second);
+  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_EQ(r.repairs.size(), 1u);
+  const RouteRepair& x = r.repairs[0];
+  ASSERT_GE(x.repaired, 0);
+  EXPECT_EQ(x.route.front(), base.phase2.route.front());
+  EXPECT_EQ(std::count(x.route.begin(), x.route.end(), second), 0);
+  // Agents called out fly again: the return costs more than without a break.
+  EXPECT_GT(r.ret.energy, base.ret.energy);
+  EXPECT_GT(r.ticks, base.ticks);
+  for (size_t a = 0; a < r.final_states.size(); ++a) {
+    const bool on_route = std::count(x.route.begin(), x.route.end(), static_cast<int>(a)) > 0;
+    if (static_cast<int>(a) != second) {
+      EXPECT_EQ(r.final_states[a], on_route ? AgentState::Holding : AgentState::Home) << "agent " << a;
+    }
+  }
 }
 
 TEST(RouteRepair, ABreakNobodyCanMendEndsTheRunWithItsReason) {

@@ -548,6 +548,31 @@ TEST(ChainBuilderRepair, ADeadRouteAgentIsReplacedFromTheBreak) {
   expect_route_over_stopped(cb, g);
 }
 
+// An anchor L links to may itself be cut off from S (anchor 8 died too):
+// stopping goes on from L until a route over the stopped agents reaches S.
+TEST(ChainBuilderRepair, AnAnchorCutOffFromSDoesNotEndTheRepair) {
+  Scene s(hall(), radio(WallModel::Impenetrable));
+  auto pos = layout_b();
+  ChainBuilder cb(kN, kStrict);
+  cb.start(0, AgentGraph(s.links, pos, kS), kNone);
+  ASSERT_TRUE(cb.reopen(5));
+  EXPECT_TRUE(cb.drop(8).empty());  // anchors 6, 7 are now cut off from 9 and S
+  std::vector<bool> alive(kN, true);
+  alive[5] = alive[8] = false;
+  // Flying home, 4 m or so apart from L (4 at (25,2)) to the anchor 9 at (5,2).
+  pos[11] = {21, 2};
+  pos[10] = {17, 3};
+  pos[2] = {13, 3};
+  pos[1] = {9, 2};
+  std::vector<bool> flying(kN, false);
+  flying[1] = flying[2] = flying[10] = flying[11] = true;
+  const AgentGraph g(s.links, pos, kS, alive);
+  EXPECT_EQ(cb.step(g, flying, kNone), (std::vector<int>{11, 10, 2, 1}));
+  ASSERT_TRUE(cb.closed());
+  EXPECT_EQ(cb.route().back(), 9);
+  expect_route_over_stopped(cb, g);
+}
+
 // In a repair an anchor that dies only leaves the stopped set, a T-side
 // agent cuts the chain as in Phase II, and T's own agent cannot be replaced.
 TEST(ChainBuilderRepair, DeathsDuringARepair) {
