@@ -278,15 +278,14 @@ void Engine::carry_out(const Orders& orders, int64_t tick) {
   r_.ret.released = static_cast<int>(orders.release.size()) - r_.ret.stranded;
   energy_before_return_.resize(n());
   for (int i = 0; i < n(); ++i) energy_before_return_[i] = team_[i].energy();
-  const ChainBuilder& chain = mission_.chain();
   r_.phase2.closed = true;
   r_.phase2.ticks = tick - mission_.discovery_tick();
   r_.phase2.route = mission_.closed_route();
-  r_.phase2.hops = static_cast<int>(chain.route().size());
+  r_.phase2.hops = static_cast<int>(r_.phase2.route.size());
   r_.phase2.cost = mission_.closed_route_cost();
   r_.phase2.stopped = mission_.stopped_count();
   r_.phase2.energy = energy_at_close_ - energy_at_discovery_;
-  for (int a : chain.route()) r_.phase2.route_cells.push_back(world_.position(a));
+  for (int a : r_.phase2.route) r_.phase2.route_cells.push_back(world_.position(a));
 }
 
 // The first map to leave the 16-bit form names the run's storage: checked

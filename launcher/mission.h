@@ -20,8 +20,8 @@
 namespace antsar {
 
 // Repair (beyond the paper): Return with the route broken by a dead route
-// agent; replacements are stopped from the agents flying home (4 on the
-// wire, after Done, so the first four keep their numbers).
+// agent; replacements are stopped from the agents flying home or called out
+// from S (4 on the wire, after Done, so the first four keep their numbers).
 enum class Phase : uint8_t { Search = 0, Relay = 1, Return = 2, Done = 3, Repair = 4 };
 const char* phase_name(Phase p);
 // "search" -> Search, "relay" -> Relay, anything else -> Return.
@@ -85,12 +85,14 @@ class Mission {
 
   // Route repairs (beyond the paper): a route agent died after the chain
   // closed (`broke`: the tick its death was seen); the live route agents
-  // hold, and the agents still flying home that pass the stopping rule
-  // from the break are stopped (told to hold) until the route links up
-  // again (`repaired`: that tick, -1 while broken), with the new `route`.
-  // Every released agent keeps flying home meanwhile; the run ends as ever
-  // when all of them are home, then with the reason "the route broke and
-  // could not be repaired" if it is still broken.
+  // hold, the agents that are home are called out again, and those flying
+  // or called out that pass the stopping rule from the break are stopped
+  // (told to hold) until the route links up again (`repaired`: that tick,
+  // -1 while broken), with the new `route`. Released agents keep flying
+  // home meanwhile. A repair with no stop for as many ticks as the maze has
+  // open cells gives up. The run ends as ever when no agent is left flying,
+  // then with the reason "the route broke and could not be repaired" if it
+  // is still broken.
   const std::vector<RouteRepair>& repairs() const { return repairs_; }
   // The route as the chain first closed (empty before), and its cost.
   const std::vector<int>& closed_route() const { return closed_route_; }

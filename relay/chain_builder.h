@@ -65,12 +65,11 @@ class ChainBuilder {
   // stay stopped: those from T's agent to the break keep their order and the
   // last of them is L; those beyond it, towards S, are anchors. step() then
   // stops agents by the same rule (and L's relay point) until L links to S
-  // or to an anchor, and the new route is the cheapest over the stopped
-  // agents. If
-  // `dead` is T's agent, nothing can repair it (last() is -1; target_agent()
-  // still names the agent that found T).
-  // False, with nothing changed, if the chain is not closed or `dead` is not
-  // on its route.
+  // or to an anchor that still reaches S, and the new route is the cheapest
+  // over the stopped agents. If `dead` is T's agent, nothing can repair it
+  // (last() is -1; target_agent() still names the agent that found T).
+  // False, with nothing changed, if the chain is not closed or `dead` is
+  // not on its route.
   bool reopen(int dead);
   bool repairing() const { return repairing_; }
 

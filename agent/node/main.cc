@@ -74,7 +74,8 @@ class AgentNode {
             int64_t stall_at)
       : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
         p_(make_participant(opt, Role::Agent, first)), setup_t_(p_), orders_t_(p_), move_t_(p_),
-        status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_), orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders())),
+        status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_),
+        orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders())),
         delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)),
         pher_out_(p_, delivery_t_, mine(dds::topic_qos::pheromone())), moves_(p_, move_t_, mine(dds::topic_qos::move())),
         status_(p_, status_t_, mine(dds::topic_qos::agent_status())),
@@ -435,17 +436,17 @@ void AgentNode::send_moves(int64_t tick) {
   }
 }
 
-// What each searching or stopped agent computed from its own map, for the
-// relay's stopping rule (a stopped agent may be L, or be resumed); the relay
-// point only under recruiting motion.
+// What each searching or stopped agent (in a repair: every agent) computed
+// from its own map, for the relay's stopping rule (a stopped agent may be L,
+// or be resumed); the relay point only under recruiting motion.
 void AgentNode::send_home_reports(int64_t tick, bool repairing) {
   std::vector<antsar_HomeReport> out;
   for (auto& hp : team_) {
     Hosted& h = *hp;
     const AgentState st = h.ctrl.state();
-    // In a repair the agents flying home are the replacements, and every
-    // agent reports: the relay's mirror learns of an agent's arrival home
-    // a tick late, and waits for a report from each it thinks is flying.
+    // In a repair every agent reports (replacements come from the agents
+    // flying home and those called out; the relay's mirror learns of an
+    // arrival home a tick late, and waits for each it thinks is flying).
     const bool asked = repairing || st == AgentState::Searching || st == AgentState::Stopped;
     if (!h.alive || !asked) continue;
     antsar_HomeReport r{};

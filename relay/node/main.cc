@@ -84,7 +84,8 @@ int await_reports(dds::Reader<antsar_HomeReports>& in, ReportTable& table, const
     int m = 0;
     for (int a = 0; a < s.agents; ++a) {
       const AgentState st = mission.states()[a];
-      // In a repair the agents flying home report too (replacements).
+      // In a repair the agents flying home report too (replacements); those
+      // called out are searching.
       const bool asked = st == AgentState::Searching || st == AgentState::Stopped ||
                          (repairing && st == AgentState::Returning);
       m += alive[a] && asked && table.reported(a) != tick;
