@@ -103,9 +103,9 @@ void Mission::break_route(int agent, int64_t tick, Orders& orders) {
 
 // One tick of a repair. The agents that are home are called out again
 // (resume: they search, and fly to L's relay point under recruit); those
-// still flying home go on. Replacements are stopped from the agents called out and those
-// still flying home; once the route links up, its agents hold and every
-// other agent of the repair flies home. With no stop for as many ticks as
+// still flying home go on. Replacements are stopped from both; once the
+// route links up, its agents hold and every other agent of the repair
+// flies home. With no stop for as many ticks as
 // the maze has open cells (an agent flying along known cells reaches any
 // of them sooner), the repair gives up and sends its agents home.
 void Mission::repair(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& alive,
@@ -148,7 +148,7 @@ void Mission::repair(int64_t tick, std::span<const Cell> positions, const std::v
                       states_[a] == AgentState::Searching))
       release(a, orders);
   r.repaired = tick;
-  repairs_.back().route = chain_.route();
+  r.route = chain_.route();
   phase_ = Phase::Return;
 }
 

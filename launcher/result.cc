@@ -55,11 +55,7 @@ void finish_result(RunResult& r, const Scenario& s, const Grid& grid, std::span<
   r.visits.assign(visits.begin(), visits.end());
 }
 
-double repair_ticks(const RunResult& r) {
-  double t = 0;
-  for (const RouteRepair& x : r.repairs) t += static_cast<double>((x.repaired >= 0 ? x.repaired : r.ticks) - x.broke);
-  return t;
-}
+double repair_ticks(const RunResult& r) { return broken_ticks(r.repairs, r.ticks); }
 
 std::vector<std::pair<std::string, double>> flat_metrics(const RunResult& r) {
   return {

@@ -14,4 +14,12 @@ struct RouteRepair {
   std::vector<int> route;  // the new route, victim to base (empty while broken)
 };
 
+// Ticks the route spent broken, summed over `repairs`; one never repaired
+// counts to `run_ticks`, the run's end.
+inline double broken_ticks(const std::vector<RouteRepair>& repairs, int64_t run_ticks) {
+  double t = 0;
+  for (const RouteRepair& x : repairs) t += static_cast<double>((x.repaired >= 0 ? x.repaired : run_ticks) - x.broke);
+  return t;
+}
+
 }  // namespace antsar

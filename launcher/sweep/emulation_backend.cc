@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "launcher/child_process.h"
+#include "launcher/route_repair.h"
 #include "launcher/scenario.h"
 #include "launcher/svg.h"
 #include "launcher/sweep/engine_backend.h"
@@ -26,13 +27,11 @@ namespace fs = std::filesystem;
 // the maze figures sit under "maze". NaN if absent.
 double metric(const nlohmann::json& j, const std::string& name) {
   if (name == "repair.count" || name == "repair.ticks") {  // from the list (absent: none)
-    const nlohmann::json none = nlohmann::json::array();
-    const nlohmann::json& list = j.contains("repairs") ? j["repairs"] : none;
-    if (name == "repair.count") return static_cast<double>(list.size());
-    double t = 0;
-    for (const nlohmann::json& x : list)
-      t += x["ticks"].get<double>() >= 0 ? x["ticks"].get<double>() : j["ticks"].get<double>() - x["broke"].get<double>();
-    return t;
+    std::vector<RouteRepair> repairs;
+    if (j.contains("repairs"))
+      for (const nlohmann::json& x : j["repairs"]) repairs.push_back({-1, x["broke"].get<int64_t>(), x["repaired"].get<int64_t>(), {}});
+    if (name == "repair.count") return static_cast<double>(repairs.size());
+    return broken_ticks(repairs, j["ticks"].get<int64_t>());
   }
   const nlohmann::json* node = &j;
   std::string path = name == "complexity" || name == "open_cells" || name == "path_length" ? "maze." + name : name;

@@ -44,16 +44,15 @@ void publish(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mi
   const auto route = to_u16(m.closed_route());
   dds::borrow(msg.route, route);
   msg.route_cost = m.closed_route_cost();
-  std::vector<std::vector<uint16_t>> repair_routes;
+  std::vector<std::vector<uint16_t>> repair_routes;  // borrowed by `repairs`: reserved, never moved
+  repair_routes.reserve(m.repairs().size());
   std::vector<antsar_RouteRepair> repairs;
-  for (const RouteRepair& r : m.repairs()) repair_routes.push_back(to_u16(r.route));
-  for (size_t k = 0; k < m.repairs().size(); ++k) {
-    const RouteRepair& r = m.repairs()[k];
+  for (const RouteRepair& r : m.repairs()) {
     antsar_RouteRepair x{};
     x.agent = static_cast<uint16_t>(r.agent);
     x.broke = static_cast<int32_t>(r.broke);
     x.repaired = static_cast<int32_t>(r.repaired);
-    dds::borrow(x.route, repair_routes[k]);
+    dds::borrow(x.route, repair_routes.emplace_back(to_u16(r.route)));
     repairs.push_back(x);
   }
   dds::borrow(msg.repairs, repairs);

@@ -12,6 +12,7 @@
 #include "idl/topics.h"
 #include "launcher/emulation/protocol.h"
 #include "process_util.h"
+#include "sim_result.h"
 #include "tests/test_mazes.h"
 
 namespace antsar {
@@ -207,15 +208,7 @@ TEST(Hostile, MalformedSamplesAreDroppedCountedAndChangeNothing) {
   }
   ASSERT_TRUE(run["emulation"]["deterministic"].get<bool>()) << "two runs in a row not deterministic";
   run.erase("emulation");
-
-  const std::string sim_path = testing::TempDir() + "hostile_sim.json";
-  std::vector<std::string> sargs = {test::bin("antsar"), "sim", "--json", sim_path, "--quiet"};
-  sargs.insert(sargs.end(), flags.begin(), flags.end());
-  test::Proc sim = test::start(sargs, testing::TempDir() + "hostile_sim.log");
-  test::wait_for(sim, std::chrono::seconds(60));
-  json expected = json::parse(test::slurp(sim_path));
-  expected.erase("engine");  // how the in-process engine stored its maps
-  EXPECT_EQ(expected.dump(1), run.dump(1));
+  EXPECT_EQ(test::sim_result(flags, "hostile_sim").dump(1), run.dump(1));
 }
 
 // Hears the world's views in every agent process's delivery partition and
@@ -285,14 +278,7 @@ TEST(Hostile, AFloodOfReplayedTicksLosesNoTick) {
   EXPECT_GT(e["other_run_samples_dropped"].get<int>(), 0);
   EXPECT_TRUE(e["deterministic"].get<bool>()) << e["nondeterminism"];
   run.erase("emulation");
-  const std::string sim_path = testing::TempDir() + "replay_sim.json";
-  std::vector<std::string> sargs = {test::bin("antsar"), "sim", "--json", sim_path, "--quiet"};
-  sargs.insert(sargs.end(), flags.begin(), flags.end());
-  test::Proc sim = test::start(sargs, testing::TempDir() + "replay_sim.log");
-  test::wait_for(sim, std::chrono::seconds(60));
-  json expected = json::parse(test::slurp(sim_path));
-  expected.erase("engine");
-  EXPECT_EQ(expected.dump(1), run.dump(1));
+  EXPECT_EQ(test::sim_result(flags, "replay_sim").dump(1), run.dump(1));
 }
 
 }  // namespace
