@@ -145,19 +145,22 @@ std::string config_xml(const ConfigOptions& o) {
     domain += "<Tracing><Category>" + xml_escape(o.trace_categories) + "</Category><OutputFile>" +
               xml_escape(o.trace_file) + "</OutputFile></Tracing>";
   const std::string hb =
-      !o.heartbeat_interval.empty() ? o.heartbeat_interval : (o.permille_loss > 0 ? "1 ms" : "");
+      !o.heartbeat_interval.empty() ? o.heartbeat_interval : (o.permille_loss > 0 ? "250 us" : "");
   if (!hb.empty()) set_element(xml, "HeartbeatInterval", xml_escape(hb));
   if (o.permille_loss > 0) {
     // Under loss every lockstep stage waits for a repair: a sample with
     // nothing after it is seen missing only at a heartbeat, and the NACK
-    // and the retransmission may be lost too. Heartbeats every 1-2 ms (the
-    // 20 ms minsched floor lowered), the NACK at once and re-sent after
-    // 1 ms: 10 agents at 300 permille went 1.0 -> 72 ticks/s (lossless
-    // about 600); larger fragments were slower (one loss takes more).
+    // and the retransmission may be lost too. A heartbeat 250 us after a
+    // write (the 20 ms minsched floor lowered; backing off to 10 ms once
+    // the readers have it all), the NACK at once and re-sent after 250 us:
+    // 10 agents at 300 permille went 1.0 -> 76 (1 ms heartbeats) -> 126
+    // ticks/s (lossless about 770). 125 us was no faster (more wake-ups on
+    // 2 cores); 200 us with a 400 us ceiling stalled discovery; larger
+    // fragments were slower (one loss takes more).
     const std::string open = "<HeartbeatInterval>";
     if (o.heartbeat_interval.empty())  // a given interval keeps Cyclone's floors
-      xml.replace(xml.find(open), open.size(), R"(<HeartbeatInterval min="1 ms" minsched="1 ms" max="2 ms">)");
-    internal += "<NackDelay>0 ms</NackDelay><AutoReschedNackDelay>1 ms</AutoReschedNackDelay>";
+      xml.replace(xml.find(open), open.size(), R"(<HeartbeatInterval min="250 us" minsched="250 us" max="10 ms">)");
+    internal += "<NackDelay>0 ms</NackDelay><AutoReschedNackDelay>250 us</AutoReschedNackDelay>";
   }
   if (o.discovery == Discovery::Star) make_star(xml, o); else replace_marker(xml, kDiscoveryMarker, "");
   replace_marker(xml, kInternalMarker, internal);
