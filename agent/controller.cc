@@ -251,6 +251,13 @@ int AgentController::receive(std::span<const PheromoneEntry> entries, uint32_t t
   return ignored;
 }
 
+void AgentController::restart(Cell at, double energy, double return_energy) {
+  *this = AgentController(config_);
+  pos_ = at;
+  energy_ = energy;
+  return_energy_ = return_energy;
+}
+
 bool AgentController::release(Cell here) {
   if (here == config_.base) {
     state_ = AgentState::Home;

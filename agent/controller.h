@@ -135,6 +135,12 @@ class AgentController {
     if (state_ == AgentState::Stopped || state_ == AgentState::Home) state_ = AgentState::Searching;
   }
   void hold() { state_ = AgentState::Holding; }
+  // The agent's process started again (a restart fault): everything it
+  // knew is gone (map, exchange records, way home, relay point, heading:
+  // at rest; its RNG stream starts over), it searches, and it stands at
+  // `at` having spent `energy` (of it `return_energy` flying home): the
+  // battery's account outlives the process.
+  void restart(Cell at, double energy, double return_energy);
   // Released at cell `here`: plans the way home over its own known cells.
   // False (and the agent stays put) if its map knows no way.
   bool release(Cell here);

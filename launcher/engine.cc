@@ -40,7 +40,8 @@ class Engine {
       const FaultSpec& f = s.faults[k];
       if (f.needs_processes())
         throw ScenarioError("faults: '" + format_fault(f) + "' acts on processes or DDS messages: antsar run only");
-      r_.faults.push_back({format_fault(f), -1, fault_agents(f, s.agents, s.seed, static_cast<int>(k) + 1), 0});
+      r_.faults.push_back({format_fault(f), -1, fault_agents(f, s.agents, s.seed, static_cast<int>(k) + 1), 0,
+                           f.kind == FaultSpec::Kind::Restart ? 0 : -1});
     }
     inbox_.reserve(team_.size());
     for (const auto& a : team_) inbox_.emplace_back(a.map());
@@ -57,6 +58,7 @@ class Engine {
   void share(uint32_t tick);
   void carry_out(const Orders& orders, int64_t tick);
   bool act_on_faults(const Orders& orders, int64_t tick);
+  void restart(const FaultSpec& f, RunResult::FaultRecord& rec);
   void use_links(const LinkTable& links) {
     medium_.relink(links);
     mission_.relink(links);
@@ -132,8 +134,8 @@ void Engine::move_team(uint32_t tick) {
   });
 }
 
-// Kill faults due at the end of this tick (after its orders), and the
-// first tick of each cut noted; true if nobody is left alive.
+// Kill and restart faults due at the end of this tick (after its orders),
+// and the first tick of each cut noted; true if nobody is left alive.
 bool Engine::act_on_faults(const Orders& orders, int64_t tick) {
   for (size_t k = 0; k < r_.faults.size(); ++k) {
     RunResult::FaultRecord& rec = r_.faults[k];
@@ -141,6 +143,10 @@ bool Engine::act_on_faults(const Orders& orders, int64_t tick) {
     if (rec.tick < 0 && f.kind == FaultSpec::Kind::Cut && f.holds(tick)) rec.tick = tick;  // the window began
     if (rec.tick >= 0 || !f.due(tick, orders.discovered, orders.closed)) continue;
     rec.tick = tick;
+    if (f.kind == FaultSpec::Kind::Restart) {
+      restart(f, rec);
+      continue;
+    }
     for (int a : rec.agents) {
       rec.killed += alive_[a];
       alive_[a] = false;
@@ -148,6 +154,27 @@ bool Engine::act_on_faults(const Orders& orders, int64_t tick) {
     }
   }
   return std::find(alive_.begin(), alive_.end(), true) == alive_.end();
+}
+
+// A restart fault: each dead agent it names (all, for "restart dead")
+// comes back where it fell with a fresh controller. Its peers do not know:
+// their records of their last exchange with it stand, while its own
+// records start empty.
+void Engine::restart(const FaultSpec& f, RunResult::FaultRecord& rec) {
+  std::vector<int> back;
+  for (int a = 0; a < n(); ++a) {
+    const bool named = f.agents.empty() || std::find(rec.agents.begin(), rec.agents.end(), a) != rec.agents.end();
+    if (!named || alive_[a]) continue;
+    AgentController& c = team_[a];
+    c.restart(world_.position(a), c.energy(), c.return_energy());
+    c.set_relay_point(point_in_force_);
+    inbox_[a] = PheromoneInbox(c.map());
+    for (int j = 0; j < n(); ++j) cursors_[static_cast<size_t>(j) * n() + a] = 0;
+    alive_[a] = true;
+    back.push_back(a);
+  }
+  if (f.agents.empty()) rec.agents = back;
+  rec.restarted = static_cast<int>(back.size());
 }
 
 // Own deposits to everyone in range; catch-ups to peers that just came into

@@ -119,6 +119,18 @@ void read_process(Reader& r, FaultSpec& f) {
   }
 }
 
+// "3,7" into f.agents; `what` says what was expected.
+void read_ids(Reader& r, const std::string& who, const char* what, FaultSpec& f) {
+  std::string_view rest = who;
+  while (!rest.empty()) {
+    const size_t comma = rest.find(',');
+    int64_t id = 0;
+    if (!whole(rest.substr(0, comma), 0, 65534, id)) r.fail(std::string(what) + ", got '" + who + "'");
+    f.agents.push_back(static_cast<int>(id));
+    rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+  }
+}
+
 void read_when(Reader& r, FaultSpec& f) {
   r.expect("at");
   if (r.take("discovery")) {
@@ -149,8 +161,13 @@ void read_rect(Reader& r, const std::string& g, FaultSpec& f) {
 FaultSpec parse_one(std::string_view text, int index) {
   Reader r(words(text), index);
   FaultSpec f;
-  const std::string kind = r.next("a kind (kill, pause, loss or cut)");
-  if (kind == "kill") {
+  const std::string kind = r.next("a kind (kill, restart, pause, loss or cut)");
+  if (kind == "restart") {
+    f.kind = FaultSpec::Kind::Restart;
+    const std::string& who = r.next("whom to restart (ids like 3,7, or dead)");
+    if (who != "dead") read_ids(r, who, "agents must be ids 0..65534 separated by commas, or dead", f);
+    read_when(r, f);
+  } else if (kind == "kill") {
     const std::string& who = r.next("whom to kill (ids like 3,7, a share like 30%, relay or world)");
     if (who == "world" || who == "relay") {
       f.kind = FaultSpec::Kind::KillProcess;
@@ -165,15 +182,7 @@ FaultSpec parse_one(std::string_view text, int index) {
           r.fail("share must be a percentage in (0, 100], got '" + who + "'");
         f.share = pct / 100.0;
       } else {
-        std::string_view rest = who;
-        while (!rest.empty()) {
-          const size_t comma = rest.find(',');
-          int64_t id = 0;
-          if (!whole(rest.substr(0, comma), 0, 65534, id))
-            r.fail("agents must be ids 0..65534 separated by commas, or a share like 30%, got '" + who + "'");
-          f.agents.push_back(static_cast<int>(id));
-          rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
-        }
+        read_ids(r, who, "agents must be ids 0..65534 separated by commas, or a share like 30%", f);
       }
       read_when(r, f);
     }
@@ -228,7 +237,7 @@ FaultSpec parse_one(std::string_view text, int index) {
     f.until = r.tick("to");
     if (f.until <= f.tick) r.fail("the window must end after it starts (from " + std::to_string(f.tick) + " to " + std::to_string(f.until) + ")");
   } else {
-    r.fail("unknown kind '" + kind + "' (kill, pause, loss or cut)");
+    r.fail("unknown kind '" + kind + "' (kill, restart, pause, loss or cut)");
   }
   if (!r.done()) r.fail("unexpected '" + r.next("") + "' after the fault");
   return f;
@@ -262,7 +271,7 @@ bool FaultSpec::cuts(int ax, int ay, int bx, int by) const {
 
 bool FaultSpec::due(int64_t at_tick, bool discovered_now, bool closed_now) const {
   if (kind == Kind::Loss || kind == Kind::Cut) return false;
-  if (kind != Kind::KillAgents || when == When::Tick) return at_tick == tick;
+  if (!about_agents() || when == When::Tick) return at_tick == tick;
   return when == When::Discovery ? discovered_now : closed_now;
 }
 
@@ -282,9 +291,12 @@ std::vector<FaultSpec> parse_faults(std::string_view text) {
 std::string format_fault(const FaultSpec& f) {
   std::string s;
   switch (f.kind) {
-    case FaultSpec::Kind::KillAgents: {
-      s = "kill ";
-      if (f.agents.empty()) {
+    case FaultSpec::Kind::KillAgents:
+    case FaultSpec::Kind::Restart: {
+      s = f.kind == FaultSpec::Kind::Restart ? "restart " : "kill ";
+      if (f.kind == FaultSpec::Kind::Restart && f.agents.empty()) {
+        s += "dead";
+      } else if (f.agents.empty()) {
         s += fmt(std::round(f.share * 100.0 * 1e9) / 1e9) + "%";  // 7%, not 7.000000000000001%
       } else {
         for (size_t k = 0; k < f.agents.size(); ++k) s += (k ? "," : "") + std::to_string(f.agents[k]);
@@ -327,9 +339,9 @@ std::string format_faults(const std::vector<FaultSpec>& faults) {
 }
 
 std::vector<int> fault_agents(const FaultSpec& f, int agents, uint64_t seed, int index) {
-  if (f.kind != FaultSpec::Kind::KillAgents || agents <= 0) return {};
+  if (!f.about_agents() || agents <= 0) return {};
   std::vector<int> ids;
-  if (!f.agents.empty()) {
+  if (!f.agents.empty() || f.kind == FaultSpec::Kind::Restart) {
     for (int a : f.agents)
       if (a < agents) ids.push_back(a);
   } else {

@@ -9,6 +9,13 @@
 //   kill 3,7 at 120             agents 3 and 7 die at the end of tick 120
 //   kill 30% at discovery       a seeded 30% of the team die when T is found
 //   kill 5 at closure           agent 5 dies when the relay chain closes
+//   restart 3,7 at 300          agents 3 and 7, if dead, rejoin at the end of
+//                               tick 300 (also at discovery, at closure;
+//                               "restart dead at 300": every dead agent): a
+//                               fresh controller (empty map, no relay point,
+//                               searching, at rest) where its drone fell,
+//                               with the energy it had spent; it learns the
+//                               map again through catch-ups
 //   kill relay at 200           (also: kill world at 200)
 //   pause world at 200 for 1500ms   (also: pause relay ..., pause agent 4 ...)
 //   loss 0.3 from 100 to 400    pheromone loss raised to 0.3 for ticks 100..399;
@@ -38,11 +45,12 @@ class FaultError : public std::runtime_error {
 };
 
 struct FaultSpec {
-  enum class Kind { KillAgents, KillProcess, Pause, Loss, Cut };
+  enum class Kind { KillAgents, KillProcess, Pause, Loss, Cut, Restart };
   enum class When { Tick, Discovery, Closure };
   enum class Process { World, Relay, Agent };
   Kind kind = Kind::KillAgents;
   // KillAgents: these ids, or else a seeded share of the team (0 < share <= 1).
+  // Restart: these ids, or else (empty) every agent dead when it acts.
   std::vector<int> agents;
   double share = 0.0;
   When when = When::Tick;
@@ -69,7 +77,9 @@ struct FaultSpec {
   // not) announce discovery / closure. Loss windows are never "due".
   bool due(int64_t at_tick, bool discovered_now, bool closed_now) const;
   // Faults only antsar run can act on (processes, DDS messages).
-  bool needs_processes() const { return kind != Kind::KillAgents && kind != Kind::Cut; }
+  bool needs_processes() const { return kind != Kind::KillAgents && kind != Kind::Cut && kind != Kind::Restart; }
+  // KillAgents and Restart: about agents, at a tick, discovery or closure.
+  bool about_agents() const { return kind == Kind::KillAgents || kind == Kind::Restart; }
 };
 
 // Parses the text form; throws FaultError. Empty text: no faults.
@@ -80,7 +90,7 @@ std::string format_fault(const FaultSpec& f);
 // The ids a KillAgents fault names in a team of `agents`: its list (ids
 // outside the team left out), or round(share x agents) ids drawn by a
 // permutation seeded from (seed, index of the fault): the same in every
-// process and engine.
+// process and engine. A Restart: its list (empty for "restart dead").
 std::vector<int> fault_agents(const FaultSpec& f, int agents, uint64_t seed, int index);
 // A problem of the schedule for a team of `agents` (an id or a process
 // outside it), as "fault N: reason"; empty if none.

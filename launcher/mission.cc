@@ -57,12 +57,20 @@ int Mission::stopped_count() const {
 
 // Dead agents leave the chain; if T's agent dies before the chain closes,
 // the chain starts over: stopped agents resume the search. After it
-// closed, a dead route agent breaks the route (repair).
+// closed, a dead route agent breaks the route (repair). A dead agent alive
+// again (restarted) is a searching agent like any other (in a repair, a
+// candidate), released at once when the route stands.
 void Mission::note_deaths(int64_t tick, const std::vector<bool>& alive, Orders& orders) {
   // Every death of the tick first: an agent a cut frees may be dying too.
   std::vector<int> newly;
-  for (int a = 0; a < agents_; ++a)
+  for (int a = 0; a < agents_; ++a) {
     if (!alive[a] && !dead_[a]) newly.push_back(a);
+    if (alive[a] && dead_[a]) {  // restarted: searching again; after closure it flies home
+      dead_[a] = false;
+      states_[a] = AgentState::Searching;
+      if (phase_ == Phase::Return) release(a, orders);
+    }
+  }
   for (int a : newly) dead_[a] = true;
   for (int a : newly) {
     if (phase_ == Phase::Return || phase_ == Phase::Repair) {

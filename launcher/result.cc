@@ -143,7 +143,8 @@ std::string result_json(const RunResult& r, int indent) {
     nlohmann::json f = nlohmann::json::array();
     for (const auto& x : r.faults) {
       nlohmann::json one = {{"fault", x.fault}, {"tick", x.tick}};
-      if (!x.agents.empty()) one["agents"] = x.agents, one["killed"] = x.killed;
+      if (x.restarted >= 0) one["agents"] = x.agents, one["restarted"] = x.restarted;
+      else if (!x.agents.empty()) one["agents"] = x.agents, one["killed"] = x.killed;
       f.push_back(one);
     }
     j["faults"] = f;
@@ -209,7 +210,8 @@ std::string result_summary(const RunResult& r) {
     o << "fault:    " << f.fault << ": ";
     if (f.tick < 0) o << "never came";
     else o << "at tick " << f.tick;
-    if (!f.agents.empty()) o << ", " << f.killed << " of its " << f.agents.size() << " agents killed";
+    if (f.restarted >= 0) o << ", " << f.restarted << " agent(s) restarted";
+    else if (!f.agents.empty()) o << ", " << f.killed << " of its " << f.agents.size() << " agents killed";
     o << "\n";
   }
   char buf[160];

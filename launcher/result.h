@@ -78,12 +78,15 @@ struct RunResult {
   // The scenario's faults as they acted, in schedule order (in the JSON as
   // "faults" when the scenario has any): the tick each acted at (-1: it
   // never came, e.g. "at discovery" in a run that found no one) and, for a
-  // kill, the agents it named and how many of them were still alive.
+  // kill, the agents it named and how many of them were still alive; for
+  // a restart, those it named (for "restart dead": those it brought back)
+  // and how many of them were dead and came back.
   struct FaultRecord {
     std::string fault;
     int64_t tick = -1;
     std::vector<int> agents;
     int killed = 0;
+    int restarted = -1;  // -1: not a restart
   };
   std::vector<FaultRecord> faults;
 

@@ -262,7 +262,7 @@ const std::vector<Key>& keys() {
     {
       Key k;
       k.info = {"faults", "fault schedule, faults separated by ';': kill 3,7 at 120 | kill 30% at discovery|closure | "
-                          "kill relay|world at T | pause world|relay|agent N at T for MSms | "
+                          "kill relay|world at T | restart 3,7|dead at T|discovery|closure | pause world|relay|agent N at T for MSms | "
                           "loss P [delay MSms] [jitter MSms] [duplicate P] from T1 to T2 | "
                           "cut x=N|y=N|rect=X0,Y0,X1,Y1 from T1 to T2 (default none)"};
       k.set = [](Scenario& s, std::string_view v) -> std::string {
@@ -383,6 +383,7 @@ namespace {
 // [[faults]] tables, each the text form's words as keys:
 //   kind = "kill", agents = [3, 7] | share = 0.3, at = 120 | "discovery" | "closure"
 //   kind = "kill", process = "relay" | "world", at = 200
+//   kind = "restart", agents = [3, 7] | "dead", at = 300 | "discovery" | "closure"
 //   kind = "pause", process = "world" | "relay" | 4 (an agent), at = 200, ms = 1500
 //   kind = "loss", loss = 0.3, delay_ms, jitter_ms, duplicate, from = 100, to = 400
 std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::string& source) {
@@ -408,6 +409,8 @@ std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::st
         }
         if (!a || a->size() != 4) return fail(node, "rect must be [x0, y0, x1, y1]");
         v[key] = xy;
+      } else if (key == "agents" && node.value<std::string>() == "dead") {
+        v[key] = "dead";  // restart: every dead agent
       } else if (key == "agents") {
         const toml::array* a = node.as_array();
         if (!a || a->empty()) return fail(node, "agents must be a list of ids, like [3, 7]");
@@ -440,6 +443,8 @@ std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::st
     if (kind == "kill") {
       const std::string who = !get("process").empty() ? get("process") : !get("agents").empty() ? get("agents") : get("share");
       text = "kill " + who + " at " + get("at");
+    } else if (kind == "restart") {
+      text = "restart " + (get("agents").empty() ? std::string("dead") : get("agents")) + " at " + get("at");
     } else if (kind == "pause") {
       const std::string p = get("process");
       const bool agent = !p.empty() && p != "world" && p != "relay";
@@ -458,7 +463,7 @@ std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::st
       text = "cut " + where_ + " from " + get("from") + " to " + get("to");
     } else {
       throw ScenarioError(at + "faults: fault " + std::to_string(k + 1) +
-                          ": kind must be kill, pause, loss or cut, got '" + kind + "'");
+                          ": kind must be kill, restart, pause, loss or cut, got '" + kind + "'");
     }
     try {
       std::vector<FaultSpec> one = parse_faults(text);

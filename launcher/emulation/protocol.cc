@@ -203,7 +203,9 @@ void act_on_faults(const Scenario& s, Role role, int first, int count, int64_t t
         if (a >= first && a < first + count) return true;
       return false;
     }
-    if (f.kind == FaultSpec::Kind::Loss) return false;
+    // A loss window acts in the receivers' fault layer; a restart in the
+    // launcher (a new process) and the world (which admits it again).
+    if (f.kind == FaultSpec::Kind::Loss || f.kind == FaultSpec::Kind::Restart) return false;
     switch (f.process) {
       case FaultSpec::Process::World: return role == Role::World;
       case FaultSpec::Process::Relay: return role == Role::Relay;

@@ -627,6 +627,52 @@ TEST(Controller, ReleaseAfterSearchingReturnsOverItsOwnTrail) {
   EXPECT_FLOAT_EQ(a.map().value(static_cast<int>(idx({3, 2}))), 1.0f);
 }
 
+// A restart: a fresh controller standing where the agent fell, with the
+// energy it had spent; it learns again from a peer's catch-up.
+TEST(Controller, ARestartForgetsEverythingButWhereItStandsAndItsEnergy) {
+  const AgentConfig cfg = config(Model::IAA, 1);
+  AgentController a(cfg);
+  const Cell trail[] = {{2, 1}, {3, 1}, {3, 2}, {3, 3}};
+  Cell pos = kBase;
+  uint32_t t = 1;
+  for (Cell c : trail) {
+    a.moved(dir_between(pos, c), c, t++);
+    pos = c;
+  }
+  a.set_relay_point(Cell{3, 1});
+  a.stop();
+  std::vector<PheromoneEntry> sent;
+  a.catch_up(2, t, sent);
+  ASSERT_EQ(sent.size(), 4u);
+  const double spent = a.energy();
+  a.restart(pos, a.energy(), a.return_energy());
+  EXPECT_EQ(a.state(), AgentState::Searching);
+  EXPECT_EQ(a.position(), pos);
+  EXPECT_DOUBLE_EQ(a.energy(), spent);
+  EXPECT_FALSE(a.named_point().has_value());
+  for (int c = 0; c < a.map().size(); ++c) ASSERT_FALSE(a.map().known(c)) << "cell " << c;
+  EXPECT_EQ(a.home_distance(), kNoWayHome);
+  // Its draws are those of a fresh controller at that cell (the stream starts over).
+  AgentController fresh(cfg);
+  for (int k = 0; k < 20; ++k) ASSERT_EQ(a.decide(sense(pos)), fresh.decide(sense(pos)));
+  // Its own exchange records are gone: its next catch-up to agent 2 is its
+  // whole (new) map, and a peer's catch-up teaches it the trail again.
+  a.moved(Dir::Stay, pos, t);
+  sent.clear();
+  a.catch_up(2, t, sent);
+  EXPECT_EQ(sent.size(), 1u);
+  AgentController peer(config(Model::IAA, 2));
+  Cell p = kBase;
+  for (Cell c : trail) {
+    peer.moved(dir_between(p, c), c, t);
+    p = c;
+  }
+  std::vector<PheromoneEntry> learnt;
+  peer.catch_up(1, t, learnt);
+  EXPECT_EQ(a.receive(learnt, t), 0);
+  EXPECT_NE(a.home_distance(), kNoWayHome) << "the trail leads home again";
+}
+
 TEST(Controller, ReleaseWithoutAKnownWayFails) {
   AgentController a(config(Model::IAA));
   set_values(a, {{{5, 5}, 1.0f}, {{5, 6}, 1.0f}, {{1, 2}, 1.0f}});  // two unconnected pieces

@@ -30,9 +30,9 @@ TEST(FaultSchedule, EveryKindReadsAndPrintsBackTheSame) {
       "pause world at 200 for 1500ms; pause relay at 3 for 1ms; pause agent 4 at 10 for 800ms; "
       "loss 0.3 from 100 to 400; loss 0.5 delay 50ms jitter 10ms duplicate 0.1 from 1 to 2; "
       "cut x=12 from 5 to 50; cut y=3 from 0 to 1; cut rect=2,3,10,12 from 7 to 9; "
-      "loss 1 from 3 to 4 in rect=0,0,5,5";
+      "loss 1 from 3 to 4 in rect=0,0,5,5; restart 3,7 at 300; restart dead at closure";
   const std::vector<FaultSpec> f = parse_faults(text);
-  ASSERT_EQ(f.size(), 14u);
+  ASSERT_EQ(f.size(), 16u);
   EXPECT_EQ(format_faults(f), text);
   EXPECT_EQ(f[0].kind, FaultSpec::Kind::KillAgents);
   EXPECT_EQ(f[0].agents, (std::vector<int>{3, 7}));
@@ -57,13 +57,22 @@ TEST(FaultSchedule, EveryKindReadsAndPrintsBackTheSame) {
   EXPECT_TRUE(f[10].holds(5) && f[10].holds(49) && !f[10].holds(50) && !f[10].holds(4));
   EXPECT_TRUE(f[13].inside(5, 0) && !f[13].inside(6, 0));
   EXPECT_TRUE(f[8].inside(1000, 1000)) << "a window without a region holds everywhere";
+  EXPECT_EQ(f[14].kind, FaultSpec::Kind::Restart);
+  EXPECT_EQ(f[14].agents, (std::vector<int>{3, 7}));
+  EXPECT_TRUE(f[14].due(300, false, false) && !f[14].due(299, false, false));
+  EXPECT_TRUE(f[15].agents.empty()) << "restart dead: whoever is dead then";
+  EXPECT_TRUE(f[15].due(80, false, true));
+  EXPECT_FALSE(f[14].needs_processes()) << "antsar sim restarts agents too";
   // Spacing and empty entries do not matter.
   EXPECT_EQ(format_faults(parse_faults("  kill  2  at 5 ;; ")), "kill 2 at 5");
   EXPECT_TRUE(parse_faults("").empty());
 }
 
 TEST(FaultSchedule, BadTextIsOneLineNamingTheFault) {
-  EXPECT_EQ(error_of("kill 2 at 5; explode 3"), "fault 2: unknown kind 'explode' (kill, pause, loss or cut)");
+  EXPECT_EQ(error_of("kill 2 at 5; explode 3"), "fault 2: unknown kind 'explode' (kill, restart, pause, loss or cut)");
+  EXPECT_EQ(error_of("restart all at 5"), "fault 1: agents must be ids 0..65534 separated by commas, or dead, got 'all'");
+  EXPECT_EQ(error_of("restart 2"), "fault 1: ends where at should come");
+  EXPECT_EQ(check_faults(parse_faults("restart 1,12 at 3"), 10), "fault 1: agent 12 is not in a team of 10");
   EXPECT_EQ(error_of("cut z=3 from 1 to 2"), "fault 1: a cut is x=N, y=N or rect=X0,Y0,X1,Y1, got 'z=3'");
   EXPECT_EQ(error_of("cut rect=5,1,2,3 from 1 to 2"), "fault 1: rect must be X0,Y0,X1,Y1 with X0 <= X1, Y0 <= Y1, got 'rect=5,1,2,3'");
   EXPECT_EQ(error_of("kill 2 at soon"), "fault 1: at must be a tick 1..2147483647, got 'soon'");
@@ -117,12 +126,14 @@ TEST(FaultSchedule, ScenarioTablesGiveTheTextFormAndRoundTrip) {
       "[[faults]]\nkind = \"loss\"\nloss = 0.5\ndelay_ms = 50\nfrom = 1\nto = 2\n"
       "[[faults]]\nkind = \"cut\"\nrect = [1, 2, 3, 4]\nfrom = 1\nto = 2\n"
       "[[faults]]\nkind = \"cut\"\nx = 9\nfrom = 1\nto = 2\n"
-      "[[faults]]\nkind = \"loss\"\nloss = 1\nfrom = 1\nto = 2\nrect = [0, 0, 4, 4]\n",
+      "[[faults]]\nkind = \"loss\"\nloss = 1\nfrom = 1\nto = 2\nrect = [0, 0, 4, 4]\n"
+      "[[faults]]\nkind = \"restart\"\nagents = [3]\nat = 150\n"
+      "[[faults]]\nkind = \"restart\"\nagents = \"dead\"\nat = \"closure\"\n",
       "t.toml");
   EXPECT_EQ(get_param(s, "faults"),
             "kill 3,7 at 120; kill 30% at discovery; kill 7% at 3; pause agent 4 at 10 for 800ms; pause world at 10 for 80ms; "
             "loss 0.5 delay 50ms from 1 to 2; cut rect=1,2,3,4 from 1 to 2; cut x=9 from 1 to 2; "
-            "loss 1 from 1 to 2 in rect=0,0,4,4");
+            "loss 1 from 1 to 2 in rect=0,0,4,4; restart 3 at 150; restart dead at closure");
   const Scenario back = parse_scenario(scenario_toml(s), "back.toml");
   EXPECT_EQ(get_param(back, "faults"), get_param(s, "faults"));
 }
@@ -139,7 +150,7 @@ TEST(FaultSchedule, TableErrorsAreLocated) {
   EXPECT_EQ(error("[[faults]]\nkind = \"kill\"\nagents = [1]\nat = 5\nwhen = 3\n"),
             "f.toml:5:8: faults: fault 1: unknown key 'when'");
   EXPECT_EQ(error("[[faults]]\nkind = \"melt\"\n"),
-            "f.toml:1:1: faults: fault 1: kind must be kill, pause, loss or cut, got 'melt'");
+            "f.toml:1:1: faults: fault 1: kind must be kill, restart, pause, loss or cut, got 'melt'");
   EXPECT_EQ(error("agents = 4\n[[faults]]\nkind = \"kill\"\nagents = [9]\nat = 5\n"),
             "f.toml:2:1: faults: fault 1: agent 9 is not in a team of 4");
 }
@@ -184,6 +195,29 @@ TEST(FaultSchedule, SimKillsAtDiscoveryAndAtClosure) {
   const RunResult c = sim("kill " + std::to_string(clean.phase2.route.front()) + " at closure");
   EXPECT_EQ(c.faults[0].tick, clean.phase1.ticks + clean.phase2.ticks);
   EXPECT_EQ(c.faults[0].killed, 1);
+}
+
+// A restarted agent comes back where it fell, with an empty map that it
+// fills again from its peers' catch-ups, and takes part in the mission.
+TEST(FaultSchedule, SimRestartsDeadAgentsWhereTheyFellWithAnEmptyMap) {
+  const RunResult killed = sim("kill 3,7 at 40");
+  const RunResult r = sim("kill 3,7 at 40; restart 7,9 at 60");
+  ASSERT_EQ(r.faults.size(), 2u);
+  EXPECT_EQ(r.faults[1].tick, 60);
+  EXPECT_EQ(r.faults[1].agents, (std::vector<int>{7, 9}));
+  EXPECT_EQ(r.faults[1].restarted, 1) << "9 was alive: only 7 comes back";
+  EXPECT_NE(result_json(r), result_json(killed)) << "agent 7 searches again";
+  EXPECT_EQ(r.final_positions[3], killed.final_positions[3]) << "3 stays dead where it fell";
+  EXPECT_EQ(result_json(r), result_json(sim("kill 3,7 at 40; restart 7,9 at 60"))) << "deterministic";
+  const nlohmann::json j = nlohmann::json::parse(result_json(r));
+  EXPECT_EQ(j["faults"][1]["restarted"], 1);
+  // "restart dead" brings back whoever is dead, and names them.
+  const RunResult all = sim("kill 3,7 at 40; restart dead at 60");
+  EXPECT_EQ(all.faults[1].agents, (std::vector<int>{3, 7}));
+  EXPECT_EQ(all.faults[1].restarted, 2);
+  EXPECT_TRUE(all.ok) << all.reason;
+  // A restart before anyone died does nothing.
+  EXPECT_EQ(sim("restart dead at 10").faults[0].restarted, 0);
 }
 
 TEST(FaultSchedule, SimEndsWhenEveryAgentIsGone) {
