@@ -42,4 +42,6 @@ Qos lockstep_reader(Qos writers) { return writers.keep_all(); }
 
 Qos agent_report() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
 
+Qos rejoin() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
+
 }  // namespace antsar::dds::topic_qos

@@ -58,6 +58,7 @@ Qos orders();        // reliable, keep_last 8
 Qos agent_report();  // reliable, keep_last 1 per id, transient_local
 Qos delivery();      // reliable, keep_last 8 (give it a partition per process)
 Qos home_reports();  // reliable, keep_last 4 per process
+Qos rejoin();        // reliable, keep_last 1 per id, transient_local
 // The reader of a lockstep stream (ticks, deliveries, moves, orders, home
 // reports): the writers' QoS, keeping every sample until it is taken. With
 // their keep_last a burst of other writers' samples (a flood) would push a
@@ -88,6 +89,7 @@ ANTSAR_DDS_TOPIC_TRAITS(Orders, orders)
 ANTSAR_DDS_TOPIC_TRAITS(AgentReport, agent_report)
 ANTSAR_DDS_TOPIC_TRAITS(Delivery, delivery)
 ANTSAR_DDS_TOPIC_TRAITS(HomeReports, home_reports)
+ANTSAR_DDS_TOPIC_TRAITS(Rejoin, rejoin)
 #undef ANTSAR_DDS_TOPIC_TRAITS
 
 // ---- IDL sequences ------------------------------------------------------

@@ -17,6 +17,7 @@
 #include <iostream>
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -138,6 +139,7 @@ struct Child {
   bool done = false;
   rusage usage{};
   std::string log;  // where its output goes ("": our stderr)
+  std::vector<std::string> args;  // an agent process's command line (a restart starts it again)
   bool reap(int flags) {
     if (!done && wait4(pid, &status, flags, &usage) == pid) done = true;
     return done;
@@ -495,6 +497,7 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     else {
       kids.push_back({d.name, spawn(d.args, d.log), first, last});
       kids.back().log = d.log;
+      kids.back().args = d.args;
     }
   }
   if (!rs.quiet)
@@ -523,11 +526,26 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   const auto part_done = [&] {
     return !roles.world && later.empty() && std::all_of(kids.begin(), kids.end(), [](const Child& c) { return c.done; });
   };
+  // Restart faults: how many more times the process of agents first..last
+  // may be started again (one per restart fault that can name them).
+  std::map<int, int> respawned;
+  std::vector<size_t> restart;
+  const auto restarts_left = [&](int first, int last) {
+    int n = 0;
+    for (const FaultSpec& f : scenario.faults) {
+      if (f.kind != FaultSpec::Kind::Restart) continue;
+      bool names = f.agents.empty();
+      for (int a : f.agents) names = names || (a >= first && a <= last);
+      n += names;
+    }
+    return n - respawned[first];
+  };
   while (world_status < 0 && !relay_died && !stuck && refused.empty() && !part_done()) {
     std::erase_if(later, [&](const Deferred& d) {
       if (Clock::now() < d.at) return false;
       kids.push_back({d.name, spawn(d.args, d.log), d.first, d.last});
       kids.back().log = d.log;
+      kids.back().args = d.args;
       return true;
     });
     if (g_stop) {
@@ -558,8 +576,31 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
         std::ofstream(deaths_file, std::ios::app) << c.first << " " << c.last << "\n";
         if (roles.world && !kids[0].done) kill(kids[0].pid, SIGUSR1);  // kids[0] is the world
         if (!rs.quiet) std::fprintf(stderr, "antsar run: %s ended (%s)\n", c.name.c_str(), describe(c.status).c_str());
+        if (restarts_left(c.first, c.last) > 0) restart.push_back(&c - kids.data());
       }
     }
+    // A restart fault to come for its agents: the process starts again at
+    // once and waits in standby until the world admits its agents (the
+    // fault's tick is the world's to judge). Its one-off faults are not
+    // given again.
+    for (const size_t k : restart) {
+      const Child old = kids[k];
+      ++respawned[old.first];
+      std::vector<std::string> args;
+      for (size_t i = 0; i < old.args.size(); ++i) {
+        if (old.args[i] == "--crash-at-tick" || old.args[i] == "--stall-at-tick") {
+          ++i;
+          continue;
+        }
+        args.push_back(old.args[i]);
+      }
+      args.push_back("--rejoin");
+      kids.push_back({old.name, spawn(args, old.log), old.first, old.last});
+      kids.back().log = old.log;
+      kids.back().args = old.args;
+      if (!rs.quiet) std::fprintf(stderr, "antsar run: %s started again (a restart is scheduled)\n", old.name.c_str());
+    }
+    restart.clear();
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   // Give the others a moment to finish their reports, then end them all.

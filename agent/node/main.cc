@@ -33,6 +33,7 @@ struct Hosted {
   AgentController ctrl;
   Sense sense;  // sense.pos is where the agent stands
   bool alive = true;
+  bool lived = true;  // alive at some time in this process (a restarted process's agents: once rejoined)
   std::vector<int> neighbours, newcomers;  // of the tick being processed
   double e_disc = 0, e_close = 0;
   std::vector<uint32_t> known_at_disc;
@@ -71,8 +72,9 @@ struct Delayed {
 class AgentNode {
  public:
   AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, const Faults& f, int64_t crash_at,
-            int64_t stall_at)
+            int64_t stall_at, bool rejoin)
       : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
+        rejoining_(rejoin),
         p_(make_participant(opt, Role::Agent, first)), setup_t_(p_), orders_t_(p_), move_t_(p_),
         status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_),
         orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders())),
@@ -80,7 +82,14 @@ class AgentNode {
         pher_out_(p_, delivery_t_, mine(dds::topic_qos::pheromone())), moves_(p_, move_t_, mine(dds::topic_qos::move())),
         status_(p_, status_t_, mine(dds::topic_qos::agent_status())),
         reports_(p_, report_t_, mine(dds::topic_qos::agent_report())),
-        home_out_(p_, home_t_, mine(dds::topic_qos::home_reports())) {}
+        home_out_(p_, home_t_, mine(dds::topic_qos::home_reports())) {
+    bool restarts = false;
+    for (const FaultSpec& fault : s.faults) restarts = restarts || fault.kind == FaultSpec::Kind::Restart;
+    if (restarts) {
+      rejoin_t_.emplace(p_);
+      rejoin_in_.emplace(p_, *rejoin_t_, dds::topic_qos::rejoin().partition(delivery_partition(first)));
+    }
+  }
 
   int run();
 
@@ -104,6 +113,13 @@ class AgentNode {
   void write_status(bool force);
   void on_tick(const View& t);
   void take_view(const antsar_Delivery& d);
+  std::optional<View> parse_view(const antsar_Delivery& d);
+  // Restarts (--rejoin): a new process of dead agents waits in standby()
+  // until the world admits one of them again (a Rejoin sample); a running
+  // process takes Rejoins for its dead agents in take_rejoins().
+  void standby();
+  void take_rejoins();
+  void rejoin(const antsar_Rejoin& r);
   void send_pheromones(int64_t tick);
   void receive_pheromones(int64_t tick);
   void take_pheromones();
@@ -154,6 +170,10 @@ class AgentNode {
   // the fault layer lost, delayed or duplicated.
   uint64_t missing_ = 0, faults_acted_ = 0, late_ = 0, views_missing_ = 0;
   Clk::time_point last_status_{};
+  bool rejoining_ = false;
+  std::optional<dds::Topic<antsar_Rejoin>> rejoin_t_;
+  std::optional<dds::Reader<antsar_Rejoin>> rejoin_in_;
+  std::map<int, antsar_Rejoin> rejoins_;  // taken, not yet acted on (by id)
 };
 
 void AgentNode::await_setup() {
@@ -474,9 +494,23 @@ void AgentNode::send_home_reports(int64_t tick, bool repairing) {
 // A tick's view, checked whole (a hostile or corrupt one is dropped, never
 // half applied) and kept until the main loop acts on it.
 void AgentNode::take_view(const antsar_Delivery& d) {
-  const antsar_WorldTick& t = d.view._buffer[0];
   const int64_t last = views_.empty() ? tick_ : views_.back().tick;
-  if (d.run != opt_.run || t.run != opt_.run || t.tick <= last || done_) return;
+  if (d.view._buffer[0].tick <= last || done_) return;
+  std::optional<View> v = parse_view(d);
+  if (!v) return;
+  const antsar_WorldTick& t = d.view._buffer[0];
+  // Ticks come one by one: a gap is a view this process never got (a
+  // flood pushed it out of the reader, or the world's writer gave up).
+  if (t.tick > last + 1) {
+    views_missing_ += static_cast<uint64_t>(t.tick - last - 1);
+    spdlog::warn("agents {}+: the views of ticks {}..{} never came", first_, last + 1, t.tick - 1);
+  }
+  views_.push_back(std::move(*v));
+}
+
+std::optional<View> AgentNode::parse_view(const antsar_Delivery& d) {
+  const antsar_WorldTick& t = d.view._buffer[0];
+  if (d.run != opt_.run || t.run != opt_.run) return std::nullopt;
   View v;
   v.tick = t.tick;
   v.phase = t.phase;
@@ -485,19 +519,107 @@ void AgentNode::take_view(const antsar_Delivery& d) {
     if (d.view._length != 1 || d.first != first_ || !emu::valid_world_tick(t, first_, count_, s_.agents, width_, height_)) {
       ++rejected_;
       spdlog::warn("agents {}+: dropped a malformed world tick (tick {})", first_, t.tick);
-      return;
+      return std::nullopt;
     }
     for (const auto& a : dds::view(t.agents))
       v.agents.push_back({a.id, Cell{a.x, a.y}, a.done, a.open_mask, a.rssi, a.on_target, a.alive, a.sharing,
                           dds::to_vector(a.neighbours), dds::to_vector(a.newcomers)});
   }
-  // Ticks come one by one: a gap is a view this process never got (a
-  // flood pushed it out of the reader, or the world's writer gave up).
-  if (t.tick > last + 1) {
-    views_missing_ += static_cast<uint64_t>(t.tick - last - 1);
-    spdlog::warn("agents {}+: the views of ticks {}..{} never came", first_, last + 1, t.tick - 1);
+  return v;
+}
+
+void AgentNode::take_rejoins() {
+  if (!rejoin_in_) return;
+  rejoin_in_->take([&](const antsar_Rejoin& r, const dds::SampleInfo& info) {
+    if (!info.valid || r.run != opt_.run || !hosts(r.id) || r.tick < 1 || r.x < 0 || r.y < 0 || r.x >= width_ ||
+        r.y >= height_ || !std::isfinite(r.energy) || r.energy < 0 ||
+        (r.has_point && (r.point_x < 0 || r.point_y < 0 || r.point_x >= width_ || r.point_y >= height_))) {
+      if (info.valid) ++rejected_;
+      return;
+    }
+    if (!agent(r.id).alive) rejoins_[r.id] = r;
+  });
+}
+
+// Agent r.id is alive again from the end of tick r.tick: a fresh
+// controller where it fell (antsar sim's restart), its move of the next
+// tick sent at once.
+void AgentNode::rejoin(const antsar_Rejoin& r) {
+  Hosted& h = agent(r.id);
+  h.ctrl.restart(Cell{r.x, r.y}, r.energy, 0.0);
+  if (r.has_point) h.ctrl.set_relay_point(Cell{r.point_x, r.point_y});
+  h.alive = h.lived = true;
+  spdlog::info("agents {}+: agent {} rejoins after tick {}", first_, r.id, r.tick);
+  antsar_Move m{};
+  m.id = r.id;
+  m.run = opt_.run;
+  m.tick = r.tick + 1;
+  m.dir = static_cast<uint8_t>(h.ctrl.decide(h.sense));
+  m.energy = h.ctrl.energy();
+  m.state = static_cast<uint8_t>(h.ctrl.state());
+  moves_.write(m);
+}
+
+// A restarted process: its agents are dead until the world admits them
+// again. Meanwhile it only drains its streams; it says it is ready (its
+// AgentStatus, which claims its partition at the world) once the world's
+// views show its agents dead (the world let go of the old process) and
+// the relay's orders reach it (the relay's writer knows its reader).
+void AgentNode::standby() {
+  for (auto& h : team_) h->alive = h->lived = false;
+  bool dead_seen = false, orders_seen = false;
+  std::map<int64_t, View> recent;  // the last views, by tick
+  // It may wait the whole run; only a world that goes silent ends it.
+  const int silence_ms = std::max(opt_.startup_ms, std::max(opt_.timeout_ms * 4, 30000));
+  auto last_view = Clk::now();
+  while (true) {
+    watch_parent(opt_.parent_pid);
+    deliveries_.take([&](const antsar_Delivery& d, const dds::SampleInfo&) {
+      if (d.view._length == 0 || d.first != first_) return;  // a pheromone delivery: not for standby
+      if (d.view._buffer[0].phase == static_cast<uint8_t>(Phase::Done)) {
+        done_ = true;
+        return;
+      }
+      std::optional<View> v = parse_view(d);
+      if (!v) return;
+      last_view = Clk::now();
+      dead_seen = dead_seen || std::none_of(v->agents.begin(), v->agents.end(), [](const ViewAgent& a) { return a.alive; });
+      recent[v->tick] = std::move(*v);
+      while (recent.size() > 16) recent.erase(recent.begin());
+    });
+    if (done_) return;
+    orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
+      orders_seen = orders_seen || emu::valid_orders(m, opt_.run, s_.agents, width_, height_);
+    });
+    if (dead_seen && orders_seen) write_status(Clk::now() - last_status_ > std::chrono::milliseconds(200));
+    take_rejoins();
+    // A Rejoin of tick T comes while the world waits for the moves of T + 1:
+    // one older than the newest view is an earlier process's (it stays in
+    // the transient_local history of its id).
+    if (!recent.empty())
+      std::erase_if(rejoins_, [&](const auto& r) { return r.second.tick < recent.rbegin()->first; });
+    if (!rejoins_.empty()) {
+      const int64_t t = rejoins_.begin()->second.tick;
+      const auto v = recent.find(t);
+      if (v != recent.end()) {  // the view of the tick it comes back at: where it stands, what it senses
+        on_tick(v->second);
+        orders_in_.clear();
+        for (auto it = rejoins_.begin(); it != rejoins_.end();) {
+          if (it->second.tick != t) {
+            ++it;
+            continue;
+          }
+          rejoin(it->second);
+          it = rejoins_.erase(it);
+        }
+        write_status(true);
+        return;
+      }
+    }
+    if (Clk::now() - last_view > std::chrono::milliseconds(silence_ms))
+      throw std::runtime_error("the world went silent (standby of a restarted process)");
+    deliveries_.wait_until(after_ms(10));
   }
-  views_.push_back(std::move(v));
 }
 
 void AgentNode::on_tick(const View& t) {
@@ -510,6 +632,12 @@ void AgentNode::on_tick(const View& t) {
     h.sense.on_target = a.on_target;
     h.neighbours.assign(a.neighbours.begin(), a.neighbours.end());
     h.newcomers.assign(a.newcomers.begin(), a.newcomers.end());
+    // The world's word on who is alive is final (an agent it took for dead,
+    // or one a forged Rejoin woke, acts no more).
+    if (!a.alive && h.alive) {
+      h.alive = false;
+      spdlog::warn("agents {}+: the world counts agent {} dead at tick {}", first_, a.id, t.tick);
+    }
     if (t.tick > 0 && h.alive) {
       const auto done = static_cast<Dir>(a.done);  // valid_world_tick(): 0..4
       h.ctrl.moved(done, h.sense.pos, static_cast<uint32_t>(t.tick));
@@ -520,6 +648,7 @@ void AgentNode::on_tick(const View& t) {
 void AgentNode::report() {
   for (auto& hp : team_) {
     Hosted& h = *hp;
+    if (!h.lived) continue;  // never came back (a restarted process)
     antsar_AgentReport r{};
     r.id = static_cast<uint16_t>(h.ctrl.id());
     r.run = opt_.run;
@@ -551,13 +680,29 @@ void AgentNode::report() {
 int AgentNode::run() {
   await_setup();
   await_peers();
-  write_status(true);
+  if (rejoining_) {
+    standby();
+    if (done_) return 0;  // the run ended before it came back: nothing to report
+  } else {
+    write_status(true);
+  }
   auto deadline = after_ms(opt_.startup_ms);
   while (!done_) {
     watch_parent(opt_.parent_pid);
     take_pheromones();  // also takes the ticks' views
+    if (rejoin_in_) {  // a later restart of a dead agent hosted here: after this tick's moves
+      take_rejoins();
+      for (auto it = rejoins_.begin(); it != rejoins_.end();) {
+        if (it->second.tick != tick_) {
+          it = it->second.tick < tick_ ? rejoins_.erase(it) : std::next(it);
+          continue;
+        }
+        rejoin(it->second);
+        it = rejoins_.erase(it);
+      }
+    }
     if (views_.empty()) {
-      if (!deliveries_.wait_until(std::min(deadline, after_ms(200))) && Clk::now() > deadline)
+      if (!deliveries_.wait_until(std::min(deadline, after_ms(rejoin_in_ ? 10 : 200))) && Clk::now() > deadline)
         throw std::runtime_error("the world went silent");
       continue;
     }
@@ -625,6 +770,9 @@ int main(int argc, char** argv) {
   app.add_option("--fault-seed", faults.seed, "seed of the fault decisions");
   app.add_option("--crash-at-tick", crash_at, "SIGKILL this process at that tick (fault injection)");
   app.add_option("--stall-at-tick", stall_at, "stay silent past the lockstep deadline once, at that tick");
+  bool rejoin = false;
+  app.add_flag("--rejoin", rejoin,
+               "a restarted process (a restart fault): its agents are dead until the world admits them again");
   CLI11_PARSE(app, argc, argv);
   try {
     watch_parent(opt.parent_pid);
@@ -635,7 +783,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     faults.add_windows(s.faults);
-    AgentNode node(opt, s, first, count, faults, crash_at, stall_at);
+    AgentNode node(opt, s, first, count, faults, crash_at, stall_at, rejoin);
     return node.run();
   } catch (const std::exception& e) {
     return exit_on("antsar-agent", e);

@@ -141,6 +141,9 @@ class Senders {
   bool claim(const Sender& s);
   // Whether s's participant has claimed s.first.
   bool holds(const Sender& s) const;
+  // Frees the claim on `first` (its process is dead and a new one may
+  // take its place: a restart).
+  void release(int first) { owner_.erase(first); }
 
  private:
   static std::optional<Sender> judge(const dds::Publication& p);

@@ -36,7 +36,7 @@ std::string rules_of(const std::string& identity) {
   using emu::kAnySender;
   using emu::kRelayPartition;
   if (identity == "world")
-    return rule("publish", {"Setup", "WorldTick", "RunResult"}, {}) + rule("publish", {"Delivery"}, {kAnyDelivery}) +
+    return rule("publish", {"Setup", "WorldTick", "RunResult"}, {}) + rule("publish", {"Delivery", "Rejoin"}, {kAnyDelivery}) +
            rule("subscribe", {"Orders"}, {}) +
            rule("subscribe", {"Move", "AgentReport", "Delivery"}, {kAnySender}) +
            rule("subscribe", {"AgentStatus"}, {kAnySender, kRelayPartition});
@@ -51,7 +51,7 @@ std::string rules_of(const std::string& identity) {
     to = emu::delivery_partition(first);
   }
   return rule("publish", {"Move", "AgentStatus", "AgentReport", "HomeReports", "Delivery"}, {from}) +
-         rule("subscribe", {"Setup", "Orders"}, {}) + rule("subscribe", {"Delivery"}, {to});
+         rule("subscribe", {"Setup", "Orders"}, {}) + rule("subscribe", {"Delivery", "Rejoin"}, {to});
 }
 
 void write_file(const fs::path& p, const std::string& text, bool secret = false) {

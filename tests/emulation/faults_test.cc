@@ -209,5 +209,28 @@ TEST(Faults, ADeadRouteAgentIsReplacedAsInAntsarSim) {
   EXPECT_FALSE(r.result["emulation"]["deterministic"].get<bool>()) << "an agent died";
 }
 
+// A restart over DDS: the launcher starts the killed agent's process
+// again, the new process waits in standby until the world admits it at the
+// fault's tick, and the agent goes on with an empty map where it fell, as
+// in antsar sim: the same moves, the same ticks, the same mission. (The
+// dead never report, so the messages and energy they had are not in the
+// result.) A restart of an agent that is alive does nothing.
+TEST(Faults, ARestartedAgentRejoinsAsInAntsarSim) {
+  const int domain = 77;
+  const std::string faults = "kill 2,5 at 20; restart 2,7 at 40";
+  const FaultRun r = run_with(faults, domain);
+  ASSERT_EQ(r.code, 0) << r.log;
+  std::vector<std::string> flags = umaze_flags(10, domain);
+  flags.insert(flags.end(), {"--faults", faults});
+  const json sim = test::sim_result(flags, "restart-sim-77");
+  ASSERT_EQ(sim["faults"][1]["restarted"], 1) << sim["faults"];
+  EXPECT_EQ(r.result["faults"], sim["faults"]);
+  for (const char* k : {"ticks", "reason", "agents", "phase2"}) EXPECT_EQ(r.result[k], sim[k]) << k;
+  for (const char* k : {"ticks", "team_steps", "target_agent", "coverage"})
+    EXPECT_EQ(r.result["phase1"][k], sim["phase1"][k]) << k;
+  EXPECT_EQ(r.result["emulation"]["restarted_agents"], json::parse(R"([{"agent": 2, "tick": 40}])"));
+  EXPECT_FALSE(r.result["emulation"]["deterministic"].get<bool>()) << "agents died";
+}
+
 }  // namespace
 }  // namespace antsar

@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -70,6 +72,10 @@ class WorldServer {
         pher_in_(p_, delivery_t_, dds::topic_qos::pheromone().partition(kAnySender)) {
     for (int first = 0; first < n(); first += out_.per_process)
       deliver_.emplace_back(p_, delivery_t_, dds::topic_qos::delivery().partition(delivery_partition(first)));
+    restart_ticks_.assign(s.faults.size(), -1);
+    restarted_.resize(s.faults.size());
+    for (const FaultSpec& f : s.faults) restarts_ = restarts_ || f.kind == FaultSpec::Kind::Restart;
+    if (restarts_) rejoin_t_.emplace(p_);
   }
 
   int run();
@@ -126,8 +132,18 @@ class WorldServer {
   std::vector<double> death_ms_;          // notice delay after the agent's last move
   std::vector<Clk::time_point> last_heard_;
   std::vector<bool> suspect_;
-  std::vector<bool> gone_;  // the launcher saw its process end (never reset)
+  std::vector<bool> gone_;  // the launcher saw its process end (until a restart brings it back)
+  size_t deaths_taken_ = 0;  // lines of the deaths file already taken
   void take_launcher_deaths();
+  // Restart faults: a dead agent whose new process is ready is alive again
+  // from the end of the fault's tick (readmit), told by a Rejoin sample.
+  bool restarts_ = false;  // the schedule has a restart
+  std::optional<dds::Topic<antsar_Rejoin>> rejoin_t_;
+  std::map<int, dds::Writer<antsar_Rejoin>> rejoin_;  // per process (first id); kept: transient_local
+  std::vector<int64_t> restart_ticks_;             // per fault: the tick a restart acted (-1: not yet)
+  std::vector<std::vector<int>> restarted_;        // per fault: the agents it brought back
+  std::vector<std::pair<int, int64_t>> comebacks_;  // (agent, tick) in order
+  void readmit(int64_t tick);
   static constexpr double kSilenceMs = 1000;
   // The medium: pheromone messages in, one Delivery per agent process out.
   dds::Reader<antsar_Delivery> pher_in_;  // the agent processes' batches of messages, in the medium partition
@@ -202,7 +218,10 @@ void WorldServer::take_launcher_deaths() {
     return;
   }
   std::istringstream in(f.text);
+  size_t line = 0;
   for (int first = 0, last = 0; in >> first >> last;) {
+    if (line++ < deaths_taken_) continue;  // told before (a restarted process's earlier end)
+    ++deaths_taken_;
     for (int i = std::max(0, first); i <= std::min(last, n() - 1); ++i) {
       if (gone_[i]) continue;
       gone_[i] = true;
@@ -249,11 +268,74 @@ void WorldServer::declare_deaths(Clk::time_point tick_start) {
     if (silent < kSilenceMs) continue;
     alive_[i] = false;
     suspect_[i] = false;
+    ready_[i] = false;  // a restart waits for its new process to say it is ready
     deaths_.push_back(i);
+    // Its process is gone: with a restart to come, a new one may claim its
+    // partition (the agent's own process, started again by the launcher).
+    const int first = i - i % out_.per_process, last = std::min(n(), first + out_.per_process);
+    if (restarts_ && std::none_of(alive_.begin() + first, alive_.begin() + last, [](bool a) { return a; }))
+      senders_.release(first);
     death_ticks_.push_back(tick_);
     death_ms_.push_back(silent);
     spdlog::warn("antsar-world: agent {} is gone ({}, silent {:.0f} ms) at tick {}", i,
                  gone_[i] ? "its process ended" : "liveliness lost", silent, tick_);
+  }
+}
+
+// Restart faults due at the end of this tick: each dead agent they name
+// (every dead agent, for "restart dead") whose new process has said it is
+// ready (within --startup-ms) is alive again, searching, where it fell;
+// its process is told so by a Rejoin sample.
+void WorldServer::readmit(int64_t tick) {
+  const bool disc = last_orders_.tick == tick && last_orders_.orders.discovered;
+  const bool closed = last_orders_.tick == tick && last_orders_.orders.closed;
+  for (size_t k = 0; k < s_.faults.size(); ++k) {
+    const FaultSpec& f = s_.faults[k];
+    if (f.kind != FaultSpec::Kind::Restart || restart_ticks_[k] >= 0 || !f.due(tick, disc, closed)) continue;
+    restart_ticks_[k] = tick;
+    std::vector<int> named = f.agents.empty() ? std::vector<int>() : fault_agents(f, n(), s_.seed, static_cast<int>(k) + 1);
+    if (f.agents.empty())
+      for (int a = 0; a < n(); ++a)
+        if (!alive_[a]) named.push_back(a);
+    const auto deadline = after_ms(opt_.startup_ms);
+    for (int a : named) {
+      if (alive_[a]) continue;
+      while (!ready_[a] && Clk::now() < deadline) {
+        status_.wait_until(std::min(deadline, after_ms(50)));
+        poll_status();
+        watch_parent(opt_.parent_pid);
+      }
+      if (!ready_[a]) {
+        spdlog::warn("antsar-world: agent {} cannot be restarted at tick {}: no new process of it was ready within "
+                     "--startup-ms", a, tick);
+        continue;
+      }
+      alive_[a] = true;
+      gone_[a] = suspect_[a] = false;
+      last_heard_[a] = Clk::now();
+      states_[a] = AgentState::Searching;
+      const int first = a - a % out_.per_process;
+      auto w = rejoin_.find(first);
+      if (w == rejoin_.end())
+        w = rejoin_.emplace(first, dds::Writer<antsar_Rejoin>(p_, *rejoin_t_, dds::topic_qos::rejoin().partition(
+                                                                                 delivery_partition(first)))).first;
+      antsar_Rejoin r{};
+      r.id = static_cast<uint16_t>(a);
+      r.run = opt_.run;
+      r.tick = static_cast<int32_t>(tick);
+      r.x = static_cast<int16_t>(world_.position(a).x);
+      r.y = static_cast<int16_t>(world_.position(a).y);
+      r.energy = last_energy_[a];
+      if (const auto& pt = last_orders_.orders.relay_point) {
+        r.has_point = true;
+        r.point_x = static_cast<int16_t>(pt->x);
+        r.point_y = static_cast<int16_t>(pt->y);
+      }
+      w->second.write(r);
+      restarted_[k].push_back(a);
+      comebacks_.emplace_back(a, tick);
+      spdlog::info("antsar-world: agent {} restarted at tick {} (fault '{}')", a, tick, format_fault(f));
+    }
   }
 }
 
@@ -645,6 +727,13 @@ RunResult WorldServer::assemble(int64_t ticks) {
   for (size_t k = 0; k < s_.faults.size(); ++k) {
     const FaultSpec& f = s_.faults[k];
     RunResult::FaultRecord rec{format_fault(f), -1, fault_agents(f, n(), s_.seed, static_cast<int>(k) + 1), 0};
+    if (f.kind == FaultSpec::Kind::Restart) {
+      rec.tick = restart_ticks_[k];
+      if (f.agents.empty()) rec.agents = restarted_[k];
+      rec.restarted = static_cast<int>(restarted_[k].size());
+      r.faults.push_back(std::move(rec));
+      continue;
+    }
     if (f.kind == FaultSpec::Kind::KillAgents && f.when == FaultSpec::When::Discovery) rec.tick = o.discovery_tick;
     else if (f.kind == FaultSpec::Kind::KillAgents && f.when == FaultSpec::When::Closure) rec.tick = o.closed_tick;
     else if (std::max<int64_t>(f.tick, 1) <= ticks) rec.tick = std::max<int64_t>(f.tick, 1);  // ticks count from 1
@@ -677,6 +766,9 @@ RunResult WorldServer::assemble(int64_t ticks) {
   nlohmann::json dead = nlohmann::json::array();
   for (size_t k = 0; k < deaths_.size(); ++k) dead.push_back({{"agent", deaths_[k]}, {"tick", death_ticks_[k]}, {"noticed_after_ms", death_ms_[k]}});
   e["dead_agents"] = dead;
+  nlohmann::json back = nlohmann::json::array();
+  for (const auto& [a, t] : comebacks_) back.push_back({{"agent", a}, {"tick", t}});
+  e["restarted_agents"] = back;
   int missing = 0;
   for (int i = 0; i < n(); ++i) missing += !reports_in_[i].have;
   e["missing_reports"] = missing;
@@ -768,6 +860,7 @@ int WorldServer::run() {
     phase = last_orders_.phase;
     emu::act_on_faults(s_, Role::World, 0, 0, tick, last_orders_.tick == tick && last_orders_.orders.discovered,
                        last_orders_.tick == tick && last_orders_.orders.closed, "antsar-world");
+    if (restarts_ && phase != Phase::Done) readmit(tick);
     if (out_.progress) progress(tick, phase, false);
     if (opt_.clock == Clock::Free && tick >= s_.max_ticks && phase != Phase::Done) {
       failure_ = "max_ticks reached";
