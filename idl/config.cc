@@ -145,22 +145,24 @@ std::string config_xml(const ConfigOptions& o) {
     domain += "<Tracing><Category>" + xml_escape(o.trace_categories) + "</Category><OutputFile>" +
               xml_escape(o.trace_file) + "</OutputFile></Tracing>";
   const std::string hb =
-      !o.heartbeat_interval.empty() ? o.heartbeat_interval : (o.permille_loss > 0 ? "250 us" : "");
+      !o.heartbeat_interval.empty() ? o.heartbeat_interval : (o.permille_loss > 0 ? "1 ms" : "");
   if (!hb.empty()) set_element(xml, "HeartbeatInterval", xml_escape(hb));
   if (o.permille_loss > 0) {
     // Under loss every lockstep stage waits for a repair: a sample with
     // nothing after it is seen missing only at a heartbeat, and the NACK
-    // and the retransmission may be lost too. A heartbeat 250 us after a
-    // write (the 20 ms minsched floor lowered; backing off to 10 ms once
-    // the readers have it all), the NACK at once and re-sent after 250 us:
-    // 10 agents at 300 permille went 1.0 -> 76 (1 ms heartbeats) -> 126
-    // ticks/s (lossless about 770). 125 us was no faster (more wake-ups on
-    // 2 cores); 200 us with a 400 us ceiling stalled discovery; larger
-    // fragments were slower (one loss takes more).
+    // and the retransmission may be lost too. A heartbeat 1 ms after a
+    // write (the 20 ms minsched floor lowered), backing off to 100 ms while
+    // a reader still lacks data, the NACK at once and re-sent after 1 ms.
+    // Measured (10 and 20 agents, 300 permille): Cyclone's floors 1-2.5
+    // ticks/s; this about 100 and 60. Faster heartbeats went faster with 10
+    // agents (250 us: about 140) but stalled discovery of 20 processes in
+    // every trial (500 us: 1 in 4), as did a 2 or 10 ms ceiling (every
+    // discovery writer heartbeating to every lossy peer: both cores busy).
+    // Larger fragments were slower (one loss takes more).
     const std::string open = "<HeartbeatInterval>";
     if (o.heartbeat_interval.empty())  // a given interval keeps Cyclone's floors
-      xml.replace(xml.find(open), open.size(), R"(<HeartbeatInterval min="250 us" minsched="250 us" max="10 ms">)");
-    internal += "<NackDelay>0 ms</NackDelay><AutoReschedNackDelay>250 us</AutoReschedNackDelay>";
+      xml.replace(xml.find(open), open.size(), R"(<HeartbeatInterval min="1 ms" minsched="1 ms" max="100 ms">)");
+    internal += "<NackDelay>0 ms</NackDelay><AutoReschedNackDelay>1 ms</AutoReschedNackDelay>";
   }
   if (o.discovery == Discovery::Star) make_star(xml, o); else replace_marker(xml, kDiscoveryMarker, "");
   replace_marker(xml, kInternalMarker, internal);

@@ -53,10 +53,10 @@ struct ConfigOptions {
   std::string trace_categories = "config,discovery";
   // Overrides Internal/HeartbeatInterval (e.g. "100 ms"). Empty: the
   // template's 500 ms without loss (fastest discovery of many processes),
-  // 250 us with permille_loss > 0 (a reliable sample lost with nothing
+  // 1 ms with permille_loss > 0 (a reliable sample lost with nothing
   // after it is repaired about one interval later), which also brings the
-  // heartbeat floors down to 250 us (ceiling 10 ms) and NACKs at once
-  // (Internal/NackDelay 0, AutoReschedNackDelay 250 us): see config_xml().
+  // heartbeat floors down to 1 ms (ceiling 100 ms) and NACKs at once
+  // (Internal/NackDelay 0, AutoReschedNackDelay 1 ms): see config_xml().
   std::string heartbeat_interval;
   // If enabled: a <Security> section naming these files (the secure
   // participant's own checks come first: launcher/security).

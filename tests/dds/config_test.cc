@@ -52,10 +52,10 @@ TEST(DdsConfig, LossElement) {
   EXPECT_NE(xml.find("<Internal>"), std::string::npos);
   EXPECT_NE(xml.find("<Test><XmitLossiness>100</XmitLossiness></Test>"), std::string::npos);
   // Under loss: fast repair.
-  EXPECT_NE(xml.find(R"(<HeartbeatInterval min="250 us" minsched="250 us" max="10 ms">250 us</HeartbeatInterval>)"),
+  EXPECT_NE(xml.find(R"(<HeartbeatInterval min="1 ms" minsched="1 ms" max="100 ms">1 ms</HeartbeatInterval>)"),
             std::string::npos);
-  EXPECT_NE(xml.find("<NackDelay>0 ms</NackDelay><AutoReschedNackDelay>250 us</AutoReschedNackDelay>"), std::string::npos);
-  EXPECT_NO_THROW({ Domain d(kDomainBase + 36, xml); });  // Cyclone takes the sub-millisecond floors
+  EXPECT_NE(xml.find("<NackDelay>0 ms</NackDelay><AutoReschedNackDelay>1 ms</AutoReschedNackDelay>"), std::string::npos);
+  EXPECT_NO_THROW({ Domain d(kDomainBase + 36, xml); });  // Cyclone takes the lowered floors
   // Without loss: the template's heartbeat, Cyclone's NACK timing.
   EXPECT_NE(config_xml().find("<HeartbeatInterval>500 ms</HeartbeatInterval>"), std::string::npos);
   EXPECT_EQ(config_xml().find("NackDelay"), std::string::npos);
