@@ -534,7 +534,8 @@ void AgentNode::take_rejoins() {
     if (!info.valid || r.run != opt_.run || !hosts(r.id) || r.tick < 1 || r.x < 0 || r.y < 0 || r.x >= width_ ||
         r.y >= height_ || !std::isfinite(r.energy) || r.energy < 0 ||
         (r.has_point && (r.point_x < 0 || r.point_y < 0 || r.point_x >= width_ || r.point_y >= height_))) {
-      if (info.valid) ++rejected_;
+      if (info.valid && r.run == opt_.run && ++rejected_ <= 10)
+        spdlog::warn("agents {}+: dropped a malformed Rejoin (id {}, tick {})", first_, r.id, r.tick);
       return;
     }
     if (!agent(r.id).alive) rejoins_[r.id] = r;
