@@ -174,6 +174,7 @@ class AgentNode {
   std::optional<dds::Topic<antsar_Rejoin>> rejoin_t_;
   std::optional<dds::Reader<antsar_Rejoin>> rejoin_in_;
   std::map<int, antsar_Rejoin> rejoins_;  // taken, not yet acted on (by id)
+  int64_t standby_until_ = -1;            // the tick a restarted process's agents came back at
 };
 
 void AgentNode::await_setup() {
@@ -425,6 +426,7 @@ bool AgentNode::await_orders(int64_t tick) {
         ++rejected_;
         return;
       }
+      if (m.tick <= standby_until_) return;  // before this process's agents came back
       orders_in_.emplace(m.tick, orders_from_idl(m));
     });
     // Apply every order up to this tick, oldest first, each once.
@@ -605,6 +607,7 @@ void AgentNode::standby() {
       if (v != recent.end()) {  // the view of the tick it comes back at: where it stands, what it senses
         on_tick(v->second);
         orders_in_.clear();
+        standby_until_ = t;
         for (auto it = rejoins_.begin(); it != rejoins_.end();) {
           if (it->second.tick != t) {
             ++it;
