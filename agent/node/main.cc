@@ -533,10 +533,8 @@ std::optional<View> AgentNode::parse_view(const antsar_Delivery& d) {
 void AgentNode::take_rejoins() {
   if (!rejoin_in_) return;
   rejoin_in_->take([&](const antsar_Rejoin& r, const dds::SampleInfo& info) {
-    if (!info.valid || r.run != opt_.run || !hosts(r.id) || r.tick < 1 || r.x < 0 || r.y < 0 || r.x >= width_ ||
-        r.y >= height_ || !std::isfinite(r.energy) || r.energy < 0 ||
-        (r.has_point && (r.point_x < 0 || r.point_y < 0 || r.point_x >= width_ || r.point_y >= height_))) {
-      if (info.valid && r.run == opt_.run && ++rejected_ <= 10)
+    if (!info.valid || !emu::valid_rejoin(r, opt_.run, first_, count_, width_, height_)) {
+      if (info.valid && ++rejected_ <= 10)
         spdlog::warn("agents {}+: dropped a malformed Rejoin (id {}, tick {})", first_, r.id, r.tick);
       return;
     }

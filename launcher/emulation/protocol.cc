@@ -223,6 +223,12 @@ void act_on_faults(const Scenario& s, Role role, int first, int count, int64_t t
   }
 }
 
+bool valid_rejoin(const antsar_Rejoin& r, uint64_t run, int first, int count, int width, int height) {
+  const auto on_grid = [&](int x, int y) { return x >= 0 && y >= 0 && x < width && y < height; };
+  return r.run == run && r.id >= first && r.id < first + count && r.tick >= 1 && on_grid(r.x, r.y) &&
+         std::isfinite(r.energy) && r.energy >= 0 && (!r.has_point || on_grid(r.point_x, r.point_y));
+}
+
 bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, int height) {
   if (m.run != run || m.states._length != static_cast<uint32_t>(agents) || m.phase > static_cast<uint8_t>(Phase::Repair))
     return false;

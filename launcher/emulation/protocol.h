@@ -182,6 +182,12 @@ bool valid_world_tick(const antsar_WorldTick& t, int first, int count, int agent
 // dropped and counted, never applied.
 bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, int height);
 
+// Whether a Rejoin sample can be acted on by the process of agents first ..
+// first + count - 1 of run `run`: one of its agents, a tick that exists, a
+// cell of the width x height grid, a finite energy >= 0, a relay point (if
+// any) on the grid. Anything else is dropped and counted.
+bool valid_rejoin(const antsar_Rejoin& r, uint64_t run, int first, int count, int width, int height);
+
 // Whether one pheromone message is whole and well-formed for tick `tick`
 // of a team of `agents` on a grid of `cells` cells: a deposit (one entry,
 // to everyone) or a catch-up (to one agent), from an agent of the team,

@@ -132,6 +132,29 @@ TEST(OrdersSample, EachMalformedFieldIsRefused) {
   { OrdersSample o; o.m.point_y = -1; EXPECT_FALSE(o.valid()) << "relay point north of the grid"; }
 }
 
+TEST(RejoinSample, OnlyARejoinOfTheProcessesAgentsOnTheGridPasses) {
+  antsar_Rejoin r{};
+  r.id = 4;
+  r.run = 42;
+  r.tick = 30;
+  r.x = kW - 1;
+  r.y = kH - 1;
+  r.energy = 12.5;
+  const auto ok = [](const antsar_Rejoin& x) { return valid_rejoin(x, 42, 3, 2, kW, kH); };  // agents 3 and 4
+  EXPECT_TRUE(ok(r));
+  { antsar_Rejoin x = r; x.run = 41; EXPECT_FALSE(ok(x)) << "another run"; }
+  { antsar_Rejoin x = r; x.id = 5; EXPECT_FALSE(ok(x)) << "another process's agent"; }
+  { antsar_Rejoin x = r; x.id = 2; EXPECT_FALSE(ok(x)) << "another process's agent"; }
+  { antsar_Rejoin x = r; x.tick = 0; EXPECT_FALSE(ok(x)) << "before the first tick"; }
+  { antsar_Rejoin x = r; x.x = kW; EXPECT_FALSE(ok(x)) << "east of the grid"; }
+  { antsar_Rejoin x = r; x.y = -1; EXPECT_FALSE(ok(x)) << "north of the grid"; }
+  { antsar_Rejoin x = r; x.energy = -1; EXPECT_FALSE(ok(x)) << "negative energy"; }
+  { antsar_Rejoin x = r; x.energy = std::nan(""); EXPECT_FALSE(ok(x)) << "no energy"; }
+  { antsar_Rejoin x = r; x.has_point = true; EXPECT_TRUE(ok(x)) << "a relay point at (0, 0)"; }
+  { antsar_Rejoin x = r; x.has_point = true; x.point_x = kW; EXPECT_FALSE(ok(x)) << "a relay point off the grid"; }
+  { antsar_Rejoin x = r; x.point_x = kW; EXPECT_TRUE(ok(x)) << "no point: its cell is not looked at"; }
+}
+
 TEST(WorldTickSample, OnlyAWholeTickOfTheProcessesAgentsOnTheGridPasses) {
   std::vector<uint16_t> nb{0, 9}, none{};
   std::vector<antsar_AgentTick> a(2);
