@@ -163,8 +163,7 @@ bool Engine::act_on_faults(const Orders& orders, int64_t tick) {
 void Engine::restart(const FaultSpec& f, RunResult::FaultRecord& rec) {
   std::vector<int> back;
   for (int a = 0; a < n(); ++a) {
-    const bool named = f.agents.empty() || std::find(rec.agents.begin(), rec.agents.end(), a) != rec.agents.end();
-    if (!named || alive_[a]) continue;
+    if (!f.restarts(a) || alive_[a]) continue;
     AgentController& c = team_[a];
     c.restart(world_.position(a), c.energy(), c.return_energy());
     c.set_relay_point(point_in_force_);

@@ -30,6 +30,7 @@
 // the tick and is gone from the next one.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -80,6 +81,10 @@ struct FaultSpec {
   bool needs_processes() const { return kind != Kind::KillAgents && kind != Kind::Cut && kind != Kind::Restart; }
   // KillAgents and Restart: about agents, at a tick, discovery or closure.
   bool about_agents() const { return kind == Kind::KillAgents || kind == Kind::Restart; }
+  // Restart: whether it names `agent` (every agent, for "restart dead").
+  bool restarts(int agent) const {
+    return kind == Kind::Restart && (agents.empty() || std::find(agents.begin(), agents.end(), agent) != agents.end());
+  }
 };
 
 // Parses the text form; throws FaultError. Empty text: no faults.

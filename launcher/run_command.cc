@@ -533,9 +533,8 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
   const auto restarts_left = [&](int first, int last) {
     int n = 0;
     for (const FaultSpec& f : scenario.faults) {
-      if (f.kind != FaultSpec::Kind::Restart) continue;
-      bool names = f.agents.empty();
-      for (int a : f.agents) names = names || (a >= first && a <= last);
+      bool names = false;
+      for (int a = first; a <= last; ++a) names = names || f.restarts(a);
       n += names;
     }
     return n - respawned[first];

@@ -120,6 +120,9 @@ class AgentNode {
   void standby();
   void take_rejoins();
   void rejoin(const antsar_Rejoin& r);
+  // Acts on the Rejoins taken for this tick and drops older ones (an
+  // earlier process's, or stale); later ones wait.
+  void rejoin_at(int64_t tick);
   void send_pheromones(int64_t tick);
   void receive_pheromones(int64_t tick);
   void take_pheromones();
@@ -129,6 +132,7 @@ class AgentNode {
   bool await_orders(int64_t tick);
   void apply(const OrdersMsg& o);
   void send_moves(int64_t tick);
+  void send_move(Hosted& h, int64_t tick);
   void send_home_reports(int64_t tick, bool repairing);
   void report();
 
@@ -444,18 +448,19 @@ bool AgentNode::await_orders(int64_t tick) {
 }
 
 void AgentNode::send_moves(int64_t tick) {
-  for (auto& hp : team_) {
-    Hosted& h = *hp;
-    if (!h.alive) continue;
-    antsar_Move m{};
-    m.id = static_cast<uint16_t>(h.ctrl.id());
-    m.run = opt_.run;
-    m.tick = static_cast<int32_t>(tick);
-    m.dir = static_cast<uint8_t>(h.ctrl.decide(h.sense));
-    m.energy = h.ctrl.energy();
-    m.state = static_cast<uint8_t>(h.ctrl.state());
-    moves_.write(m);
-  }
+  for (auto& hp : team_)
+    if (hp->alive) send_move(*hp, tick);
+}
+
+void AgentNode::send_move(Hosted& h, int64_t tick) {
+  antsar_Move m{};
+  m.id = static_cast<uint16_t>(h.ctrl.id());
+  m.run = opt_.run;
+  m.tick = static_cast<int32_t>(tick);
+  m.dir = static_cast<uint8_t>(h.ctrl.decide(h.sense));
+  m.energy = h.ctrl.energy();
+  m.state = static_cast<uint8_t>(h.ctrl.state());
+  moves_.write(m);
 }
 
 // What each searching or stopped agent (in a repair: every agent) computed
@@ -551,14 +556,18 @@ void AgentNode::rejoin(const antsar_Rejoin& r) {
   if (r.has_point) h.ctrl.set_relay_point(Cell{r.point_x, r.point_y});
   h.alive = h.lived = true;
   spdlog::info("agents {}+: agent {} rejoins after tick {}", first_, r.id, r.tick);
-  antsar_Move m{};
-  m.id = r.id;
-  m.run = opt_.run;
-  m.tick = r.tick + 1;
-  m.dir = static_cast<uint8_t>(h.ctrl.decide(h.sense));
-  m.energy = h.ctrl.energy();
-  m.state = static_cast<uint8_t>(h.ctrl.state());
-  moves_.write(m);
+  send_move(h, r.tick + 1);
+}
+
+void AgentNode::rejoin_at(int64_t tick) {
+  for (auto it = rejoins_.begin(); it != rejoins_.end();) {
+    if (it->second.tick > tick) {
+      ++it;
+      continue;
+    }
+    if (it->second.tick == tick) rejoin(it->second);
+    it = rejoins_.erase(it);
+  }
 }
 
 // A restarted process: its agents are dead until the world admits them
@@ -606,14 +615,7 @@ void AgentNode::standby() {
         on_tick(v->second);
         orders_in_.clear();
         standby_until_ = t;
-        for (auto it = rejoins_.begin(); it != rejoins_.end();) {
-          if (it->second.tick != t) {
-            ++it;
-            continue;
-          }
-          rejoin(it->second);
-          it = rejoins_.erase(it);
-        }
+        rejoin_at(t);
         write_status(true);
         return;
       }
@@ -694,14 +696,7 @@ int AgentNode::run() {
     take_pheromones();  // also takes the ticks' views
     if (rejoin_in_) {  // a later restart of a dead agent hosted here: after this tick's moves
       take_rejoins();
-      for (auto it = rejoins_.begin(); it != rejoins_.end();) {
-        if (it->second.tick != tick_) {
-          it = it->second.tick < tick_ ? rejoins_.erase(it) : std::next(it);
-          continue;
-        }
-        rejoin(it->second);
-        it = rejoins_.erase(it);
-      }
+      rejoin_at(tick_);
     }
     if (views_.empty()) {
       if (!deliveries_.wait_until(std::min(deadline, after_ms(rejoin_in_ ? 10 : 200))) && Clk::now() > deadline)

@@ -293,13 +293,9 @@ void WorldServer::readmit(int64_t tick) {
     const FaultSpec& f = s_.faults[k];
     if (f.kind != FaultSpec::Kind::Restart || restart_ticks_[k] >= 0 || !f.due(tick, disc, closed)) continue;
     restart_ticks_[k] = tick;
-    std::vector<int> named = f.agents.empty() ? std::vector<int>() : fault_agents(f, n(), s_.seed, static_cast<int>(k) + 1);
-    if (f.agents.empty())
-      for (int a = 0; a < n(); ++a)
-        if (!alive_[a]) named.push_back(a);
     const auto deadline = after_ms(opt_.startup_ms);
-    for (int a : named) {
-      if (alive_[a]) continue;
+    for (int a = 0; a < n(); ++a) {
+      if (!f.restarts(a) || alive_[a]) continue;
       while (!ready_[a] && Clk::now() < deadline) {
         status_.wait_until(std::min(deadline, after_ms(50)));
         poll_status();
