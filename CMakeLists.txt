@@ -33,6 +33,8 @@ find_package(OpenMP)
 
 add_compile_options(-Wall -Wextra)
 
+# The science: world (maze, beacon, radio), agent (decision logic), relay
+# (chain building). Above them the house, launcher/ (see its CMakeLists).
 add_subdirectory(world)
 add_subdirectory(agent)
 add_subdirectory(relay)
@@ -41,16 +43,6 @@ if(ANTSAR_DDS)
   add_subdirectory(idl)
 endif()
 add_subdirectory(launcher)
-if(ANTSAR_DDS)
-  # The emulation's processes: DDS lives only here and in idl/.
-  add_subdirectory(launcher/emulation)
-  add_executable(antsar-world world/server/main.cc)
-  target_link_libraries(antsar-world PRIVATE antsar_emulation)
-  add_executable(antsar-agent agent/node/main.cc)
-  target_link_libraries(antsar-agent PRIVATE antsar_emulation)
-  add_executable(antsar-relay relay/node/main.cc)
-  target_link_libraries(antsar-relay PRIVATE antsar_emulation)
-endif()
 
 if(ANTSAR_TESTS)
   enable_testing()

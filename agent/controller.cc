@@ -6,6 +6,7 @@
 
 #include "agent/home_path.h"
 #include "agent/roulette.h"
+#include "world/seeds.h"
 
 namespace antsar {
 
@@ -22,7 +23,7 @@ const char* state_name(AgentState s) {
 
 AgentController::AgentController(const AgentConfig& config)
     : config_(config),
-      rng_(Rng::stream(config.run_seed, static_cast<uint64_t>(config.id))),
+      rng_(agent_stream(config.run_seed, config.id)),
       map_(config.width, config.height, config.wide_map, config.map_layout),
       pos_(config.base) {
   const ModelParams& m = config_.model;
@@ -242,7 +243,7 @@ int AgentController::receive(std::span<const PheromoneEntry> entries, uint32_t t
   int ignored = 0;
   const uint32_t stamp = merge_stamp(tick);
   for (const auto& e : entries) {
-    if (e.cell >= static_cast<uint32_t>(map_.size()) || !(e.value >= 0.0f) || std::isinf(e.value)) {
+    if (!valid_entry(e, static_cast<uint32_t>(map_.size()))) {
       ++ignored;
       continue;
     }

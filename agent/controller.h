@@ -30,6 +30,13 @@ enum class AgentState : uint8_t {
 };
 const char* state_name(AgentState s);
 
+// Whether an agent takes part in a tick's pheromone exchange (SPEC section
+// 3): sharing is on for the run, the agent is alive and it is searching.
+// The one rule of the engine, the world's medium and the agent processes.
+inline bool shares(bool sharing_on, bool alive, AgentState s) {
+  return sharing_on && alive && s == AgentState::Searching;
+}
+
 // Stamps order map changes: the deposit of tick t is stamp t, merges during
 // tick t are stamp t + 1, and a catch-up during tick t sets the pair's
 // cursor to t. A catch-up reads the post-deposit map, so it sends the

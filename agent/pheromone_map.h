@@ -25,6 +25,7 @@
 // narrow map holds only whole values and stamps <= 65,535.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -38,6 +39,13 @@ struct PheromoneEntry {
   float value;
   friend bool operator==(const PheromoneEntry&, const PheromoneEntry&) = default;
 };
+
+// Whether an entry may be merged into a map of `cells` cells: a cell of the
+// map and a finite value >= 0. The one check of every entry received, in
+// the controller and in the emulation's sample checks.
+inline bool valid_entry(const PheromoneEntry& e, uint32_t cells) {
+  return e.cell < cells && e.value >= 0.0f && !std::isinf(e.value);
+}
 
 class PheromoneInbox;
 

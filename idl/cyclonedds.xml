@@ -8,7 +8,7 @@
     interface. Linux delivers multicast on lo although the interface flag
     says otherwise; multicast="true" tells Cyclone to use it. Multicast
     discovery on lo scales better than unicast peers (see
-    /work/shared/CYCLONEDDS.md and idl/tools/probe.cc).
+    /work/shared/CYCLONEDDS.md and launcher/dds/tools/probe.cc).
 
     The two antsar comments below are markers that config_xml() replaces
     (loss injection, tracing); keep them.
@@ -24,7 +24,7 @@
     <Discovery>
       <!-- Multicast discovery: no participant index, no port probing.
            config_xml() replaces this for star discovery (a run's
-           processes: see idl/config.h, Discovery::Star). -->
+           processes: see launcher/dds/config.h, Discovery::Star). -->
       <ParticipantIndex>none</ParticipantIndex>
       <!--antsar:discovery-->
       <!-- Fixed ports are 7400 + 100 * domain id (+0 SPDP, +1 data
@@ -49,7 +49,7 @@
     </Discovery>
     <Internal>
       <!-- Measured with antsar_dds_probe, 100 processes on 2 cores (see the
-           numbers in idl/tools/probe.cc): -->
+           numbers in launcher/dds/tools/probe.cc): -->
       <!-- One receive thread per process, in select() over every socket:
            with all-to-all multicast discovery true was 30-60 % slower to
            match 100 processes. Star discovery (config_xml) sets true. -->

@@ -17,30 +17,24 @@ function(antsar_test_suite name)
 endfunction()
 
 antsar_test_suite(world antsar_world)
-if(TARGET antsar_agent)
-  antsar_test_suite(agent antsar_agent)
-endif()
-if(TARGET antsar_relay)
-  antsar_test_suite(relay antsar_relay)
-endif()
-if(TARGET antsar_engine)
-  antsar_test_suite(engine antsar_engine)
-endif()
-if(TARGET antsar_sweep)
-  antsar_test_suite(sweep antsar_sweep)
-endif()
-if(TARGET antsar_security)
-  antsar_test_suite(security antsar_security)
-endif()
-if(TARGET antsar_dds)
+antsar_test_suite(agent antsar_agent)
+antsar_test_suite(relay antsar_relay)
+antsar_test_suite(sim antsar_sim)
+antsar_test_suite(security antsar_security)
+antsar_test_suite(sweep antsar_sweep)
+if(ANTSAR_DDS)
   antsar_test_suite(dds antsar_dds)
-endif()
-if(TARGET antsar-world)
-  # A stranger on a run's domain, for the security tests (tests/rogue).
+  # The wrapper's tests have a topic type of their own (tests/dds/test_types.idl).
+  idlc_generate(TARGET antsar_test_types FILES dds/test_types.idl WARNINGS no-implicit-extensibility)
+  target_link_libraries(dds_tests PRIVATE antsar_test_types)
+  target_include_directories(dds_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  # The programs end to end: antsar run and its processes (tests/apps),
+  # with a stranger on a run's domain for the security and hostile tests
+  # (tests/rogue).
   add_executable(antsar_rogue rogue/rogue.cc)
-  target_link_libraries(antsar_rogue PRIVATE antsar_emulation)
-  antsar_test_suite(emulation antsar_emulation)
-  add_dependencies(emulation_tests antsar antsar-world antsar-agent antsar-relay antsar_rogue)
+  target_link_libraries(antsar_rogue PRIVATE antsar_nodes)
+  antsar_test_suite(apps antsar_nodes antsar_sim)
+  add_dependencies(apps_tests antsar antsar-world antsar-agent antsar-relay antsar_rogue)
 endif()
 
 # docker/: the compose file, the Kubernetes manifest and the Slurm script
@@ -54,10 +48,10 @@ if(Python3_FOUND AND TARGET antsar)
   set_tests_properties(DockerFiles.NameOnlyRolesAndFlagsAntsarRunAccepts PROPERTIES TIMEOUT 120)
 endif()
 
-if(ANTSAR_BENCH AND TARGET antsar_engine)
+if(ANTSAR_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(antsar_bench bench/engine_bench.cc)
-  target_link_libraries(antsar_bench PRIVATE antsar_engine benchmark::benchmark)
+  target_link_libraries(antsar_bench PRIVATE antsar_sim benchmark::benchmark)
   target_include_directories(antsar_bench PRIVATE ${PROJECT_SOURCE_DIR})
 endif()
 
@@ -70,7 +64,7 @@ set(ANTSAR_FUZZ_SECONDS 8 CACHE STRING "Seconds each fuzz target runs in the tes
 find_program(ANTSAR_CLANGXX NAMES clang++)
 find_program(ANTSAR_CLANG NAMES clang)
 set(antsar_fuzz_ok FALSE)
-if(ANTSAR_CLANGXX AND ANTSAR_CLANG AND TARGET antsar_emulation)
+if(ANTSAR_CLANGXX AND ANTSAR_CLANG AND ANTSAR_DDS)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cc
        "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
   execute_process(COMMAND ${ANTSAR_CLANGXX} -fsanitize=fuzzer,address ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cc

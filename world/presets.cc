@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "world/generator.h"
-#include "world/rng.h"
+#include "world/seeds.h"
 
 namespace antsar {
 
@@ -36,9 +36,7 @@ const Preset* find_preset(const std::string& name) {
   return nullptr;
 }
 
-uint64_t layout_seed(const Preset& preset, int layout) {
-  return mix_seed(hash_name(preset.name), static_cast<uint64_t>(layout));
-}
+uint64_t layout_seed(const Preset& preset, int layout) { return layout_seed(preset.name, layout); }
 
 Grid make_preset(const Preset& preset, int layout, double braid) {
   if (layout < 0 || layout >= kLayoutsPerPreset) {

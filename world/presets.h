@@ -24,7 +24,8 @@ inline constexpr int kLayoutsPerPreset = 10;
 std::span<const Preset> presets();
 // nullptr if no preset has that name (case-sensitive: "M1".."M5", "B8", "B15").
 const Preset* find_preset(const std::string& name);
-// The generator seed of a layout: a stable hash of (name, layout).
+// The generator seed of a layout: a stable hash of (name, layout)
+// (world/seeds.h).
 uint64_t layout_seed(const Preset& preset, int layout);
 // layout in [0, kLayoutsPerPreset).
 Grid make_preset(const Preset& preset, int layout, double braid = 0.0);

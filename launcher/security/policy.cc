@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "launcher/emulation/partitions.h"
+#include "launcher/dds/partitions.h"
 #include "launcher/security/pki.h"
 
 namespace antsar::security {

@@ -21,7 +21,7 @@
 // the world and the relay drop (and count) any that do not.
 #pragma once
 
-#include "launcher/exit_codes.h"
+#include "launcher/process/exit_codes.h"
 
 #include <string>
 #include <vector>

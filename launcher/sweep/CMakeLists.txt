@@ -1,8 +1,9 @@
-# antsar sweep: the experiment runner (issue 4).
-# antsar_sweep_core needs only the world library (grid expansion, seeding,
-# CSV, stats, charts, report, the runner with a pluggable backend);
-# antsar_sweep adds the in-process engine backend and the CLI subcommand.
-add_library(antsar_sweep_core
+# launcher/sweep/: antsar sweep, the experiment runner (issue 4): grid
+# expansion, seeding, CSV, stats, charts, report, the runner with a
+# pluggable backend (the in-process engine, or antsar run as a child
+# process per run) and the CLI subcommand.
+find_package(Threads REQUIRED)
+add_library(antsar_sweep
   experiment.cc
   builtin.cc
   plan.cc
@@ -11,25 +12,11 @@ add_library(antsar_sweep_core
   svg_chart.cc
   report.cc
   atomic_file.cc
-  runner.cc)
-target_include_directories(antsar_sweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
-find_package(Threads REQUIRED)
-target_link_libraries(antsar_sweep_core
-  PUBLIC antsar_world
-  PRIVATE tomlplusplus::tomlplusplus Threads::Threads)
-
-if(TARGET antsar_engine)
-  add_library(antsar_sweep
-    engine_backend.cc
-    emulation_backend.cc
-    sweep_command.cc)
-  target_link_libraries(antsar_sweep
-    PUBLIC antsar_sweep_core antsar_engine CLI11::CLI11
-    PRIVATE nlohmann_json::nlohmann_json)
-  target_compile_definitions(antsar_sweep PUBLIC ANTSAR_SWEEP_ENGINE=1)
-else()
-  # No engine yet: the sweep tests still build against the core.
-  add_library(antsar_sweep INTERFACE)
-  target_link_libraries(antsar_sweep INTERFACE antsar_sweep_core)
-  target_compile_definitions(antsar_sweep INTERFACE ANTSAR_SWEEP_ENGINE=0)
-endif()
+  runner.cc
+  engine_backend.cc
+  emulation_backend.cc
+  sweep_command.cc)
+target_include_directories(antsar_sweep PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(antsar_sweep
+  PUBLIC antsar_sim antsar_process CLI11::CLI11
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)

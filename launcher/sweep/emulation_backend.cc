@@ -12,10 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "launcher/child_process.h"
-#include "launcher/route_repair.h"
-#include "launcher/scenario.h"
-#include "launcher/svg.h"
+#include "launcher/process/child_process.h"
+#include "launcher/sim/route_repair.h"
+#include "launcher/sim/scenario.h"
+#include "launcher/sim/svg.h"
 #include "launcher/sweep/engine_backend.h"
 
 namespace antsar::sweep {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "launcher/engine.h"
-#include "launcher/result.h"
-#include "launcher/scenario.h"
+#include "launcher/sim/engine.h"
+#include "launcher/sim/result.h"
+#include "launcher/sim/scenario.h"
 #include "launcher/sweep/experiment.h"
 #include "world/complexity.h"
 

@@ -1,9 +1,9 @@
-// The sweep backend over the in-process engine (launcher/engine.h): scenario
+// The sweep backend over the in-process engine (launcher/sim/engine.h): scenario
 // keys from scenario_keys(), metrics from flat_metrics(), one run_scenario
 // call per run with threads = 1 (the sweep parallelises over runs).
 #pragma once
 
-#include "launcher/scenario.h"
+#include "launcher/sim/scenario.h"
 #include "launcher/sweep/backend.h"
 
 namespace antsar::sweep {

@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "world/rng.h"
+#include "world/seeds.h"
 
 namespace antsar::sweep {
 
@@ -18,24 +18,16 @@ std::string setting_key(Kind kind, const Params& canonical) {
   return s;
 }
 
-static uint64_t setting_hash(const std::string& experiment, const std::string& key) {
-  return mix_seed(hash_name(experiment.c_str()), hash_name(key.c_str()));
-}
-
 uint64_t run_seed(const std::string& experiment, const std::string& key, int layout,
                   int repetition) {
-  uint64_t s = setting_hash(experiment, key);
-  s = mix_seed(s, static_cast<uint64_t>(layout));
-  s = mix_seed(s, static_cast<uint64_t>(repetition));
-  // Seeds are printed and parsed as text; keep them positive and away from 0.
-  return (s >> 1) | 1;
+  return sweep_run_seed(experiment.c_str(), key.c_str(), layout, repetition);
 }
 
 std::string run_id(const std::string& experiment, const std::string& key, int layout,
                    int repetition) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "%016llx-l%03d-r%04d",
-                static_cast<unsigned long long>(setting_hash(experiment, key)), layout, repetition);
+                static_cast<unsigned long long>(sweep_setting_hash(experiment.c_str(), key.c_str())), layout, repetition);
   return buf;
 }
 

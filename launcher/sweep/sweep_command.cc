@@ -7,7 +7,7 @@
 #include <memory>
 #include <thread>
 
-#include "launcher/child_process.h"
+#include "launcher/process/child_process.h"
 #include "launcher/sweep/emulation_backend.h"
 #include "launcher/sweep/engine_backend.h"
 #include "launcher/sweep/experiment.h"

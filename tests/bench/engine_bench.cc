@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "agent/pheromone_map.h"
-#include "launcher/engine.h"
+#include "launcher/sim/engine.h"
 #include "world/link_table.h"
 
 namespace {

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "idl/bind.h"
+#include "launcher/dds/bind.h"
 #include "tests/dds/dds_test_util.h"
 
 namespace antsar::dds {
@@ -77,19 +77,19 @@ TEST(DdsConfig, ReliableAcrossProcessesWithLoss) {
   ASSERT_EQ(testing::thread_count(), 1) << "fork needs a single-threaded parent";
   Child child([&](int fd) {
     Participant p(domain, xml);
-    Topic<antsar_Command> t(p);
-    Writer<antsar_Command> w(p, t);
+    Topic<antsar_test_Ping> t(p);
+    Writer<antsar_test_Ping> w(p, t);
     if (!w.wait_for_readers(1, 20s)) return 2;
-    for (int i = 0; i < 50; ++i) w.write(antsar_Command{i, 1, static_cast<uint8_t>(i)});
+    for (int i = 0; i < 50; ++i) w.write(antsar_test_Ping{i, 1, static_cast<uint8_t>(i)});
     testing::signal_ready(fd);
     if (!w.wait_for_acks(20s)) return 3;
     for (;;) pause();
   });
   Participant p(domain, xml);
-  Topic<antsar_Command> t(p);
-  Reader<antsar_Command> r(p, t);
+  Topic<antsar_test_Ping> t(p);
+  Reader<antsar_test_Ping> r(p, t);
   int next = 0;
-  testing::take_until<antsar_Command>(r, 20000ms, [&](const antsar_Command& c, const SampleInfo&) {
+  testing::take_until<antsar_test_Ping>(r, 20000ms, [&](const antsar_test_Ping& c, const SampleInfo&) {
     EXPECT_EQ(c.tick, next);
     next = c.tick + 1;
     return next == 50;
@@ -180,8 +180,8 @@ void expect_loopback_only(dds_domainid_t domain, ConfigOptions other, ConfigOpti
   ASSERT_EQ(testing::thread_count(), 1) << "fork needs a single-threaded parent";
   Child child([domain, other](int fd) {
     Participant p(domain, config_xml(other));
-    Topic<antsar_Command> t(p);
-    Writer<antsar_Command> w(p, t);
+    Topic<antsar_test_Ping> t(p);
+    Writer<antsar_test_Ping> w(p, t);
     testing::signal_ready(fd);
     // exit when the parent's reader has gone (parent kills us anyway)
     for (;;) pause();
@@ -201,8 +201,8 @@ void expect_loopback_only(dds_domainid_t domain, ConfigOptions other, ConfigOpti
     mine.trace_file = trace;
     mine.trace_categories = "config,discovery";
     Participant p(domain, config_xml(mine));
-    Topic<antsar_Command> t(p);
-    Reader<antsar_Command> r(p, t);
+    Topic<antsar_test_Ping> t(p);
+    Reader<antsar_test_Ping> r(p, t);
     EXPECT_TRUE(r.wait_for_writers(1, 10s));
   }
   if (old)

@@ -17,8 +17,20 @@
 #include <functional>
 #include <thread>
 
-#include "idl/dds.h"
-#include "idl/topics.h"
+#include "launcher/dds/dds.h"
+#include "launcher/dds/topics.h"
+#include "test_types.h"  // generated from tests/dds/test_types.idl
+
+namespace antsar::dds {
+// The tests' own topic: reliable, keep_all, volatile.
+template <>
+struct TopicTraits<antsar_test_Ping> {
+  static constexpr bool defined = true;
+  static const dds_topic_descriptor_t* descriptor() { return &antsar_test_Ping_desc; }
+  static const char* name() { return "antsar_test_Ping"; }
+  static Qos qos() { return Qos().reliable(DDS_SECS(1)).keep_all().volatile_durability(); }
+};
+}  // namespace antsar::dds
 
 namespace antsar::dds::testing {
 

@@ -17,11 +17,11 @@ TEST(DdsLifecycle, TwoParticipantsInOneProcess) {
   Domain d(kDomainBase + 40);
   Participant world(d), agent(d);
   Topic<antsar_Move> tm_a(agent), tm_w(world);
-  Topic<antsar_Command> tc_a(agent), tc_w(world);
+  Topic<antsar_test_Ping> tc_a(agent), tc_w(world);
   Writer<antsar_Move> move_out(agent, tm_a);
   Reader<antsar_Move> move_in(world, tm_w);
-  Writer<antsar_Command> cmd_out(world, tc_w);
-  Reader<antsar_Command> cmd_in(agent, tc_a);
+  Writer<antsar_test_Ping> cmd_out(world, tc_w);
+  Reader<antsar_test_Ping> cmd_in(agent, tc_a);
   ASSERT_TRUE(move_out.wait_for_readers(1, 5s));
   ASSERT_TRUE(cmd_out.wait_for_readers(1, 5s));
   EXPECT_TRUE(move_in.wait_for_writers(1, 1s));
@@ -33,8 +33,8 @@ TEST(DdsLifecycle, TwoParticipantsInOneProcess) {
     EXPECT_TRUE(i.new_instance);
     return m.id == 12 && m.tick == 5 && m.dir == 3;
   }));
-  cmd_out.write(antsar_Command{5, 12, 2});
-  EXPECT_TRUE(testing::take_until<antsar_Command>(cmd_in, 5000ms, [](const antsar_Command& c, const SampleInfo&) {
+  cmd_out.write(antsar_test_Ping{5, 12, 2});
+  EXPECT_TRUE(testing::take_until<antsar_test_Ping>(cmd_in, 5000ms, [](const antsar_test_Ping& c, const SampleInfo&) {
     return c.id == 12 && c.code == 2;
   }));
 }
@@ -66,8 +66,8 @@ TEST(DdsLifecycle, DomainDeletedBeforeParticipants) {
   std::optional<Domain> d;
   d.emplace(kDomainBase + 42);
   Participant a(*d);
-  Topic<antsar_Command> t(a);
-  Reader<antsar_Command> r(a, t);
+  Topic<antsar_test_Ping> t(a);
+  Reader<antsar_test_Ping> r(a, t);
   d.reset();
   EXPECT_FALSE(a.alive());
   EXPECT_FALSE(r.alive());
@@ -79,16 +79,16 @@ TEST(DdsLifecycle, DomainDeletedBeforeParticipants) {
 
 TEST(DdsLifecycle, MovedEntitiesKeepOwnership) {
   Participant p(kDomainBase + 43);
-  Topic<antsar_Command> t(p);
-  std::vector<Reader<antsar_Command>> readers;
+  Topic<antsar_test_Ping> t(p);
+  std::vector<Reader<antsar_test_Ping>> readers;
   for (int i = 0; i < 3; ++i) readers.emplace_back(p, t);
-  Writer<antsar_Command> w(p, t);
+  Writer<antsar_test_Ping> w(p, t);
   ASSERT_TRUE(w.wait_for_readers(3, 5s));
-  Writer<antsar_Command> w2 = std::move(w);
+  Writer<antsar_test_Ping> w2 = std::move(w);
   EXPECT_FALSE(w.alive());
-  w2.write(antsar_Command{1, 2, 3});
+  w2.write(antsar_test_Ping{1, 2, 3});
   for (auto& r : readers)
-    EXPECT_TRUE(testing::take_until<antsar_Command>(r, 5000ms, [](const antsar_Command& c, const SampleInfo&) {
+    EXPECT_TRUE(testing::take_until<antsar_test_Ping>(r, 5000ms, [](const antsar_test_Ping& c, const SampleInfo&) {
       return c.code == 3;
     }));
   readers.erase(readers.begin());
@@ -98,8 +98,8 @@ TEST(DdsLifecycle, MovedEntitiesKeepOwnership) {
 
 TEST(DdsLifecycle, WaitHonoursDeadline) {
   Participant p(kDomainBase + 44);
-  Topic<antsar_TickState> t(p);
-  Reader<antsar_TickState> r(p, t);
+  Topic<antsar_WorldTick> t(p);
+  Reader<antsar_WorldTick> r(p, t);
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_FALSE(r.wait_for(150ms));
   const auto took = std::chrono::steady_clock::now() - t0;
@@ -111,10 +111,10 @@ TEST(DdsLifecycle, WaitHonoursDeadline) {
 TEST(DdsLifecycle, WaitSetWithGuardAndTwoReaders) {
   Participant p(kDomainBase + 45);
   Topic<antsar_Move> tm(p);
-  Topic<antsar_Command> tc(p);
+  Topic<antsar_test_Ping> tc(p);
   Reader<antsar_Move> rm(p, tm);
-  Reader<antsar_Command> rc(p, tc);
-  Writer<antsar_Command> wc(p, tc);
+  Reader<antsar_test_Ping> rc(p, tc);
+  Writer<antsar_test_Ping> wc(p, tc);
   ReadCondition cm(rm), cc(rc);
   GuardCondition stop(p);
   WaitSet ws(p);
@@ -123,11 +123,11 @@ TEST(DdsLifecycle, WaitSetWithGuardAndTwoReaders) {
   ws.attach(stop, 3);
   EXPECT_TRUE(ws.wait_for(50ms).empty());
   ASSERT_TRUE(wc.wait_for_readers(1, 5s));
-  wc.write(antsar_Command{0, 0, 1});
+  wc.write(antsar_test_Ping{0, 0, 1});
   auto got = ws.wait_for(5s);
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0], 2);
-  EXPECT_EQ(rc.take([](const antsar_Command&, const SampleInfo&) {}), 1u);
+  EXPECT_EQ(rc.take([](const antsar_test_Ping&, const SampleInfo&) {}), 1u);
   stop.set();
   got = ws.wait_for(5s);
   ASSERT_EQ(got.size(), 1u);
@@ -174,25 +174,25 @@ using namespace std::chrono_literals;
 
 TEST(DdsLifecycle, TopicFilterPerReader) {
   Participant p(testing::kDomainBase + 47);
-  Topic<antsar_Pheromone> tw(p), tr_near(p), tr_all(p);
-  // Only what is addressed to agent 5 (or broadcast) enters this reader.
-  tr_near.set_filter([](const antsar_Pheromone& s) { return s.receiver == 5 || s.receiver == kBroadcast; });
-  const Qos q = Qos().reliable().keep_all();  // the preset ignores the own participant
-  Writer<antsar_Pheromone> w(p, tw, q);
-  Reader<antsar_Pheromone> near(p, tr_near, q), all(p, tr_all, q);
+  Topic<antsar_Delivery> tw(p), tr_near(p), tr_all(p);
+  // Only what is addressed to process 5 (or to everyone, 0xFFFF) enters
+  // this reader.
+  tr_near.set_filter([](const antsar_Delivery& s) { return s.first == 5 || s.first == kBroadcast; });
+  const Qos q = Qos().reliable().keep_all();
+  Writer<antsar_Delivery> w(p, tw, q);
+  Reader<antsar_Delivery> near(p, tr_near, q), all(p, tr_all, q);
   ASSERT_TRUE(w.wait_for_readers(2, 5s));
-  for (uint16_t rcv : {uint16_t{5}, uint16_t{6}, kBroadcast, uint16_t{7}}) {
-    antsar_Pheromone s{};
-    s.sender = 1;
-    s.receiver = rcv;
+  for (uint16_t to : {uint16_t{5}, uint16_t{6}, kBroadcast, uint16_t{7}}) {
+    antsar_Delivery s{};
+    s.first = to;
     w.write(s);
   }
   std::vector<uint16_t> got_all, got_near;
-  testing::take_until<antsar_Pheromone>(all, 5000ms, [&](const antsar_Pheromone& s, const SampleInfo&) {
-    got_all.push_back(s.receiver);
+  testing::take_until<antsar_Delivery>(all, 5000ms, [&](const antsar_Delivery& s, const SampleInfo&) {
+    got_all.push_back(s.first);
     return got_all.size() == 4;
   });
-  near.take([&](const antsar_Pheromone& s, const SampleInfo&) { got_near.push_back(s.receiver); });
+  near.take([&](const antsar_Delivery& s, const SampleInfo&) { got_near.push_back(s.first); });
   EXPECT_EQ(got_all, (std::vector<uint16_t>{5, 6, kBroadcast, 7}));
   EXPECT_EQ(got_near, (std::vector<uint16_t>{5, kBroadcast}));
   tr_near.set_filter(nullptr);

@@ -47,7 +47,7 @@ TEST(DdsQos, Presets) {
   ASSERT_TRUE(dds_qget_durability(st.get(), &dk));
   EXPECT_EQ(dk, DDS_DURABILITY_TRANSIENT_LOCAL);
 
-  const Qos ph = TopicTraits<antsar_Pheromone>::qos();
+  const Qos ph = topic_qos::pheromone();
   dds_history_kind_t hk;
   int32_t depth;
   ASSERT_TRUE(dds_qget_history(ph.get(), &hk, &depth));
@@ -56,7 +56,7 @@ TEST(DdsQos, Presets) {
   ASSERT_TRUE(dds_qget_ignorelocal(ph.get(), &ik));
   EXPECT_EQ(ik, DDS_IGNORELOCAL_PARTICIPANT);
 
-  const Qos ts = TopicTraits<antsar_TickState>::qos();
+  const Qos ts = TopicTraits<antsar_Move>::qos();
   ASSERT_TRUE(dds_qget_history(ts.get(), &hk, &depth));
   EXPECT_EQ(hk, DDS_HISTORY_KEEP_LAST);
   EXPECT_EQ(depth, 4);

@@ -13,50 +13,54 @@ using namespace std::chrono_literals;
 using testing::kDomainBase;
 using testing::take_until;
 
-TEST(DdsRoundTrip, TickState) {
+TEST(DdsRoundTrip, WorldTick) {
   Participant p(kDomainBase + 1);
-  Topic<antsar_TickState> t(p);
-  Writer<antsar_TickState> w(p, t);
-  Reader<antsar_TickState> r(p, t);
+  Topic<antsar_WorldTick> t(p);
+  Writer<antsar_WorldTick> w(p, t);
+  Reader<antsar_WorldTick> r(p, t);
   ASSERT_TRUE(w.wait_for_readers(1, 5s));
 
   std::vector<uint16_t> nb0{2, 3}, nb1{1}, new0{3}, none;
-  std::vector<antsar_AgentView> agents(2);
-  agents[0] = {1, 10, -20, 0x5, -61.5f, false, 0, {}, {}};
-  agents[1] = {2, 11, 21, 0xF, -40.25f, true, 2, {}, {}};
+  std::vector<antsar_AgentTick> agents(2);
+  agents[0] = {1, 10, -20, 3, 0x5, -61.5, false, true, true, {}, {}};
+  agents[1] = {2, 11, 21, 0, 0xF, -40.25, true, true, false, {}, {}};
   borrow(agents[0].neighbours, nb0);
-  borrow(agents[0].new_neighbours, new0);
+  borrow(agents[0].newcomers, new0);
   borrow(agents[1].neighbours, nb1);
-  borrow(agents[1].new_neighbours, none);
-  antsar_TickState s{};
+  borrow(agents[1].newcomers, none);
+  antsar_WorldTick s{};
   s.run = 0x1234567890ULL;
   s.tick = 42;
   s.phase = 1;
+  s.reports_due = true;
   borrow(s.agents, agents);
   w.write(s);
 
-  bool ok = take_until<antsar_TickState>(r, 5000ms, [](const antsar_TickState& x, const SampleInfo& i) {
+  bool ok = take_until<antsar_WorldTick>(r, 5000ms, [](const antsar_WorldTick& x, const SampleInfo& i) {
     EXPECT_TRUE(i.valid);
     EXPECT_EQ(i.instance_state, InstanceState::kAlive);
     EXPECT_EQ(x.run, 0x1234567890ULL);
     EXPECT_EQ(x.tick, 42);
     EXPECT_EQ(x.phase, 1);
+    EXPECT_TRUE(x.reports_due);
     auto a = view(x.agents);
     EXPECT_EQ(a.size(), 2u);
     if (a.size() != 2) return true;
     EXPECT_EQ(a[0].id, 1);
     EXPECT_EQ(a[0].x, 10);
     EXPECT_EQ(a[0].y, -20);
+    EXPECT_EQ(a[0].done, 3);
     EXPECT_EQ(a[0].open_mask, 0x5);
-    EXPECT_FLOAT_EQ(a[0].rssi, -61.5f);
+    EXPECT_DOUBLE_EQ(a[0].rssi, -61.5);
     EXPECT_FALSE(a[0].on_target);
+    EXPECT_TRUE(a[0].sharing);
     EXPECT_EQ(to_vector(a[0].neighbours), (std::vector<uint16_t>{2, 3}));
-    EXPECT_EQ(to_vector(a[0].new_neighbours), (std::vector<uint16_t>{3}));
+    EXPECT_EQ(to_vector(a[0].newcomers), (std::vector<uint16_t>{3}));
     EXPECT_EQ(a[1].id, 2);
     EXPECT_TRUE(a[1].on_target);
-    EXPECT_EQ(a[1].command, 2);
+    EXPECT_FALSE(a[1].sharing);
     EXPECT_EQ(to_vector(a[1].neighbours), (std::vector<uint16_t>{1}));
-    EXPECT_TRUE(view(a[1].new_neighbours).empty());
+    EXPECT_TRUE(view(a[1].newcomers).empty());
     return true;
   });
   EXPECT_TRUE(ok);
@@ -88,25 +92,36 @@ TEST(DdsRoundTrip, Move) {
   EXPECT_NE(r.lookup(key), DDS_HANDLE_NIL);
 }
 
-TEST(DdsRoundTrip, PheromoneIgnoresOwnParticipant) {
+TEST(DdsRoundTrip, PheromoneBatchIgnoresOwnParticipant) {
   Domain d(kDomainBase + 3);
   Participant a(d), b(d);
-  Topic<antsar_Pheromone> ta(a), tb(b);
-  Writer<antsar_Pheromone> w(a, ta);
-  Reader<antsar_Pheromone> own(a, ta);    // same participant: ignore_local
-  Reader<antsar_Pheromone> other(b, tb);  // another participant: receives
+  // A batch of pheromone messages on its way to the medium (the QoS of
+  // topic_qos::pheromone()).
+  Topic<antsar_Delivery> ta(a), tb(b);
+  const Qos q = topic_qos::pheromone();
+  Writer<antsar_Delivery> w(a, ta, q);
+  Reader<antsar_Delivery> own(a, ta, q);    // same participant: ignore_local
+  Reader<antsar_Delivery> other(b, tb, q);  // another participant: receives
   ASSERT_TRUE(w.wait_for_readers(1, 5s));
 
   std::vector<antsar_PheromoneEntry> e{{17, 0.5f}, {4000000000u, -1.25f}};
-  antsar_Pheromone s{};
-  s.sender = 9;
+  std::vector<antsar_Pheromone> batch(1);
+  batch[0].sender = 9;
+  batch[0].tick = 3;
+  batch[0].receiver = kBroadcast;
+  batch[0].kind = kPheromoneCatchUp;
+  borrow(batch[0].entries, e);
+  antsar_Delivery s{};
   s.tick = 3;
-  s.receiver = kBroadcast;
-  s.kind = kPheromoneCatchUp;
-  borrow(s.entries, e);
+  s.first = 9;
+  borrow(s.messages, batch);
   w.write(s);
 
-  EXPECT_TRUE(take_until<antsar_Pheromone>(other, 5000ms, [](const antsar_Pheromone& x, const SampleInfo&) {
+  EXPECT_TRUE(take_until<antsar_Delivery>(other, 5000ms, [](const antsar_Delivery& d, const SampleInfo&) {
+    EXPECT_EQ(d.first, 9);
+    EXPECT_EQ(d.messages._length, 1u);
+    if (d.messages._length != 1) return true;
+    const antsar_Pheromone& x = d.messages._buffer[0];
     EXPECT_EQ(x.sender, 9);
     EXPECT_EQ(x.tick, 3);
     EXPECT_EQ(x.receiver, 0xFFFF);
@@ -122,7 +137,7 @@ TEST(DdsRoundTrip, PheromoneIgnoresOwnParticipant) {
     return true;
   }));
   EXPECT_FALSE(own.wait_for(200ms));
-  EXPECT_EQ(own.take([](const antsar_Pheromone&, const SampleInfo&) {}), 0u);
+  EXPECT_EQ(own.take([](const antsar_Delivery&, const SampleInfo&) {}), 0u);
 }
 
 TEST(DdsRoundTrip, AgentStatus) {
@@ -150,13 +165,13 @@ TEST(DdsRoundTrip, AgentStatus) {
 
 TEST(DdsRoundTrip, Command) {
   Participant p(kDomainBase + 5);
-  Topic<antsar_Command> t(p);
-  Writer<antsar_Command> w(p, t);
-  Reader<antsar_Command> r(p, t);
+  Topic<antsar_test_Ping> t(p);
+  Writer<antsar_test_Ping> w(p, t);
+  Reader<antsar_test_Ping> r(p, t);
   ASSERT_TRUE(w.wait_for_readers(1, 5s));
-  for (int i = 0; i < 100; ++i) w.write(antsar_Command{i, static_cast<uint16_t>(i), static_cast<uint8_t>(i % 3)});
+  for (int i = 0; i < 100; ++i) w.write(antsar_test_Ping{i, static_cast<uint16_t>(i), static_cast<uint8_t>(i % 3)});
   int next = 0;
-  take_until<antsar_Command>(r, 5000ms, [&](const antsar_Command& c, const SampleInfo&) {
+  take_until<antsar_test_Ping>(r, 5000ms, [&](const antsar_test_Ping& c, const SampleInfo&) {
     EXPECT_EQ(c.tick, next);  // keep_all, in order
     EXPECT_EQ(c.id, next);
     EXPECT_EQ(c.code, next % 3);
@@ -166,25 +181,29 @@ TEST(DdsRoundTrip, Command) {
   EXPECT_EQ(next, 100);
 }
 
-TEST(DdsRoundTrip, PriorLateJoiner) {
+TEST(DdsRoundTrip, SetupLateJoiner) {
   Participant p(kDomainBase + 6);
-  Topic<antsar_Prior> t(p);
-  Writer<antsar_Prior> w(p, t);
+  Topic<antsar_Setup> t(p);
+  Writer<antsar_Setup> w(p, t);
   std::vector<float> v(64 * 48);
   for (size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>(i) * 0.25f;
-  antsar_Prior s{};
+  antsar_Setup s{};
   s.run = 77;
   s.width = 64;
   s.height = 48;
-  borrow(s.values, v);
+  s.base_x = 1;
+  s.base_y = 2;
+  s.agents = 600;
+  borrow(s.prior, v);
   w.write(s);
   // The reader joins after the write: transient_local delivers it.
-  Reader<antsar_Prior> r(p, t);
-  EXPECT_TRUE(take_until<antsar_Prior>(r, 5000ms, [&](const antsar_Prior& x, const SampleInfo&) {
+  Reader<antsar_Setup> r(p, t);
+  EXPECT_TRUE(take_until<antsar_Setup>(r, 5000ms, [&](const antsar_Setup& x, const SampleInfo&) {
     EXPECT_EQ(x.run, 77u);
     EXPECT_EQ(x.width, 64);
     EXPECT_EQ(x.height, 48);
-    EXPECT_EQ(to_vector(x.values), v);
+    EXPECT_EQ(x.agents, 600);
+    EXPECT_EQ(to_vector(x.prior), v);
     return true;
   }));
 }

@@ -4,9 +4,9 @@
 # few seconds as a test (tests/CMakeLists.txt, tests/fuzz/run_fuzz.sh).
 set(antsar_fuzz_targets
   maze antsar_world
-  scenario antsar_engine
+  scenario antsar_sim
   experiment antsar_sweep
-  samples antsar_emulation)
+  samples antsar_dds)
 set(all)
 while(antsar_fuzz_targets)
   list(POP_FRONT antsar_fuzz_targets name lib)

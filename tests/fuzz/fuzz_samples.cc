@@ -1,5 +1,5 @@
 // libFuzzer target: the checks every emulation process makes on the DDS
-// samples it takes (launcher/emulation/protocol.h). The input is decoded
+// samples it takes (launcher/dds/protocol.h). The input is decoded
 // into one sample of a kind it picks (a pheromone message, a world tick,
 // the agents' home reports, the relay's orders) for a team and grid it
 // also picks; the sample's sequences point into the input's own storage,
@@ -14,7 +14,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "launcher/emulation/protocol.h"
+#include "launcher/dds/protocol.h"
 
 namespace {
 

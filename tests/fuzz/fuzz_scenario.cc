@@ -1,4 +1,4 @@
-// libFuzzer target: the scenario parser (launcher/scenario.h) and the
+// libFuzzer target: the scenario parser (launcher/sim/scenario.h) and the
 // checks made before a run starts. Any input either parses or throws
 // ScenarioError / MazeError; a scenario that parses survives its checks and
 // round-trips through scenario_toml() unchanged.
@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "launcher/scenario.h"
+#include "launcher/sim/scenario.h"
 #include "world/maze_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

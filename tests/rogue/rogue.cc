@@ -26,9 +26,9 @@
 #include <optional>
 #include <thread>
 
-#include "idl/dds.h"
-#include "idl/topics.h"
-#include "launcher/emulation/partitions.h"
+#include "launcher/dds/dds.h"
+#include "launcher/dds/topics.h"
+#include "launcher/dds/partitions.h"
 #include "launcher/security/policy.h"
 
 using namespace antsar;

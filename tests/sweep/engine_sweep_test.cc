@@ -4,15 +4,13 @@
 // invalid files are rejected with file:line:col.
 #include <gtest/gtest.h>
 
-#if ANTSAR_SWEEP_ENGINE
-
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "launcher/result.h"
-#include "launcher/scenario.h"
+#include "launcher/sim/result.h"
+#include "launcher/sim/scenario.h"
 #include "launcher/sweep/emulation_backend.h"
 #include "launcher/sweep/engine_backend.h"
 #include "launcher/sweep/experiment.h"
@@ -258,4 +256,3 @@ TEST_F(EngineSweep, CommandLine) {
 }  // namespace
 }  // namespace antsar::sweep
 
-#endif  // ANTSAR_SWEEP_ENGINE

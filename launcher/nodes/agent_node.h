@@ -1,0 +1,174 @@
+// antsar-agent's work as a class: one or more agents (each with its own
+// controller, RNG, map and identity) in one OS process with one DDS
+// participant. The decision logic is agent/controller.h, untouched; this is
+// transport: it turns world ticks into Sense values, ferries pheromone
+// entries to and from peers the world's radio medium lists, applies the
+// relay's orders, and filters, counts and drops anything malformed.
+//
+// An AgentNode keeps references to the ProcessOptions and the Scenario it
+// is given: both must outlive it.
+#pragma once
+
+#include <chrono>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "agent/controller.h"
+#include "launcher/dds/dds.h"
+#include "launcher/dds/faults.h"
+#include "launcher/dds/protocol.h"
+#include "launcher/dds/topics.h"
+#include "launcher/nodes/process.h"
+#include "launcher/sim/scenario.h"
+
+namespace antsar::emu {
+
+class AgentNode {
+ public:
+  // Hosts agents first .. first + count - 1 of s (s is opt.scenario()),
+  // with fault decisions f, a crash or stall at those ticks (-1: none);
+  // rejoin: a restarted process (its agents dead until the world admits
+  // them). Joins the run's domain (throws Refused / dds::Error).
+  AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, const Faults& f, int64_t crash_at,
+            int64_t stall_at, bool rejoin);
+
+  // Waits for the world's Setup and for its peers, says ready (a restarted
+  // process: once the world admits its agents), then runs its agents one
+  // tick per world tick until the world says Done; reports at the end.
+  // Returns the exit code.
+  int run();
+
+ private:
+  struct Hosted {
+    explicit Hosted(const AgentConfig& c) : ctrl(c) {}
+    AgentController ctrl;
+    Sense sense;  // sense.pos is where the agent stands
+    bool alive = true;
+    bool lived = true;  // alive at some time in this process (a restarted process's agents: once rejoined)
+    std::vector<int> neighbours, newcomers;  // of the tick being processed
+    double e_disc = 0, e_close = 0;
+    std::vector<uint32_t> known_at_disc;
+    uint64_t sent = 0, bytes = 0, dropped_entries = 0, hovers = 0;
+  };
+
+  struct Inbound {
+    int sender, receiver, kind;
+    int64_t tick;
+    std::vector<PheromoneEntry> entries;
+  };
+
+  // One tick's view of the hosted agents, owned (a sample's storage is only
+  // lent while it is read).
+  struct ViewAgent {
+    uint16_t id;
+    Cell pos;
+    uint8_t done, open_mask;
+    double rssi;
+    bool on_target, alive, sharing;
+    std::vector<uint16_t> neighbours, newcomers;
+  };
+  struct View {
+    int64_t tick = 0;
+    uint8_t phase = 0;
+    bool reports_due = false;
+    std::vector<ViewAgent> agents;
+  };
+
+  struct Delayed {
+    Clk::time_point when;
+    int receiver;
+    std::vector<PheromoneEntry> entries;
+  };
+
+  // Everything this process writes goes into its own partition, so a reader
+  // knows whose it is (and a secured run lets it write nowhere else).
+  // Pheromone messages go to the medium (in the world-server) only, and
+  // come back as one Delivery per tick in this process's own delivery
+  // partition: partitions filter at the source, so no process is sent
+  // another's traffic.
+  dds::Qos mine(dds::Qos q) const { return q.partition(sender_partition(first_)); }
+  // The world's ticks come the same way (Delivery.view), each with this
+  // process's agents only.
+  static dds::Qos delivery_qos(int first) {
+    return dds::topic_qos::lockstep_reader(dds::topic_qos::delivery()).partition(delivery_partition(first));
+  }
+  bool hosts(int id) const { return id >= first_ && id < first_ + count_; }
+  Hosted& agent(int id) { return *team_[id - first_]; }
+  void await_setup();
+  void await_peers();
+  void write_status(bool force);
+  void on_tick(const View& t);
+  void take_view(const antsar_Delivery& d);
+  std::optional<View> parse_view(const antsar_Delivery& d);
+  // Restarts (--rejoin): a new process of dead agents waits in standby()
+  // until the world admits one of them again (a Rejoin sample); a running
+  // process takes Rejoins for its dead agents in take_rejoins().
+  void standby();
+  void take_rejoins();
+  void rejoin(const antsar_Rejoin& r);
+  // Acts on the Rejoins taken for this tick and drops older ones (an
+  // earlier process's, or stale); later ones wait.
+  void rejoin_at(int64_t tick);
+  void send_pheromones(int64_t tick);
+  void receive_pheromones(int64_t tick);
+  void take_pheromones();
+  void take_one(const antsar_Pheromone& m);
+  bool accept(const Inbound& m, int receiver) const;
+  void merge_delayed(int64_t tick, bool all);
+  bool await_orders(int64_t tick);
+  void apply(const OrdersMsg& o);
+  void send_moves(int64_t tick);
+  void send_move(Hosted& h, int64_t tick);
+  void send_home_reports(int64_t tick, bool repairing);
+  void report();
+
+  const ProcessOptions& opt_;
+  const Scenario& s_;
+  int first_, count_;
+  Faults faults_;
+  int64_t crash_at_, stall_at_;
+  int64_t discovered_at_ = -1, closed_at_ = -1;  // the ticks whose orders said so
+  dds::Participant p_;
+  dds::Topic<antsar_Setup> setup_t_;
+  dds::Topic<antsar_Orders> orders_t_;
+  dds::Topic<antsar_Move> move_t_;
+  dds::Topic<antsar_AgentStatus> status_t_;
+  dds::Topic<antsar_AgentReport> report_t_;
+  dds::Topic<antsar_HomeReports> home_t_;
+  dds::Reader<antsar_Setup> setup_;
+  dds::Reader<antsar_Orders> orders_;
+  dds::Topic<antsar_Delivery> delivery_t_;
+  dds::Reader<antsar_Delivery> deliveries_;
+  dds::Writer<antsar_Delivery> pher_out_;  // one batch a tick: every message its agents send
+  dds::Writer<antsar_Move> moves_;
+  dds::Writer<antsar_AgentStatus> status_;
+  dds::Writer<antsar_AgentReport> reports_;
+  dds::Writer<antsar_HomeReports> home_out_;
+  std::set<int64_t> delivered_;  // ticks whose Delivery has arrived
+
+  int width_ = 0, height_ = 0;
+  std::vector<std::unique_ptr<Hosted>> team_;
+  std::map<int64_t, std::vector<Inbound>> inbox_;
+  std::deque<View> views_;  // ticks taken, not yet acted on
+  std::deque<Delayed> delayed_;
+  std::map<int64_t, OrdersMsg> orders_in_;
+  int64_t tick_ = -1;
+  bool done_ = false;
+  uint64_t samples_in_ = 0, accepted_ = 0, rejected_ = 0, filtered_ = 0;
+  // What made this process's ticks differ from antsar sim's: samples too
+  // late for their tick, messages still missing at a deadline, and messages
+  // the fault layer lost, delayed or duplicated.
+  uint64_t missing_ = 0, faults_acted_ = 0, late_ = 0, views_missing_ = 0;
+  Clk::time_point last_status_{};
+  bool rejoining_ = false;
+  std::optional<dds::Topic<antsar_Rejoin>> rejoin_t_;
+  std::optional<dds::Reader<antsar_Rejoin>> rejoin_in_;
+  std::map<int, antsar_Rejoin> rejoins_;  // taken, not yet acted on (by id)
+  int64_t standby_until_ = -1;            // the tick a restarted process's agents came back at
+};
+
+}  // namespace antsar::emu

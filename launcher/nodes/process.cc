@@ -1,0 +1,165 @@
+#include "launcher/nodes/process.h"
+
+#include <csignal>
+#include <ctime>
+#include <filesystem>
+#include <cstdlib>
+#include <sys/prctl.h>
+#include <unistd.h>
+#include <sys/wait.h>
+
+#include <spdlog/spdlog.h>
+
+#include "launcher/dds/bind.h"
+#include "launcher/process/exit_codes.h"
+#include "launcher/process/network.h"
+#include "launcher/security/policy.h"
+#include "launcher/security/pki.h"
+#include "launcher/sim/svg.h"  // write_text_file
+
+namespace antsar::emu {
+
+void ProcessOptions::add_to(CLI::App& app) {
+  app.add_option("--scenario", scenario_file, "resolved scenario TOML (antsar run writes it)")->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--domain", domain, "DDS domain id of the run")->required()->check(CLI::Range(0, 230));
+  app.add_option("--run", run, "run id (all processes of a run share it)")->required();
+  app.add_option("--dds-loss", dds_loss, "Cyclone XmitLossiness, per mille of all packets")
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--clock", clock, "lockstep or free")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, Clock>{{"lockstep", Clock::Lockstep},
+                                                                       {"free", Clock::Free}}));
+  app.add_option("--tick-ms", tick_ms, "free-run tick period, ms")->check(CLI::Range(1, 60000));
+  app.add_option("--timeout-ms", timeout_ms, "lockstep wait for a missing move or message, ms")
+      ->check(CLI::Range(1, 3600000));
+  app.add_option("--startup-ms", startup_ms, "wait for every process at start-up, ms")
+      ->check(CLI::Range(1, 3600000));
+  app.add_option("--parent-pid", parent_pid, "exit when this process is gone");
+  app.add_option("--processes", processes, "number of agent processes in the run")->check(CLI::Range(1, 100000));
+  app.add_option("--heartbeat-ms", heartbeat_ms, "Cyclone heartbeat interval, ms (0: the shipped config's)")
+      ->check(CLI::Range(0, 60000));
+  app.add_option("--discovery", discovery,
+                 "star: agent processes discover only the world and the relay (started first); multicast: "
+                 "every process every other")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, dds::Discovery>{{"star", dds::Discovery::Star}, {"multicast", dds::Discovery::Multicast}}));
+  app.add_option("--interface", interface_name, "the network interface of the run's DDS (default lo)");
+  app.add_option("--hub-address", hub_address,
+                 "star: the address(es) the world and the relay are asked at, comma-separated (default: the "
+                 "interface's own)");
+  app.add_option("--ready-file", ready_file, "write this file once the DDS participant exists");
+  app.add_option("--secure", secure_dir, "DDS Security: the folder antsar certs wrote (this role's identity in it)");
+}
+
+Scenario ProcessOptions::scenario() const { return load_scenario(scenario_file); }
+
+void watch_parent(int parent_pid) {
+  if (parent_pid <= 0) return;
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent_pid) std::_Exit(3);
+}
+
+namespace {
+
+// The identity's files, checked; throws Refused.
+dds::SecurityFiles security_files(const std::string& dir, Role role, int first_id) {
+  namespace sec = antsar::security;
+  const std::string who = role == Role::World   ? "world"
+                          : role == Role::Relay ? "relay"
+                                                : sec::agent_identity_in(dir, first_id);
+  const sec::IdentityFiles f = sec::files_of(std::filesystem::absolute(dir).string(), who);
+  try {
+    sec::check_files(f, static_cast<int64_t>(std::time(nullptr)));
+  } catch (const sec::PkiError& e) {
+    throw Refused(e.what());
+  }
+  return {f.ca, f.cert, f.key, f.governance, f.permissions};
+}
+
+}  // namespace
+
+int exit_on(const char* program, const std::exception& e) {
+  const bool refused = dynamic_cast<const Refused*>(&e) != nullptr;
+  std::fprintf(stderr, "%s: %s: %s\n", program, refused ? "refused" : "error", e.what());
+  if (refused) return kRefusedExit;
+  return dynamic_cast<const NotAllReady*>(&e) ? kNotAllReadyExit : 2;
+}
+
+dds::Participant make_participant(const ProcessOptions& o, Role role, int first_id) {
+  // Every unicast socket on the interface's own address, not on 0.0.0.0
+  // where any interface of the host reaches it (idl/bind.h).
+  const std::string address = ipv4_of_interface(o.interface_name);
+  dds::bind_unicast_to(address);
+  dds::ConfigOptions c;
+  c.permille_loss = o.dds_loss;
+  if (o.heartbeat_ms > 0) c.heartbeat_interval = std::to_string(o.heartbeat_ms) + " ms";
+  c.discovery = o.discovery;
+  c.hubs = 2;
+  c.hub_index = role == Role::World ? 0 : role == Role::Relay ? 1 : -1;
+  c.interface_name = o.interface_name;
+  c.peer = o.hub_address.empty() ? address : o.hub_address;
+  if (!o.secure_dir.empty()) c.security = security_files(o.secure_dir, role, first_id);
+  std::optional<dds::Participant> p;
+  try {
+    p.emplace(o.domain, dds::config_xml(c));
+  } catch (const dds::Error& e) {
+    if (!c.security.enabled()) throw;
+    // What our checks do not see (a document Cyclone cannot use): Cyclone's
+    // log has the detail.
+    throw Refused(c.security.permissions + ": Cyclone refused the secured participant (" + e.what() + ")");
+  }
+  if (!o.ready_file.empty()) write_text_file(o.ready_file, "ready\n");
+  return std::move(*p);
+}
+
+namespace {
+
+// Stops this process for `ms` milliseconds: a forked helper (which only
+// sleeps and signals) sends the SIGCONT.
+void pause_self(int ms) {
+  const pid_t me = getpid();
+  const pid_t helper = fork();
+  if (helper == 0) {
+    timespec t{ms / 1000, static_cast<long>(ms % 1000) * 1000000L};
+    while (nanosleep(&t, &t) != 0) {
+    }
+    kill(me, SIGCONT);
+    _exit(0);
+  }
+  if (helper < 0) return;  // no helper, no pause: it would never end
+  raise(SIGSTOP);
+  waitpid(helper, nullptr, 0);
+}
+
+}  // namespace
+
+void act_on_faults(const Scenario& s, Role role, int first, int count, int64_t tick, bool discovered_now,
+                   bool closed_now, const char* program) {
+  const auto mine = [&](const FaultSpec& f, int index) {
+    if (f.kind == FaultSpec::Kind::KillAgents) {
+      if (role != Role::Agent) return false;
+      for (int a : fault_agents(f, s.agents, s.seed, index))
+        if (a >= first && a < first + count) return true;
+      return false;
+    }
+    // A loss window acts in the receivers' fault layer; a restart in the
+    // launcher (a new process) and the world (which admits it again).
+    if (f.kind == FaultSpec::Kind::Loss || f.kind == FaultSpec::Kind::Restart) return false;
+    switch (f.process) {
+      case FaultSpec::Process::World: return role == Role::World;
+      case FaultSpec::Process::Relay: return role == Role::Relay;
+      case FaultSpec::Process::Agent: return role == Role::Agent && f.agent >= first && f.agent < first + count;
+    }
+    return false;
+  };
+  for (size_t k = 0; k < s.faults.size(); ++k) {
+    const FaultSpec& f = s.faults[k];
+    if (!f.due(tick, discovered_now, closed_now) || !mine(f, static_cast<int>(k) + 1)) continue;
+    spdlog::warn("{}: fault '{}' acts at tick {}", program, format_fault(f), tick);
+    spdlog::default_logger()->flush();
+    if (f.kind == FaultSpec::Kind::Pause) pause_self(f.ms);
+    else raise(SIGKILL);
+  }
+}
+
+}  // namespace antsar::emu

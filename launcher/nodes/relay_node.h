@@ -1,0 +1,69 @@
+// antsar-relay's work as a class: it reads the world's ticks (true
+// positions, who is alive), runs the mission (discovery, the depth-guided
+// chain, Dijkstra, release, repair) over the agents' HomeReports and
+// publishes each tick's Orders.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "launcher/dds/dds.h"
+#include "launcher/dds/protocol.h"
+#include "launcher/dds/topics.h"
+#include "launcher/nodes/process.h"
+#include "launcher/sim/mission.h"
+#include "launcher/sim/radio_cuts.h"
+#include "launcher/sim/scenario.h"
+#include "world/grid.h"
+#include "world/link_table.h"
+
+namespace antsar::emu {
+
+class RelayNode {
+ public:
+  // Loads the scenario of `opt` (throws ScenarioError) and joins the run's
+  // domain (throws Refused / dds::Error). per_process: the agents each agent
+  // process hosts (ids in blocks of this size).
+  RelayNode(const ProcessOptions& opt, int per_process);
+  // Says ready once the world and every agent process are matched, then
+  // answers every world tick with Orders until the world says Done.
+  // Returns the process's exit code (0, or 1 when the world went silent).
+  int run();
+
+ private:
+  // What the relay drops or misses, reported with every Orders sample.
+  struct Counters {
+    uint64_t bad_reports = 0, missing_reports = 0, bad_ticks = 0;  // bad_ticks: logged only
+  };
+  void say_ready();
+  // Acts on one world tick sample; false once the world said Done.
+  bool on_tick(const antsar_WorldTick& t);
+  // Takes the HomeReports that have come in; in lockstep, waits until every
+  // live agent that is searching or stopped has reported for `tick`, or the
+  // deadline passes. Returns how many of those have no report of `tick`.
+  int await_reports(int64_t tick);
+
+  ProcessOptions opt_;
+  Scenario s_;
+  Grid grid_;
+  LinkTable links_;
+  Mission mission_;
+  RadioCuts cuts_;  // the relay graph's links under the schedule's cuts
+  ReportTable reports_;
+  Counters counters_;
+  dds::Participant p_;
+  dds::Topic<antsar_WorldTick> tick_topic_;
+  dds::Topic<antsar_Orders> orders_topic_;
+  dds::Topic<antsar_AgentStatus> status_topic_;
+  dds::Topic<antsar_HomeReports> reports_topic_;
+  dds::Reader<antsar_WorldTick> ticks_;
+  dds::Reader<antsar_HomeReports> home_in_;
+  dds::Writer<antsar_Orders> orders_;
+  dds::Writer<antsar_AgentStatus> status_;
+  Senders senders_;  // whose HomeReports are whose
+  std::vector<Cell> pos_;
+  std::vector<bool> alive_;
+  int64_t last_ = 0;
+};
+
+}  // namespace antsar::emu

@@ -1,0 +1,762 @@
+#include "launcher/nodes/world_server.h"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include "launcher/sim/medium.h"
+#include "launcher/sim/radio_cuts.h"
+#include "launcher/sim/result.h"
+#include "launcher/sim/svg.h"
+#include "launcher/sim/team.h"
+#include "launcher/sim/world_state.h"
+#include "world/complexity.h"
+#include "world/link_table.h"
+#include "world/radio.h"
+#include "world/text_file.h"
+
+namespace antsar::emu {
+
+WorldServer::WorldServer(const ProcessOptions& opt, const Scenario& s, const WorldOutputs& out)
+    : opt_(opt), s_(s), out_(out), grid_(scenario_grid(s)), links_(grid_, s.radio), cuts_(links_, s.faults),
+      beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents), medium_(links_, s.agents),
+      p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
+      report_t_(p_), result_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_),
+      moves_(p_, move_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::move()).partition(kAnySender)),
+      status_(p_, status_t_, dds::topic_qos::agent_status().partitions({kAnySender, kRelayPartition})),
+      orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders())),
+      reports_(p_, report_t_, dds::topic_qos::agent_report().partition(kAnySender)),
+      results_(p_, result_t_),
+      alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
+      move_(s.agents, Dir::Stay), have_move_(s.agents, false), last_energy_(s.agents, 0.0),
+      reports_in_(s.agents), last_heard_(s.agents, Clk::now()), suspect_(s.agents, false), gone_(s.agents, false),
+      pher_in_(p_, delivery_t_, dds::topic_qos::pheromone().partition(kAnySender)) {
+  for (int first = 0; first < n(); first += out_.per_process)
+    deliver_.emplace_back(p_, delivery_t_, dds::topic_qos::delivery().partition(delivery_partition(first)));
+  restart_ticks_.assign(s.faults.size(), -1);
+  restarted_.resize(s.faults.size());
+  for (const FaultSpec& f : s.faults) restarts_ = restarts_ || f.kind == FaultSpec::Kind::Restart;
+  if (restarts_) rejoin_t_.emplace(p_);
+}
+
+void WorldServer::note_foreign(int lo, int hi) {
+  if (++foreign_ <= 10)
+    spdlog::warn("antsar-world: dropped a sample for agents {}..{} from a writer that is not their process's", lo, hi);
+}
+
+void WorldServer::publish_setup() {
+  antsar_Setup m{};
+  m.run = opt_.run;
+  m.width = static_cast<uint16_t>(grid_.width());
+  m.height = static_cast<uint16_t>(grid_.height());
+  m.base_x = static_cast<int16_t>(grid_.base().x);
+  m.base_y = static_cast<int16_t>(grid_.base().y);
+  m.agents = static_cast<uint16_t>(n());
+  std::vector<float> prior;
+  if (s_.model.model == Model::IAAB) prior = beacon_prior(grid_, beacon_, s_.model.beacon_b);
+  dds::borrow(m.prior, prior);
+  setup_.write(m);
+}
+
+// SIGUSR1: the launcher has appended to the deaths file.
+namespace {
+volatile sig_atomic_t g_deaths_told = 0;
+void on_deaths_told(int) { g_deaths_told = 1; }
+}  // namespace
+
+void listen_for_deaths_signal() {
+  struct sigaction sa {};
+  sa.sa_handler = on_deaths_told;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGUSR1, &sa, nullptr);
+}
+
+// The launcher saw these agents' processes end: they are gone for good (a
+// late sample from before the end must not make them live again, as it
+// does a lost liveliness), and declared dead as soon as they are silent.
+void WorldServer::take_launcher_deaths() {
+  if (!g_deaths_told || out_.deaths_file.empty()) return;
+  g_deaths_told = 0;
+  const TextFile f = read_text_file(out_.deaths_file, 1 << 20);
+  if (!f.error.empty()) {
+    spdlog::warn("antsar-world: cannot read the launcher's deaths: {}", f.error);
+    return;
+  }
+  std::istringstream in(f.text);
+  size_t line = 0;
+  for (int first = 0, last = 0; in >> first >> last;) {
+    if (line++ < deaths_taken_) continue;  // told before (a restarted process's earlier end)
+    ++deaths_taken_;
+    for (int i = std::max(0, first); i <= std::min(last, n() - 1); ++i) {
+      if (gone_[i]) continue;
+      gone_[i] = true;
+      spdlog::info("antsar-world: the launcher says agent {}'s process ended (tick {})", i, tick_);
+    }
+  }
+}
+
+void WorldServer::poll_status() {
+  take_launcher_deaths();
+  status_.take_all([&](const antsar_AgentStatus& st, const dds::SampleInfo& info) {
+    if (info.valid && st.run != opt_.run) {
+      ++other_run_;  // another run's process on this domain
+      return;
+    }
+    if (st.id == kRelayStatusId) {
+      relay_ready_ = info.instance_state == dds::InstanceState::kAlive;
+      return;
+    }
+    if (st.id >= n()) return;
+    if (info.valid && !from_owner(status_, info, st.id, st.id, /*claim=*/true)) return;
+    if (info.instance_state == dds::InstanceState::kAlive) {
+      if (info.valid) {
+        ready_[st.id] = true;
+        suspect_[st.id] = false;
+        last_heard_[st.id] = Clk::now();
+      }
+    } else if (alive_[st.id] && ready_[st.id]) {
+      suspect_[st.id] = true;  // liveliness lost: dead unless it still talks
+    }
+  });
+}
+
+// Lost packets or a busy machine can cost a live agent its liveliness for a
+// moment, so an agent is only dead when its liveliness is gone, the world is
+// waiting for its move, and it has been silent for kSilenceMs, both since its
+// last move and since the tick began. Called only while collecting moves.
+void WorldServer::declare_deaths(Clk::time_point tick_start) {
+  const auto now = Clk::now();
+  if (std::chrono::duration<double, std::milli>(now - tick_start).count() < kSilenceMs) return;
+  for (int i = 0; i < n(); ++i) {
+    if (!(suspect_[i] || gone_[i]) || !alive_[i] || have_move_[i]) continue;
+    const double silent = std::chrono::duration<double, std::milli>(now - last_heard_[i]).count();
+    if (silent < kSilenceMs) continue;
+    alive_[i] = false;
+    suspect_[i] = false;
+    ready_[i] = false;  // a restart waits for its new process to say it is ready
+    deaths_.push_back(i);
+    // Its process is gone: with a restart to come, a new one may claim its
+    // partition (the agent's own process, started again by the launcher).
+    const int first = i - i % out_.per_process, last = std::min(n(), first + out_.per_process);
+    if (restarts_ && std::none_of(alive_.begin() + first, alive_.begin() + last, [](bool a) { return a; }))
+      senders_.release(first);
+    death_ticks_.push_back(tick_);
+    death_ms_.push_back(silent);
+    spdlog::warn("antsar-world: agent {} is gone ({}, silent {:.0f} ms) at tick {}", i,
+                 gone_[i] ? "its process ended" : "liveliness lost", silent, tick_);
+  }
+}
+
+// Restart faults due at the end of this tick: each dead agent they name
+// (every dead agent, for "restart dead") whose new process has said it is
+// ready (within --startup-ms) is alive again, searching, where it fell;
+// its process is told so by a Rejoin sample.
+void WorldServer::readmit(int64_t tick) {
+  const bool disc = last_orders_.tick == tick && last_orders_.orders.discovered;
+  const bool closed = last_orders_.tick == tick && last_orders_.orders.closed;
+  for (size_t k = 0; k < s_.faults.size(); ++k) {
+    const FaultSpec& f = s_.faults[k];
+    if (f.kind != FaultSpec::Kind::Restart || restart_ticks_[k] >= 0 || !f.due(tick, disc, closed)) continue;
+    restart_ticks_[k] = tick;
+    const auto deadline = after_ms(opt_.startup_ms);
+    for (int a = 0; a < n(); ++a) {
+      if (!f.restarts(a) || alive_[a]) continue;
+      while (!ready_[a] && Clk::now() < deadline) {
+        status_.wait_until(std::min(deadline, after_ms(50)));
+        poll_status();
+        watch_parent(opt_.parent_pid);
+      }
+      if (!ready_[a]) {
+        spdlog::warn("antsar-world: agent {} cannot be restarted at tick {}: no new process of it was ready within "
+                     "--startup-ms", a, tick);
+        continue;
+      }
+      alive_[a] = true;
+      gone_[a] = suspect_[a] = false;
+      last_heard_[a] = Clk::now();
+      states_[a] = AgentState::Searching;
+      const int first = a - a % out_.per_process;
+      auto w = rejoin_.find(first);
+      if (w == rejoin_.end())
+        w = rejoin_.emplace(first, dds::Writer<antsar_Rejoin>(p_, *rejoin_t_, dds::topic_qos::rejoin().partition(
+                                                                                 delivery_partition(first)))).first;
+      antsar_Rejoin r{};
+      r.id = static_cast<uint16_t>(a);
+      r.run = opt_.run;
+      r.tick = static_cast<int32_t>(tick);
+      r.x = static_cast<int16_t>(world_.position(a).x);
+      r.y = static_cast<int16_t>(world_.position(a).y);
+      r.energy = last_energy_[a];
+      if (const auto& pt = last_orders_.orders.relay_point) {
+        r.has_point = true;
+        r.point_x = static_cast<int16_t>(pt->x);
+        r.point_y = static_cast<int16_t>(pt->y);
+      }
+      w->second.write(r);
+      restarted_[k].push_back(a);
+      comebacks_.emplace_back(a, tick);
+      spdlog::info("antsar-world: agent {} restarted at tick {} (fault '{}')", a, tick, format_fault(f));
+    }
+  }
+}
+
+void WorldServer::await_ready() {
+  const auto deadline = after_ms(opt_.startup_ms);
+  while (true) {
+    poll_status();
+    const int ready = static_cast<int>(std::count(ready_.begin(), ready_.end(), true));
+    if (ready == n() && relay_ready_) break;
+    if (Clk::now() > deadline) {
+      // The ids that never came, as ranges ("3, 7-9"): a host that never
+      // came (--roles) is then plain to see.
+      std::string missing;
+      for (int i = 0; i < n();) {
+        if (ready_[i]) {
+          ++i;
+          continue;
+        }
+        int j = i;
+        while (j + 1 < n() && !ready_[j + 1]) ++j;
+        missing += (missing.empty() ? "" : ", ") + std::to_string(i) + (j > i ? "-" + std::to_string(j) : "");
+        i = j + 1;
+      }
+      throw NotAllReady(ready < n() ? "only " + std::to_string(ready) + " of " + std::to_string(n()) +
+                                          " agents ready within --startup-ms (missing: " + missing + ")"
+                                    : std::string("every agent but not the relay ready within --startup-ms"));
+    }
+    if (out_.progress) progress(0, Phase::Search, false);
+    status_.wait_until(std::min(deadline, after_ms(200)));
+    watch_parent(opt_.parent_pid);
+  }
+  // Ready statuses arrive once the agents have matched the world's writers;
+  // the world's writers must also have matched the agents' readers (a
+  // writer delivers only to readers it knows), or tick 0 could be lost.
+  const auto left = [&] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::max(deadline - Clk::now(), Clk::duration(0)));
+  };
+  const auto procs = static_cast<uint32_t>(opt_.processes);
+  bool matched = ticks_.wait_for_readers(1, left()) && moves_.wait_for_writers(procs, left()) &&
+                 pher_in_.wait_for_writers(procs, left());
+  for (auto& w : deliver_) matched = matched && w.wait_for_readers(1, left());
+  if (!matched) throw std::runtime_error("agent endpoints not all matched within --startup-ms");
+  const double secs = std::chrono::duration<double>(Clk::now() - start_).count();
+  spdlog::info("antsar-world: {} agents in {} processes and the relay matched in {:.2f} s", n(), deliver_.size(), secs);
+  discovery_seconds_ = secs;
+}
+
+void WorldServer::collect_moves(int64_t tick) {
+  std::fill(have_move_.begin(), have_move_.end(), false);
+  // Whose writers are whose, while they are all there to be asked.
+  senders_.learn(moves_);
+  senders_.learn(status_);
+  senders_.learn(reports_);
+  senders_.learn(pher_in_);
+  const bool lockstep = opt_.clock == Clock::Lockstep;
+  const auto tick_start = Clk::now();
+  const auto deadline = after_ms(lockstep ? opt_.timeout_ms : opt_.tick_ms);
+  while (true) {
+    moves_.take([&](const antsar_Move& m, const dds::SampleInfo& info) {
+      if (m.id >= n() || m.dir > 4) {
+        ++bad_moves_;
+        return;
+      }
+      if (!from_owner(moves_, info, m.id, m.id)) return;
+      if (m.run != opt_.run) {
+        ++other_run_;  // its own process, but another run's (a second run on this domain)
+        return;
+      }
+      last_energy_[m.id] = m.energy;
+      last_heard_[m.id] = Clk::now();
+      suspect_[m.id] = false;
+      if (m.tick != tick) return;  // late (after its deadline) or stale
+      move_[m.id] = static_cast<Dir>(m.dir);
+      have_move_[m.id] = true;
+    });
+    poll_status();
+    declare_deaths(tick_start);
+    bool all = true;
+    for (int i = 0; i < n() && all; ++i)
+      if (alive_[i] && !have_move_[i]) all = false;
+    if ((lockstep && all) || Clk::now() >= deadline) break;
+    moves_.wait_until(std::min(deadline, after_ms(100)));
+    watch_parent(opt_.parent_pid);
+  }
+}
+
+void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>& done) {
+  antsar_WorldTick t{};
+  t.run = opt_.run;
+  t.tick = static_cast<int32_t>(tick);
+  t.phase = static_cast<uint8_t>(phase);
+  std::vector<antsar_AgentTick> views(n());
+  std::vector<std::vector<uint16_t>> nb(n()), fresh(n());
+  if (phase != Phase::Done) {
+    for (int i = 0; i < n(); ++i) {
+      const Sense sense = world_.sense(i);
+      antsar_AgentTick& v = views[i];
+      v.id = static_cast<uint16_t>(i);
+      v.x = static_cast<int16_t>(sense.pos.x);
+      v.y = static_cast<int16_t>(sense.pos.y);
+      v.done = static_cast<uint8_t>(done[i]);
+      v.open_mask = sense.open_mask;
+      v.rssi = sense.rssi;
+      v.on_target = sense.on_target;
+      v.alive = alive_[i];
+      v.sharing = shares(true, alive_[i], states_[i]);  // the run's switch aside (idl/antsar.idl)
+      for (int j : medium_.neighbours(i)) nb[i].push_back(static_cast<uint16_t>(j));
+      for (int j : medium_.newcomers(i)) fresh[i].push_back(static_cast<uint16_t>(j));
+      dds::borrow(v.neighbours, nb[i]);
+      dds::borrow(v.newcomers, fresh[i]);
+    }
+    dds::borrow(t.agents, views);
+    t.reports_due = home_reports_due(t);
+  }
+  ticks_.write(t);  // every agent, to the relay
+  // Each agent process is sent its own agents' views: a tick's size and
+  // decoding cost per process do not grow with the team.
+  const int per = out_.per_process;
+  for (size_t p = 0; p < deliver_.size(); ++p) {
+    const size_t first = p * static_cast<size_t>(per);
+    antsar_WorldTick slice = t;
+    if (phase != Phase::Done) {
+      slice.agents._buffer = views.data() + first;
+      slice.agents._length = slice.agents._maximum = static_cast<uint32_t>(std::min<size_t>(per, views.size() - first));
+    }
+    antsar_Delivery d{};
+    d.run = opt_.run;
+    d.tick = t.tick;
+    d.first = static_cast<uint16_t>(first);
+    d.view._buffer = &slice;
+    d.view._length = d.view._maximum = 1;
+    d.view._release = false;
+    deliver_[p].write(d);
+  }
+}
+
+// Takes the relay's orders up to this tick (keeping the last); true once
+// those of this tick are in.
+bool WorldServer::await_orders(int64_t tick) {
+  const bool lockstep = opt_.clock == Clock::Lockstep;
+  const auto deadline = after_ms(lockstep ? opt_.orders_wait_ms() : 0);
+  bool got = false;
+  while (true) {
+    orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
+      if (m.tick > tick || !emu::valid_orders(m, opt_.run, n(), grid_.width(), grid_.height())) {
+        ++bad_orders_;
+        return;
+      }
+      OrdersMsg o = orders_from_idl(m);
+      if (o.orders.discovered) {
+        steps_at_disc_ = world_.team_steps();
+        coverage_at_disc_ = world_.coverage();
+      }
+      if (o.orders.closed) {
+        route_cells_.clear();
+        for (int a : o.route) route_cells_.push_back(world_.position(a));
+      }
+      states_ = o.states;
+      if (o.tick == tick) got = true;
+      last_orders_ = std::move(o);
+    });
+    if (got || !lockstep || Clk::now() > deadline) return got;
+    orders_.wait_until(std::min(deadline, after_ms(100)));
+    poll_status();
+    watch_parent(opt_.parent_pid);
+  }
+}
+
+// The radio medium over DDS: gathers this tick's pheromone messages (every
+// sharing agent's deposit when it has peers in range, a catch-up for every
+// newcomer) and sends each agent process one Delivery holding exactly what
+// its agents' radios hear. Lost or late messages are simply not forwarded.
+void WorldServer::forward_pheromones(int64_t tick) {
+  std::vector<Held> held;
+  // The messages this tick must carry: (sender, receiver or kBroadcast).
+  std::set<std::pair<int, int>> expected;
+  for (int i = 0; i < n(); ++i) {
+    if (!shares(s_.sharing, alive_[i], states_[i])) continue;
+    if (!medium_.neighbours(i).empty()) expected.insert({i, dds::kBroadcast});
+    for (int j : medium_.newcomers(i)) expected.insert({i, j});
+  }
+  std::vector<std::vector<int>> deposits(n());  // sender -> its deposits in held (copies too)
+  std::map<std::pair<int, int>, int> catch_up;  // (sender, receiver) -> index in held
+  const bool lockstep = opt_.clock == Clock::Lockstep;
+  const auto started = Clk::now();
+  const auto deadline = after_ms(lockstep ? opt_.timeout_ms : std::max(1, opt_.tick_ms / 2));
+  const uint32_t cells = static_cast<uint32_t>(grid_.size());
+  // One pheromone message the medium was sent: judged, held for forwarding
+  // (duplicates too) and struck off what the tick expects.
+  const auto take_pheromone = [&](const antsar_Pheromone& m) {
+    ++medium_in_;
+    const bool ok = emu::valid_pheromone(m, tick, n(), cells);
+    if (!ok) {
+      if (++medium_bad_ <= 10)
+        spdlog::warn("antsar-world: medium dropped a malformed pheromone sample (sender {}, tick {}, {} entries)",
+                     m.sender, m.tick, m.entries._length);
+      return;
+    }
+    Held h{m.sender, m.receiver, m.kind, dds::to_vector(m.entries)};
+    const bool first = m.kind == dds::kPheromoneDeposit ? deposits[m.sender].empty()
+                                                        : !catch_up.count({m.sender, m.receiver});
+    if (m.kind == dds::kPheromoneDeposit) deposits[m.sender].push_back(static_cast<int>(held.size()));
+    else if (first) catch_up[{m.sender, m.receiver}] = static_cast<int>(held.size());
+    if (expected.erase({m.sender, m.kind == dds::kPheromoneDeposit ? dds::kBroadcast : m.receiver}) == 0 && first)
+      ++medium_unexpected_;
+    held.push_back(std::move(h));  // duplicates are forwarded too
+  };
+  while (!expected.empty()) {
+    pher_in_.take([&](const antsar_Delivery& d, const dds::SampleInfo& info) {
+      // One sample per agent process and tick, holding its agents' messages:
+      // a batch from a process that may not send for those agents is
+      // dropped whole; otherwise each message is judged on its own.
+      const int per = out_.per_process;
+      bool senders_ok = d.run == opt_.run && d.first < n() && d.first % per == 0;
+      for (const antsar_Pheromone& m : dds::view(d.messages))
+        senders_ok = senders_ok && m.sender >= d.first && m.sender < d.first + per;
+      if (senders_ok && !from_owner(pher_in_, info, d.first, d.first)) {
+        medium_in_ += d.messages._length;
+        return;
+      }
+      if (!senders_ok) {
+        medium_in_ += d.messages._length;
+        if (++medium_bad_ <= 10)
+          spdlog::warn("antsar-world: medium dropped a pheromone batch not of its sender's process (first {}, {} "
+                       "messages)", d.first, d.messages._length);
+        return;
+      }
+      for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(m);
+    });
+    if (expected.empty() || Clk::now() > deadline) break;
+    pher_in_.wait_until(std::min(deadline, after_ms(50)));
+    poll_status();
+    // A sender whose liveliness is gone sends nothing more: stop waiting.
+    if (Clk::now() - started > std::chrono::milliseconds(static_cast<int>(kSilenceMs)))
+      std::erase_if(expected,
+                    [&](const std::pair<int, int>& k) { return suspect_[k.first] || gone_[k.first] || !alive_[k.first]; });
+    watch_parent(opt_.parent_pid);
+  }
+  if (!expected.empty()) {
+    medium_missing_ += expected.size();
+    spdlog::warn("antsar-world: medium forwards tick {} without {} message(s) (first: from {} to {})", tick,
+                 expected.size(), expected.begin()->first, expected.begin()->second);
+  }
+  // One Delivery per agent process.
+  const int per = out_.per_process;
+  std::vector<char> wanted(held.size());
+  for (size_t p = 0; p < deliver_.size(); ++p) {
+    const int first = static_cast<int>(p) * per, last = std::min(n(), first + per);
+    std::fill(wanted.begin(), wanted.end(), 0);
+    for (int r = first; r < last; ++r) {
+      for (int s : medium_.neighbours(r))
+        for (int k : deposits[s]) wanted[k] = 1;
+    }
+    std::vector<antsar_Pheromone> msgs;
+    for (size_t k = 0; k < held.size(); ++k) {
+      const Held& h = held[k];
+      if (h.kind == dds::kPheromoneCatchUp && h.receiver >= first && h.receiver < last) wanted[k] = 1;
+      if (!wanted[k]) continue;
+      antsar_Pheromone m{};
+      m.sender = h.sender;
+      m.tick = static_cast<int32_t>(tick);
+      m.receiver = h.receiver;
+      m.kind = h.kind;
+      dds::borrow(m.entries, h.entries);
+      msgs.push_back(m);
+    }
+    antsar_Delivery d{};
+    d.run = opt_.run;
+    d.tick = static_cast<int32_t>(tick);
+    d.first = static_cast<uint16_t>(first);
+    dds::borrow(d.messages, msgs);
+    deliver_[p].write(d);
+    medium_out_ += msgs.size();
+    ++deliveries_;
+  }
+}
+
+void WorldServer::collect_reports() {
+  const auto deadline = after_ms(std::max(opt_.timeout_ms * 2, 10000));
+  while (Clk::now() < deadline) {
+    reports_.take([&](const antsar_AgentReport& r, const dds::SampleInfo& info) {
+      if (r.id >= n() || r.run != opt_.run || !from_owner(reports_, info, r.id, r.id)) return;
+      Report& rep = reports_in_[r.id];
+      rep.have = true;
+      rep.r = r;
+      rep.r.known_at_discovery = {};
+      rep.known = dds::to_vector(r.known_at_discovery);
+    });
+    poll_status();
+    bool all = true;
+    for (int i = 0; i < n(); ++i)
+      if (alive_[i] && !reports_in_[i].have) all = false;
+    if (all) return;
+    reports_.wait_until(std::min(deadline, after_ms(100)));
+  }
+}
+
+void WorldServer::progress(int64_t tick, Phase phase, bool force) {
+  const auto now = Clk::now();
+  if (!force && now - last_progress_ < std::chrono::seconds(1)) return;
+  const double dt = std::chrono::duration<double>(now - last_progress_).count();
+  const bool first = last_progress_.time_since_epoch().count() == 0;
+  const double tps = first ? 0 : (tick - ticks_at_start_) / dt;
+  const double mps = first ? 0 : static_cast<double>(medium_in_ - msgs_at_start_) / dt;
+  last_progress_ = now;
+  ticks_at_start_ = tick;
+  msgs_at_start_ = medium_in_;
+  const int live = static_cast<int>(std::count(alive_.begin(), alive_.end(), true));
+  const int ready = static_cast<int>(std::count(ready_.begin(), ready_.end(), true));
+  if (tick == 0) {
+    std::fprintf(stderr, "antsar: waiting for agents: %d/%d ready%s\n", ready, n(), relay_ready_ ? ", relay ready" : "");
+  } else {
+    const char* chain = last_orders_.orders.closed || phase == Phase::Return || phase == Phase::Done ? "closed"
+                        : phase == Phase::Relay ? "forming" : "-";
+    std::fprintf(stderr,
+                 "antsar: tick %lld  phase %s  found %s  chain %s (%d stopped)  live %d/%d  %.1f ticks/s  %.0f msgs/s\n",
+                 static_cast<long long>(tick), phase_name(phase), last_orders_.discovery_tick >= 0 ? "yes" : "no",
+                 chain, last_orders_.stopped, live, n(), tps, mps);
+  }
+  std::fflush(stderr);
+}
+
+RunResult WorldServer::assemble(int64_t ticks) {
+  RunResult r;
+  const OrdersMsg& o = last_orders_;
+  auto energy_of = [&](int i) { return reports_in_[i].have ? reports_in_[i].r.energy : last_energy_[i]; };
+  r.ticks = ticks;
+  r.reason = failure_.empty() ? o.reason : failure_;
+  r.ok = r.reason == "ok";
+  if (o.discovery_tick >= 0) {
+    r.found = true;
+    r.phase1.ticks = o.discovery_tick;
+    r.phase1.team_steps = steps_at_disc_;
+    double e = 0;
+    for (int i = 0; i < n(); ++i) e += reports_in_[i].r.energy_at_discovery;
+    r.phase1.team_energy = e;
+    r.phase1.coverage = coverage_at_disc_;
+    std::vector<uint8_t> known(grid_.size(), 0);
+    for (const Report& rep : reports_in_)
+      for (uint32_t c : rep.known)
+        if (c < known.size()) known[c] = 1;
+    r.phase1.mapped_coverage = known_share(known, grid_);
+    r.phase1.target_agent = o.target_agent;
+  }
+  if (o.closed_tick >= 0) {
+    r.phase2.closed = true;
+    r.phase2.ticks = o.closed_tick - o.discovery_tick;
+    r.repairs = o.repairs;
+    r.phase2.route = o.route;
+    r.phase2.route_cells = route_cells_;
+    r.phase2.hops = static_cast<int>(o.route.size());
+    r.phase2.cost = o.route_cost;
+    r.phase2.stopped = o.stopped;
+    double close = 0, disc = 0;
+    for (int i = 0; i < n(); ++i) close += reports_in_[i].r.energy_at_close;
+    for (int i = 0; i < n(); ++i) disc += reports_in_[i].r.energy_at_discovery;
+    r.phase2.energy = close - disc;
+    r.ret.ticks = ticks - o.closed_tick;
+    int released = 0, stranded = 0;
+    for (int i = 0; i < n(); ++i) {
+      const auto st = static_cast<AgentState>(reports_in_[i].r.state);
+      const bool on_route = std::find(o.route.begin(), o.route.end(), i) != o.route.end();
+      if (!on_route && reports_in_[i].have) (st == AgentState::Holding ? stranded : released)++;
+      if (st == AgentState::Holding) r.ret.hover_energy += energy_of(i) - reports_in_[i].r.energy_at_close;
+      r.ret.energy += reports_in_[i].r.return_energy;
+    }
+    r.ret.released = released;
+    r.ret.stranded = stranded;
+  }
+  uint64_t agent_hovers = 0;
+  for (int i = 0; i < n(); ++i) {
+    const Report& rep = reports_in_[i];
+    r.messages.sent += static_cast<int64_t>(rep.r.sent);
+    r.messages.bytes += static_cast<int64_t>(rep.r.bytes);
+    r.messages.dropped += static_cast<int64_t>(rep.r.dropped_entries);
+    agent_hovers += rep.r.hovers;
+  }
+  for (int i = 0; i < n(); ++i) r.total_energy += energy_of(i);
+  r.phase2.stopped = o.stopped;
+  // Final states as the agents report them (a released agent that knew no
+  // way home holds: the relay's mirror cannot know that).
+  std::vector<AgentState> states = states_;
+  for (int i = 0; i < n(); ++i)
+    if (reports_in_[i].have) states[i] = static_cast<AgentState>(std::min<uint8_t>(reports_in_[i].r.state, 4));
+  finish_result(r, s_, grid_, world_.positions(), world_.visits(), states);
+  // The schedule as it acted: the tick each fault was due at, as this world
+  // saw the run (-1: never reached); for a kill, how many of its agents
+  // the world found dead.
+  r.faults = fault_records(s_);
+  for (size_t k = 0; k < s_.faults.size(); ++k) {
+    const FaultSpec& f = s_.faults[k];
+    RunResult::FaultRecord& rec = r.faults[k];
+    if (f.kind == FaultSpec::Kind::Restart) {
+      rec.tick = restart_ticks_[k];
+      if (f.agents.empty()) rec.agents = restarted_[k];
+      rec.restarted = static_cast<int>(restarted_[k].size());
+      continue;
+    }
+    if (f.kind == FaultSpec::Kind::KillAgents && f.when == FaultSpec::When::Discovery) rec.tick = o.discovery_tick;
+    else if (f.kind == FaultSpec::Kind::KillAgents && f.when == FaultSpec::When::Closure) rec.tick = o.closed_tick;
+    else if (std::max<int64_t>(f.tick, 1) <= ticks) rec.tick = std::max<int64_t>(f.tick, 1);  // ticks count from 1
+    for (int a : rec.agents) rec.killed += std::count(deaths_.begin(), deaths_.end(), a) > 0;
+  }
+
+  nlohmann::json e;
+  const double wall = std::chrono::duration<double>(Clk::now() - run_start_).count();
+  e["clock"] = opt_.clock == Clock::Lockstep ? "lockstep" : "free";
+  e["processes"] = static_cast<int>(deliver_.size());
+  e["agents_per_process"] = out_.per_process;
+  e["medium_samples_in"] = medium_in_;
+  e["medium_samples_out"] = medium_out_;
+  e["medium_samples_rejected"] = medium_bad_;
+  e["medium_missing"] = medium_missing_;
+  e["medium_unexpected"] = medium_unexpected_;
+  e["deliveries"] = deliveries_;
+  e["mean_radio_neighbours"] = sharing_sum_ > 0 ? neighbour_sum_ / sharing_sum_ : 0.0;
+  e["discovery_seconds"] = discovery_seconds_;
+  e["run_seconds"] = wall;
+  e["ticks_per_second"] = wall > 0 ? ticks / wall : 0.0;
+  e["hovers"] = hovers_;
+  e["bad_moves"] = bad_moves_;
+  e["foreign_samples_dropped"] = foreign_;
+  e["other_run_samples_dropped"] = other_run_;
+  e["bad_orders"] = bad_orders_;
+  e["relay_reports_rejected"] = last_orders_.reports_rejected;
+  e["relay_reports_missing"] = last_orders_.reports_missing;
+  nlohmann::json dead = nlohmann::json::array();
+  for (size_t k = 0; k < deaths_.size(); ++k) dead.push_back({{"agent", deaths_[k]}, {"tick", death_ticks_[k]}, {"noticed_after_ms", death_ms_[k]}});
+  e["dead_agents"] = dead;
+  nlohmann::json back = nlohmann::json::array();
+  for (const auto& [a, t] : comebacks_) back.push_back({{"agent", a}, {"tick", t}});
+  e["restarted_agents"] = back;
+  int missing = 0;
+  for (int i = 0; i < n(); ++i) missing += !reports_in_[i].have;
+  e["missing_reports"] = missing;
+  // Sample counters are per process (in each process's first report).
+  uint64_t samples_in = 0, samples_ok = 0, samples_bad = 0, samples_filtered = 0;
+  for (const Report& rep : reports_in_) {
+    samples_in += rep.r.samples_in;
+    samples_ok += rep.r.samples_accepted;
+    samples_bad += rep.r.samples_rejected;
+    samples_filtered += rep.r.samples_filtered;
+  }
+  e["pheromone_samples_in"] = samples_in;
+  e["pheromone_samples_accepted"] = samples_ok;
+  e["pheromone_samples_rejected"] = samples_bad;
+  e["pheromone_samples_filtered"] = samples_filtered;
+  e["agent_hovers"] = agent_hovers;
+  // Honest determinism: every way this run's ticks can differ from antsar
+  // sim's, counted. The run is the deterministic one (deterministic: true)
+  // only in lockstep with every count 0.
+  uint64_t messages_missing = 0, faults_acted = 0, samples_late = 0, views_missing = 0;
+  for (const Report& rep : reports_in_) {
+    samples_late += rep.r.samples_late;
+    messages_missing += rep.r.messages_missing;
+    views_missing += rep.r.views_missing;
+    faults_acted += rep.r.faults_acted;
+  }
+  const nlohmann::json why = {{"moves_past_deadline", hovers_},
+                              {"agent_hovers", agent_hovers},
+                              {"medium_messages_missing", medium_missing_},
+                              {"agent_messages_missing", messages_missing},
+                              {"agent_views_missing", views_missing},
+                              {"pheromone_samples_late", samples_late},
+                              {"relay_reports_missing", last_orders_.reports_missing},
+                              {"agents_dead", deaths_.size()},
+                              {"final_reports_missing", missing},
+                              {"faults_acted", faults_acted}};
+  bool deterministic = opt_.clock == Clock::Lockstep;
+  std::string because = deterministic ? "" : "free-running clock";
+  for (const auto& [what, count] : why.items()) {
+    if (count.get<uint64_t>() == 0) continue;
+    deterministic = false;
+    because += (because.empty() ? "" : ", ") + what + " " + std::to_string(count.get<uint64_t>());
+  }
+  e["deterministic"] = deterministic;
+  e["nondeterminism"] = why;
+  nondeterminism_ = because;
+  r.extra_json = e.dump();
+  return r;
+}
+
+int WorldServer::run() {
+  publish_setup();
+  await_ready();
+  run_start_ = Clk::now();
+  std::vector<bool> sharing(n(), true);
+  medium_.update(world_.positions(), sharing);  // tick 0: everyone at S
+  std::vector<Dir> done(n(), Dir::Stay);
+  publish_tick(0, Phase::Search, done);
+  Phase phase = Phase::Search;
+  int64_t tick = 0;
+  while (phase != Phase::Done) {
+    tick_ = ++tick;
+    if (cuts_.any()) medium_.relink(cuts_.at(tick));
+    collect_moves(tick);
+    for (int i = 0; i < n(); ++i) {
+      done[i] = Dir::Stay;
+      if (!alive_[i]) continue;
+      if (!have_move_[i]) {
+        ++hovers_;  // missed the deadline: hovers this tick
+        continue;
+      }
+      done[i] = world_.apply(i, move_[i]);
+    }
+    for (int i = 0; i < n(); ++i) sharing[i] = shares(s_.sharing, alive_[i], states_[i]);
+    medium_.update(world_.positions(), sharing);
+    publish_tick(tick, phase, done);
+    for (int i = 0; i < n(); ++i)
+      if (sharing[i]) {
+        neighbour_sum_ += static_cast<double>(medium_.neighbours(i).size());
+        sharing_sum_ += 1;
+      }
+    forward_pheromones(tick);
+    if (!await_orders(tick)) {
+      if (opt_.clock == Clock::Lockstep) {
+        failure_ = "the relay sent no orders for tick " + std::to_string(tick);
+        break;
+      }
+    }
+    phase = last_orders_.phase;
+    emu::act_on_faults(s_, Role::World, 0, 0, tick, last_orders_.tick == tick && last_orders_.orders.discovered,
+                       last_orders_.tick == tick && last_orders_.orders.closed, "antsar-world");
+    if (restarts_ && phase != Phase::Done) readmit(tick);
+    if (out_.progress) progress(tick, phase, false);
+    if (opt_.clock == Clock::Free && tick >= s_.max_ticks && phase != Phase::Done) {
+      failure_ = "max_ticks reached";
+      break;
+    }
+    if (std::count(alive_.begin(), alive_.end(), true) == 0) {
+      failure_ = "every agent is gone";
+      break;
+    }
+  }
+  if (out_.progress) progress(tick, phase, true);
+  publish_tick(tick + 1, Phase::Done, done);
+  collect_reports();
+  const RunResult r = assemble(tick);
+  if (!out_.json.empty()) write_text_file(out_.json, result_json(r) + "\n");
+  if (!out_.svg.empty()) write_text_file(out_.svg, run_svg(grid_, r));
+  if (!out_.summary.empty())
+    write_text_file(out_.summary, result_summary(r) + "emulation: " +
+                                      (nondeterminism_.empty() ? "deterministic (the run antsar sim gives)"
+                                                               : "not deterministic: " + nondeterminism_) + "\n");
+  antsar_RunResult rr{};
+  rr.run = opt_.run;
+  const std::string text = result_json(r, -1);
+  dds::borrow(rr.json, text);
+  results_.write(rr);
+  return r.ok ? 0 : 1;
+}
+
+}  // namespace antsar::emu

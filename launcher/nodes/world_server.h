@@ -1,0 +1,177 @@
+// antsar-world's work as a class: the world-server of the emulation. It
+// owns the maze, the beacon field, every agent's true position and the
+// clock; applies moves (a move into a wall becomes a stay), tells each agent
+// what it senses and which peers its radio reaches (the medium), notices
+// dead agents by DDS liveliness and the launcher's word, and assembles the
+// run's result.
+//
+// A WorldServer keeps references to the ProcessOptions and the Scenario it
+// is given: both must outlive it.
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "launcher/dds/dds.h"
+#include "launcher/dds/protocol.h"
+#include "launcher/dds/topics.h"
+#include "launcher/nodes/process.h"
+#include "launcher/sim/medium.h"
+#include "launcher/sim/radio_cuts.h"
+#include "launcher/sim/result.h"
+#include "launcher/sim/world_state.h"
+#include "world/grid.h"
+#include "world/link_table.h"
+
+namespace antsar::emu {
+
+// Installs the SIGUSR1 handler by which the launcher says "read the deaths
+// file again"; a main calls it first of all (the signal must never end the
+// world).
+void listen_for_deaths_signal();
+
+// What the world writes at the end, and what it is told by the launcher.
+struct WorldOutputs {
+  std::string json, svg, summary;
+  std::string deaths_file;  // where the launcher writes agent processes that ended ("first last" lines)
+  bool progress = false;
+  int per_process = 1;
+};
+
+class WorldServer {
+ public:
+  // s: the run's scenario (opt.scenario()); out: where the result goes.
+  // Joins the run's domain (throws Refused / dds::Error) and opens every
+  // topic of the world.
+  WorldServer(const ProcessOptions& opt, const Scenario& s, const WorldOutputs& out);
+
+  // Publishes the setup, waits for every process, runs the clock until the
+  // relay says Done (or the run fails), then writes the outputs and the
+  // RunResult sample. Returns the exit code (0 ok, 1 a failed run).
+  int run();
+
+ private:
+  // A pheromone message held by the medium between receipt and forwarding.
+  struct Held {
+    uint16_t sender, receiver;
+    uint8_t kind;
+    std::vector<antsar_PheromoneEntry> entries;
+  };
+
+  struct Report {
+    bool have = false;
+    antsar_AgentReport r{};
+    std::vector<uint32_t> known;
+  };
+
+  int n() const { return s_.agents; }
+  void publish_setup();
+  void await_ready();
+  void poll_status();
+  void declare_deaths(Clk::time_point tick_start);
+  void collect_moves(int64_t tick);
+  void publish_tick(int64_t tick, Phase phase, const std::vector<Dir>& done);
+  bool await_orders(int64_t tick);
+  void collect_reports();
+  void forward_pheromones(int64_t tick);
+  RunResult assemble(int64_t ticks);
+  void progress(int64_t tick, Phase phase, bool force);
+
+  const ProcessOptions& opt_;
+  const Scenario& s_;
+  WorldOutputs out_;
+  Grid grid_;
+  LinkTable links_;
+  RadioCuts cuts_;  // the links of each tick under the schedule's cuts (the medium's)
+  Eigen::ArrayXXd beacon_;
+  WorldState world_;
+  Medium medium_;
+  dds::Participant p_;
+  dds::Topic<antsar_Setup> setup_t_;
+  dds::Topic<antsar_WorldTick> tick_t_;
+  dds::Topic<antsar_Move> move_t_;
+  dds::Topic<antsar_AgentStatus> status_t_;
+  dds::Topic<antsar_Orders> orders_t_;
+  dds::Topic<antsar_AgentReport> report_t_;
+  dds::Topic<antsar_RunResult> result_t_;
+  dds::Topic<antsar_Delivery> delivery_t_;
+  dds::Writer<antsar_Setup> setup_;
+  dds::Writer<antsar_WorldTick> ticks_;
+  dds::Reader<antsar_Move> moves_;
+  dds::Reader<antsar_AgentStatus> status_;
+  dds::Reader<antsar_Orders> orders_;
+  dds::Reader<antsar_AgentReport> reports_;
+  dds::Writer<antsar_RunResult> results_;
+
+  std::vector<bool> alive_, ready_;
+  bool relay_ready_ = false;
+  std::vector<AgentState> states_;
+  std::vector<Dir> move_;
+  std::vector<bool> have_move_;
+  std::vector<double> last_energy_;
+  std::vector<Report> reports_in_;
+  std::vector<int> deaths_;  // (id) in order of notice
+  std::vector<int64_t> death_ticks_;
+  std::vector<double> death_ms_;          // notice delay after the agent's last move
+  std::vector<Clk::time_point> last_heard_;
+  std::vector<bool> suspect_;
+  std::vector<bool> gone_;  // the launcher saw its process end (until a restart brings it back)
+  size_t deaths_taken_ = 0;  // lines of the deaths file already taken
+  void take_launcher_deaths();
+  // Restart faults: a dead agent whose new process is ready is alive again
+  // from the end of the fault's tick (readmit), told by a Rejoin sample.
+  bool restarts_ = false;  // the schedule has a restart
+  std::optional<dds::Topic<antsar_Rejoin>> rejoin_t_;
+  std::map<int, dds::Writer<antsar_Rejoin>> rejoin_;  // per process (first id); kept: transient_local
+  std::vector<int64_t> restart_ticks_;             // per fault: the tick a restart acted (-1: not yet)
+  std::vector<std::vector<int>> restarted_;        // per fault: the agents it brought back
+  std::vector<std::pair<int, int64_t>> comebacks_;  // (agent, tick) in order
+  void readmit(int64_t tick);
+  static constexpr double kSilenceMs = 1000;
+  // The medium: pheromone messages in, one Delivery per agent process out.
+  dds::Reader<antsar_Delivery> pher_in_;  // the agent processes' batches of messages, in the medium partition
+  // Per agent process, in its partition: each tick's view of its agents
+  // (ticks_ carries every agent, to the relay) and each tick's delivery.
+  std::vector<dds::Writer<antsar_Delivery>> deliver_;
+  uint64_t medium_in_ = 0, medium_out_ = 0, medium_bad_ = 0, deliveries_ = 0;
+  uint64_t medium_missing_ = 0, medium_unexpected_ = 0;  // expected but not there in time / not expected
+  double neighbour_sum_ = 0, sharing_sum_ = 0;
+  int64_t tick_ = 0;
+  OrdersMsg last_orders_;
+  // Facts at discovery and at closing.
+  int64_t steps_at_disc_ = 0;
+  double coverage_at_disc_ = 0;
+  std::vector<Cell> route_cells_;
+  uint64_t hovers_ = 0, bad_moves_ = 0, bad_orders_ = 0, other_run_ = 0;
+  std::string nondeterminism_;  // why the run may differ from antsar sim's ("": it does not)
+  // Samples from a writer that is no agent process's, whose ids are not
+  // its process's, or of a participant that does not hold the partition
+  // (see Senders): dropped whole.
+  Senders senders_;
+  uint64_t foreign_ = 0;
+  // Whether a valid sample of `reader` naming agent ids lo..hi came from the
+  // process that hosts them; counts it in foreign_ if not. `claim`: the
+  // sample may claim the partition for its participant (AgentStatus, the
+  // first word of every agent process).
+  template <class T>
+  bool from_owner(const dds::Reader<T>& reader, const dds::SampleInfo& info, int lo, int hi, bool claim = false) {
+    const std::optional<Senders::Sender> s = senders_.of(reader, info.publication);
+    const int per = out_.per_process;
+    if (s && s->first % per == 0 && lo >= s->first && hi < s->first + per &&
+        (claim ? senders_.claim(*s) : senders_.holds(*s)))
+      return true;
+    note_foreign(lo, hi);
+    return false;
+  }
+  void note_foreign(int lo, int hi);  // counts (and logs the first few) dropped samples
+  double discovery_seconds_ = 0;
+  Clk::time_point start_ = Clk::now(), last_progress_{}, run_start_{};
+  int64_t ticks_at_start_ = 0;
+  uint64_t msgs_at_start_ = 0;
+  std::string failure_;
+};
+
+}  // namespace antsar::emu

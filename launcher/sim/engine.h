@@ -1,0 +1,36 @@
+// The in-process engine: runs a whole scenario (search, relay, return) with
+// the world, medium, agent and relay libraries wired together directly.
+// Invariant: the result depends only on the scenario, never on the thread
+// count or timing.
+#pragma once
+
+#include <functional>
+
+#include "launcher/sim/result.h"
+#include "launcher/sim/scenario.h"
+
+namespace antsar {
+
+struct Progress {
+  int64_t tick = 0;
+  const char* phase = "";  // "search", "relay", "return", "done"
+  int searching = 0;
+  double coverage = 0.0;
+};
+
+struct RunOptions {
+  int threads = 1;
+  int64_t progress_every = 0;  // ticks between progress callbacks; 0 = never
+  std::function<void(const Progress&)> progress;
+  // Every map in its 32-bit form from the start (the exact slower path the
+  // engine otherwise takes only when the 16-bit form cannot hold a value).
+  bool wide_maps = false;
+  // The maps in plain 8 x 8 tiles, as the agent processes keep them, instead
+  // of the compact layout of the maze's open cells (storage only: the
+  // results are the same).
+  bool plain_map_layout = false;
+};
+
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});
+
+}  // namespace antsar

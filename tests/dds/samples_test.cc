@@ -1,0 +1,221 @@
+// The checks the emulation's processes make on every sample they take
+// (launcher/dds/protocol.h): a well-formed sample passes, and each
+// way of being malformed is refused on its own. tests/fuzz/fuzz_samples.cc
+// drives the same checks with generated samples.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "launcher/dds/protocol.h"
+
+namespace antsar::emu {
+namespace {
+
+constexpr int kAgents = 10, kW = 8, kH = 6;
+constexpr uint32_t kCells = kW * kH;
+
+TEST(PheromoneSample, DepositsAndCatchUpsOfTheTeamOnTheGridPass) {
+  std::vector<antsar_PheromoneEntry> one{{5, 2.0f}}, many{{0, 1.0f}, {kCells - 1, 3.0f}};
+  antsar_Pheromone m{};
+  m.sender = 3;
+  m.tick = 7;
+  m.receiver = dds::kBroadcast;
+  m.kind = dds::kPheromoneDeposit;
+  dds::borrow(m.entries, one);
+  EXPECT_TRUE(valid_pheromone(m, 7, kAgents, kCells));
+  m.kind = dds::kPheromoneCatchUp;
+  m.receiver = 9;
+  dds::borrow(m.entries, many);
+  EXPECT_TRUE(valid_pheromone(m, 7, kAgents, kCells));
+}
+
+TEST(PheromoneSample, EachMalformedFieldIsRefused) {
+  std::vector<antsar_PheromoneEntry> e{{5, 2.0f}};
+  const auto base = [&] {
+    antsar_Pheromone m{};
+    m.sender = 3;
+    m.tick = 7;
+    m.receiver = 4;
+    m.kind = dds::kPheromoneCatchUp;
+    dds::borrow(m.entries, e);
+    return m;
+  };
+  ASSERT_TRUE(valid_pheromone(base(), 7, kAgents, kCells));
+  EXPECT_FALSE(valid_pheromone(base(), 8, kAgents, kCells)) << "another tick";
+  auto m = base();
+  m.sender = kAgents;
+  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "sender outside the team";
+  m = base();
+  m.receiver = kAgents;
+  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "catch-up to no agent";
+  m = base();
+  m.kind = 2;
+  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "unknown kind";
+  m = base();
+  m.kind = dds::kPheromoneDeposit;
+  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "a deposit to one agent";
+  std::vector<antsar_PheromoneEntry> two{{1, 1.0f}, {2, 1.0f}};
+  m.receiver = dds::kBroadcast;
+  dds::borrow(m.entries, two);
+  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "a deposit of two cells";
+  for (const antsar_PheromoneEntry bad : {antsar_PheromoneEntry{kCells, 1.0f}, antsar_PheromoneEntry{1, -1.0f},
+                                          antsar_PheromoneEntry{1, std::numeric_limits<float>::infinity()},
+                                          antsar_PheromoneEntry{1, std::nanf("")}}) {
+    std::vector<antsar_PheromoneEntry> v{{0, 1.0f}, bad};
+    m = base();
+    dds::borrow(m.entries, v);
+    EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "entry cell " << bad.cell << " value " << bad.value;
+  }
+}
+
+struct OrdersSample {
+  std::vector<uint16_t> stop{1}, hold{2}, release{3}, resume{}, route{1, 2, 3}, repaired_route{1, 4, 3};
+  std::vector<uint8_t> states = std::vector<uint8_t>(kAgents, 0);
+  std::vector<antsar_RouteRepair> repairs = std::vector<antsar_RouteRepair>(1);
+  char reason[3] = "ok";
+  antsar_Orders m{};
+  OrdersSample() {
+    m.run = 42;
+    m.tick = 5;
+    m.phase = static_cast<uint8_t>(Phase::Relay);
+    m.target_agent = 2;
+    m.has_point = true;
+    m.point_x = kW - 1;
+    m.point_y = kH - 1;
+    m.reason = reason;
+    repairs[0].agent = 2;
+    repairs[0].broke = 4;
+    repairs[0].repaired = -1;
+    wire();
+  }
+  void wire() {
+    dds::borrow(m.stop, stop);
+    dds::borrow(m.hold, hold);
+    dds::borrow(m.release, release);
+    dds::borrow(m.resume, resume);
+    dds::borrow(m.route, route);
+    dds::borrow(m.states, states);
+    dds::borrow(repairs[0].route, repaired_route);
+    dds::borrow(m.repairs, repairs);
+  }
+  bool valid() { wire(); return valid_orders(m, 42, kAgents, kW, kH); }
+};
+
+TEST(OrdersSample, OrdersOfTheRunForTheTeamPass) {
+  OrdersSample o;
+  EXPECT_TRUE(o.valid());
+  o.m.has_point = false;
+  o.m.point_x = -5;  // no point: its cell is not looked at
+  EXPECT_TRUE(o.valid());
+}
+
+TEST(OrdersSample, EachMalformedFieldIsRefused) {
+  { OrdersSample o; o.m.run = 41; EXPECT_FALSE(o.valid()) << "another run"; }
+  { OrdersSample o; o.states.pop_back(); EXPECT_FALSE(o.valid()) << "a state missing"; }
+  { OrdersSample o; o.states[4] = 5; EXPECT_FALSE(o.valid()) << "no such state"; }
+  { OrdersSample o; o.m.phase = 4; EXPECT_TRUE(o.valid()) << "repair"; }
+  { OrdersSample o; o.m.phase = 5; EXPECT_FALSE(o.valid()) << "no such phase"; }
+  { OrdersSample o; o.repairs[0].agent = kAgents; EXPECT_FALSE(o.valid()) << "a repair of no agent"; }
+  { OrdersSample o; o.repairs[0].broke = -1; EXPECT_FALSE(o.valid()) << "a repair that never broke"; }
+  { OrdersSample o; o.repairs[0].repaired = -2; EXPECT_FALSE(o.valid()) << "a repair tick that cannot be"; }
+  { OrdersSample o; o.repaired_route.push_back(kAgents); EXPECT_FALSE(o.valid()) << "a repaired route outside the team"; }
+  { OrdersSample o; o.stop.push_back(kAgents); EXPECT_FALSE(o.valid()) << "stop outside the team"; }
+  { OrdersSample o; o.hold.push_back(kAgents); EXPECT_FALSE(o.valid()) << "hold outside the team"; }
+  { OrdersSample o; o.release.push_back(kAgents); EXPECT_FALSE(o.valid()) << "release outside the team"; }
+  { OrdersSample o; o.resume.push_back(kAgents); EXPECT_FALSE(o.valid()) << "resume outside the team"; }
+  { OrdersSample o; o.route.push_back(kAgents); EXPECT_FALSE(o.valid()) << "route outside the team"; }
+  { OrdersSample o; o.m.target_agent = kAgents; EXPECT_FALSE(o.valid()) << "target agent outside the team"; }
+  { OrdersSample o; o.m.target_agent = -2; EXPECT_FALSE(o.valid()) << "target agent below -1"; }
+  { OrdersSample o; o.m.point_x = kW; EXPECT_FALSE(o.valid()) << "relay point east of the grid"; }
+  { OrdersSample o; o.m.point_y = -1; EXPECT_FALSE(o.valid()) << "relay point north of the grid"; }
+}
+
+TEST(RejoinSample, OnlyARejoinOfTheProcessesAgentsOnTheGridPasses) {
+  antsar_Rejoin r{};
+  r.id = 4;
+  r.run = 42;
+  r.tick = 30;
+  r.x = kW - 1;
+  r.y = kH - 1;
+  r.energy = 12.5;
+  const auto ok = [](const antsar_Rejoin& x) { return valid_rejoin(x, 42, 3, 2, kW, kH); };  // agents 3 and 4
+  EXPECT_TRUE(ok(r));
+  { antsar_Rejoin x = r; x.run = 41; EXPECT_FALSE(ok(x)) << "another run"; }
+  { antsar_Rejoin x = r; x.id = 5; EXPECT_FALSE(ok(x)) << "another process's agent"; }
+  { antsar_Rejoin x = r; x.id = 2; EXPECT_FALSE(ok(x)) << "another process's agent"; }
+  { antsar_Rejoin x = r; x.tick = 0; EXPECT_FALSE(ok(x)) << "before the first tick"; }
+  { antsar_Rejoin x = r; x.x = kW; EXPECT_FALSE(ok(x)) << "east of the grid"; }
+  { antsar_Rejoin x = r; x.y = -1; EXPECT_FALSE(ok(x)) << "north of the grid"; }
+  { antsar_Rejoin x = r; x.energy = -1; EXPECT_FALSE(ok(x)) << "negative energy"; }
+  { antsar_Rejoin x = r; x.energy = std::nan(""); EXPECT_FALSE(ok(x)) << "no energy"; }
+  { antsar_Rejoin x = r; x.has_point = true; EXPECT_TRUE(ok(x)) << "a relay point at (0, 0)"; }
+  { antsar_Rejoin x = r; x.has_point = true; x.point_x = kW; EXPECT_FALSE(ok(x)) << "a relay point off the grid"; }
+  { antsar_Rejoin x = r; x.point_x = kW; EXPECT_TRUE(ok(x)) << "no point: its cell is not looked at"; }
+}
+
+TEST(WorldTickSample, OnlyAWholeTickOfTheProcessesAgentsOnTheGridPasses) {
+  std::vector<uint16_t> nb{0, 9}, none{};
+  std::vector<antsar_AgentTick> a(2);
+  for (int k = 0; k < 2; ++k) {
+    a[k] = antsar_AgentTick{};
+    a[k].id = static_cast<uint16_t>(4 + k);
+    a[k].x = static_cast<int16_t>(kW - 1);
+    a[k].y = static_cast<int16_t>(k);
+    a[k].done = 4;
+    a[k].open_mask = 15;
+    dds::borrow(a[k].neighbours, nb);
+    dds::borrow(a[k].newcomers, none);
+  }
+  antsar_WorldTick t{};
+  dds::borrow(t.agents, a);
+  EXPECT_TRUE(valid_world_tick(t, 4, 2, kAgents, kW, kH));
+  EXPECT_FALSE(valid_world_tick(t, 4, 3, kAgents, kW, kH)) << "an agent missing";
+  EXPECT_FALSE(valid_world_tick(t, 3, 2, kAgents, kW, kH)) << "ids not the process's";
+  a[1].x = kW;
+  EXPECT_FALSE(valid_world_tick(t, 4, 2, kAgents, kW, kH)) << "off the grid";
+  a[1].x = 0;
+  a[1].done = 5;
+  EXPECT_FALSE(valid_world_tick(t, 4, 2, kAgents, kW, kH)) << "no such move";
+  a[1].done = 0;
+  std::vector<uint16_t> stranger{kAgents};
+  dds::borrow(a[1].newcomers, stranger);
+  EXPECT_FALSE(valid_world_tick(t, 4, 2, kAgents, kW, kH)) << "a newcomer outside the team";
+}
+
+TEST(HomeReportsSample, ReportsOfTheSendersBlockAreTakenOthersRefusedWhole) {
+  ReportTable table(kAgents, 5);
+  std::vector<antsar_HomeReport> r(2);
+  r[0] = antsar_HomeReport{};
+  r[0].id = 5;
+  r[0].home_distance = 12;
+  r[1] = antsar_HomeReport{};
+  r[1].id = 6;
+  r[1].home_distance = -1;
+  r[1].has_point = true;
+  r[1].point_x = 3;
+  r[1].point_y = 2;
+  r[1].point_distance = 4;
+  antsar_HomeReports m{};
+  m.run = 42;
+  m.tick = 3;
+  m.first = 5;
+  dds::borrow(m.agents, r);
+  ASSERT_TRUE(table.take(m, 42, 3, kW, kH));
+  EXPECT_EQ(table.home_distance(5), 12);
+  EXPECT_EQ(table.home_distance(6), kUnreachable);
+  ASSERT_TRUE(table.relay_point(6).has_value());
+  EXPECT_EQ(table.relay_point(6)->cell, (Cell{3, 2}));
+  r[0].home_distance = 99;
+  r[1].id = 4;  // not in the block 5..9: the whole sample is refused
+  EXPECT_FALSE(table.take(m, 42, 4, kW, kH));
+  EXPECT_EQ(table.home_distance(5), 12) << "half applied";
+  r[1].id = 6;
+  r[1].point_x = kW;
+  EXPECT_FALSE(table.take(m, 42, 4, kW, kH)) << "a relay point off the grid";
+  EXPECT_FALSE(table.take(m, 41, 4, kW, kH)) << "another run";
+}
+
+}  // namespace
+}  // namespace antsar::emu

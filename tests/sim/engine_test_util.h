@@ -1,0 +1,32 @@
+// Checks shared by the engine tests.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include "launcher/sim/engine.h"
+#include "world/link_table.h"
+
+namespace antsar::engine_test {
+
+// The route must be real: the first agent stands on T, consecutive route
+// cells link, and the last one links to S; the cost is the sum of links.
+inline void expect_valid_route(const Scenario& s, const RunResult& r) {
+  ASSERT_TRUE(r.phase2.closed);
+  ASSERT_EQ(r.phase2.route.size(), r.phase2.route_cells.size());
+  ASSERT_FALSE(r.phase2.route.empty());
+  const Grid g = scenario_grid(s);
+  LinkTable links(g, s.radio);
+  EXPECT_EQ(r.phase2.route_cells.front(), g.target());
+  double cost = 0;
+  for (size_t k = 0; k < r.phase2.route_cells.size(); ++k) {
+    const Cell a = r.phase2.route_cells[k];
+    const Cell b = k + 1 < r.phase2.route_cells.size() ? r.phase2.route_cells[k + 1] : g.base();
+    const double c = links.cost(g.index(a), g.index(b));
+    ASSERT_GE(c, 0.0) << "route hop " << k << " does not link";
+    cost += c;
+  }
+  EXPECT_NEAR(cost, r.phase2.cost, 1e-9);
+  EXPECT_EQ(r.phase2.hops, static_cast<int>(r.phase2.route.size()));
+}
+
+}  // namespace antsar::engine_test
