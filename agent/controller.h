@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "agent/energy.h"
@@ -100,23 +101,6 @@ class AgentController {
   // entry than peers). Equivalent to calling catch_up() per peer.
   void catch_up(std::span<const int> peers, uint32_t tick, std::vector<PheromoneEntry>& payloads,
                 std::vector<uint32_t>& starts);
-  // The same exchange seen from the receiving side, without a payload:
-  // offers the catch-up with `peer` to
-  // the peer's `inbox` (PheromoneMap::offer_since), returns its size in
-  // entries and records this tick as that exchange.
-  int catch_up_into(int peer, uint32_t tick, PheromoneInbox& inbox);
-  // The same for a pair whose exchange record the caller keeps (the
-  // in-process engine keeps them by receiver, where its loop reads them):
-  // `cursor` is the stamp of the pair's last catch-up (0: never) and is set
-  // to this tick's. The agent's own records are neither read nor written.
-  int catch_up_kept(uint32_t& cursor, uint32_t tick, PheromoneInbox& inbox) const;
-  // Merges everything offered to `inbox` during tick `tick` and empties it.
-  void take(PheromoneInbox& inbox, uint32_t tick) { map_.take(inbox, merge_stamp(tick)); }
-  // Merges one deposit heard during tick `tick`: a cell of the map and a
-  // value (none if <= 0), both known good (the engine's own record).
-  void hear(uint32_t cell, float value, uint32_t tick) {
-    if (value > 0.0f) map_.merge(static_cast<int>(cell), value, merge_stamp(tick));
-  }
   // Merges entries received during tick `tick`. Entries naming cells outside
   // the map are ignored; returns how many were ignored.
   int receive(std::span<const PheromoneEntry> entries, uint32_t tick);
@@ -153,6 +137,13 @@ class AgentController {
   bool release(Cell here);
 
  private:
+  friend struct InProcessExchange;
+  int catch_up_into(int peer, uint32_t tick, PheromoneInbox& inbox);
+  int catch_up_kept(uint32_t& cursor, uint32_t tick, PheromoneInbox& inbox) const;
+  void take(PheromoneInbox& inbox, uint32_t tick) { map_.take(inbox, merge_stamp(tick)); }
+  void hear(uint32_t cell, float value, uint32_t tick) {
+    if (value > 0.0f) map_.merge(static_cast<int>(cell), value, merge_stamp(tick));
+  }
   std::optional<Dir> toward_point(const Sense& here);
   // The model's draw in general, and where the weight is 1 / (c + n)^2
   // (iAA, iAA-B with alpha 2 and no cap: SPEC's defaults) the same draw
@@ -190,6 +181,35 @@ class AgentController {
   mutable bool point_cached_ = false;
   mutable uint64_t point_cache_version_ = 0;
   mutable Cell point_cache_pos_;
+};
+
+// The in-process engine's fast path into the exchange of SPEC section 3,
+// kept out of the controller's own API: no payload is built, a sender's
+// catch-up goes straight into the receiver's inbox and the engine may keep
+// each pair's exchange record itself. The outcome equals catch_up() and
+// receive() (the agent processes' way) to the bit (tests/agent).
+struct InProcessExchange {
+  // Offers the sender's catch-up with `peer` to the peer's `inbox`
+  // (PheromoneMap::offer_since), returns its size in entries and records
+  // this tick as that exchange in the sender.
+  static int offer(AgentController& sender, int peer, uint32_t tick, PheromoneInbox& inbox) {
+    return sender.catch_up_into(peer, tick, inbox);
+  }
+  // The same for a pair whose exchange record the caller keeps (the engine
+  // keeps them by receiver, where its loop reads them): `cursor` is the
+  // stamp of the pair's last catch-up (0: never) and is set to this tick's.
+  // The sender's own records are neither read nor written.
+  static int offer_kept(const AgentController& sender, uint32_t& cursor, uint32_t tick, PheromoneInbox& inbox) {
+    return sender.catch_up_kept(cursor, tick, inbox);
+  }
+  // Merges everything offered to `inbox` during tick `tick` into the
+  // receiver's map and empties it.
+  static void take(AgentController& receiver, PheromoneInbox& inbox, uint32_t tick) { receiver.take(inbox, tick); }
+  // Merges one deposit heard during tick `tick`: a cell of the map and a
+  // value (none if <= 0), both known good (the engine's own record).
+  static void hear(AgentController& receiver, uint32_t cell, float value, uint32_t tick) {
+    receiver.hear(cell, value, tick);
+  }
 };
 
 }  // namespace antsar

@@ -54,8 +54,7 @@ void write_orders(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, con
     repairs.push_back(x);
   }
   dds::borrow(msg.repairs, repairs);
-  const std::string reason = m.reason();
-  dds::borrow(msg.reason, reason);
+  msg.end = static_cast<uint8_t>(m.end_reason());
   msg.reports_rejected = reports_rejected;
   msg.reports_missing = reports_missing;
   msg.has_point = o.relay_point.has_value();
@@ -88,7 +87,7 @@ OrdersMsg orders_from_idl(const antsar_Orders& m) {
   o.stopped = m.stopped;
   o.route = ints(m.route);
   o.route_cost = m.route_cost;
-  o.reason = m.reason ? m.reason : "";
+  o.end = static_cast<MissionEnd>(m.end);  // valid_orders(): a MissionEnd
   if (m.has_point) o.orders.relay_point = Cell{m.point_x, m.point_y};
   o.reports_rejected = m.reports_rejected;
   o.reports_missing = m.reports_missing;
@@ -119,7 +118,8 @@ bool valid_rejoin(const antsar_Rejoin& r, uint64_t run, int first, int count, in
 }
 
 bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, int height) {
-  if (m.run != run || m.states._length != static_cast<uint32_t>(agents) || m.phase > static_cast<uint8_t>(Phase::Repair))
+  if (m.run != run || m.states._length != static_cast<uint32_t>(agents) || m.phase > static_cast<uint8_t>(Phase::Repair) ||
+      m.end > static_cast<uint8_t>(MissionEnd::MaxTicksBeforeReturn))
     return false;
   for (uint8_t st : dds::view(m.states))
     if (st > static_cast<uint8_t>(AgentState::Home)) return false;

@@ -80,7 +80,7 @@ struct OrdersMsg {
   int stopped = 0;
   std::vector<int> route;
   double route_cost = 0;
-  std::string reason;
+  MissionEnd end = MissionEnd::Running;
   uint64_t reports_rejected = 0, reports_missing = 0;
   std::vector<RouteRepair> repairs;
 };

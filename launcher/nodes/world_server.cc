@@ -534,8 +534,8 @@ RunResult WorldServer::assemble(int64_t ticks) {
   const OrdersMsg& o = last_orders_;
   auto energy_of = [&](int i) { return reports_in_[i].have ? reports_in_[i].r.energy : last_energy_[i]; };
   r.ticks = ticks;
-  r.reason = failure_.empty() ? o.reason : failure_;
-  r.ok = r.reason == "ok";
+  r.reason = failure_.empty() ? mission_end_text(o.end) : failure_;
+  r.ok = failure_.empty() && o.end == MissionEnd::Ok;
   if (o.discovery_tick >= 0) {
     r.found = true;
     r.phase1.ticks = o.discovery_tick;

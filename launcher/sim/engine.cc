@@ -238,7 +238,7 @@ void Engine::share(uint32_t tick) {
     }
     int64_t b = 0;
     uint32_t* row = cursors_.data() + static_cast<size_t>(j) * n();
-    for (int i : medium_.newcomers(j)) b += message_bytes(team_[i].catch_up_kept(row[i], tick, inbox));
+    for (int i : medium_.newcomers(j)) b += message_bytes(InProcessExchange::offer_kept(team_[i], row[i], tick, inbox));
     sizes_[j] = b;
   });
   int64_t sent = 0, bytes = 0;
@@ -250,12 +250,12 @@ void Engine::share(uint32_t tick) {
   for_each_agent(static_cast<int>(order_.size()), options_.threads, [&](int k) {
     const int j = order_[k].second;
     AgentController& a = team_[j];
-    a.take(inbox_[j], tick);
+    InProcessExchange::take(a, inbox_[j], tick);
     // The deposits heard, from this tick's record of them (the maps have
     // been read): only occupied cells in range can have one.
     for (int c : medium_.occupied_in_range(j)) {
       const CellDeposits& d = deposits_[c];
-      a.hear(static_cast<uint32_t>(c), d.agent == j ? d.second : d.first, tick);  // never one's own deposit
+      InProcessExchange::hear(a, static_cast<uint32_t>(c), d.agent == j ? d.second : d.first, tick);  // never one's own deposit
     }
   });
   for (int c : deposit_cells_) deposits_[c] = CellDeposits{};
@@ -352,7 +352,7 @@ RunResult Engine::run() {
   }
   r_.ticks = tick;
   r_.reason = everyone_gone ? "every agent is gone" : mission_.reason();
-  r_.ok = r_.reason == "ok";
+  r_.ok = !everyone_gone && mission_.end_reason() == MissionEnd::Ok;
   if (r_.phase2.closed) {
     r_.ret.ticks = tick - mission_.closed_tick();
     for (int i = 0; i < n(); ++i) {

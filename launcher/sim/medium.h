@@ -21,6 +21,8 @@ namespace antsar {
 
 class Medium {
  public:
+  // Keeps a pointer to `links`, which must outlive the medium (or its next
+  // relink()).
   Medium(const LinkTable& links, int agents);
 
   // From the next update on, links come from `links` (a table of the same

@@ -7,6 +7,21 @@
 
 namespace antsar {
 
+const char* mission_end_text(MissionEnd e) {
+  switch (e) {
+    case MissionEnd::Running: return "";
+    case MissionEnd::Ok: return "ok";
+    case MissionEnd::RouteNotRepaired: return "the route broke and could not be repaired";
+    case MissionEnd::NotEnoughAgents: return "not enough agents to close the chain";
+    case MissionEnd::MaxRelayTicks: return "max_relay_ticks reached before the chain closed";
+    case MissionEnd::MaxTicksBeforeDiscovery: return "max_ticks reached before discovery";
+    case MissionEnd::MaxTicksBeforeClosure: return "max_ticks reached before the chain closed";
+    case MissionEnd::MaxTicksRouteBroken: return "max_ticks reached with the route broken";
+    case MissionEnd::MaxTicksBeforeReturn: return "max_ticks reached before every agent returned";
+  }
+  return "?";
+}
+
 const char* phase_name(Phase p) {
   switch (p) {
     case Phase::Search: return "search";
@@ -225,34 +240,34 @@ Orders Mission::after_tick(int64_t tick, std::span<const Cell> positions, const 
   return orders;
 }
 
-void Mission::end(int64_t tick, std::string reason) {
+void Mission::end(int64_t tick, MissionEnd why) {
   phase_ = Phase::Done;
   done_tick_ = tick;
-  reason_ = std::move(reason);
+  end_ = why;
 }
 
 void Mission::settle(int64_t tick, const std::vector<bool>& alive) {
   if (discovery_tick_ >= 0 &&
       (limits_.last == Phase::Search || (limits_.last == Phase::Relay && closed_tick_ >= 0)))
-    return end(tick, "ok");  // the last phase asked for is reached
+    return end(tick, MissionEnd::Ok);  // the last phase asked for is reached
   if (phase_ == Phase::Return || phase_ == Phase::Repair) {
     bool all_home = true;
     for (int a = 0; a < agents_; ++a)
       if (alive[a] && (states_[a] == AgentState::Returning || states_[a] == AgentState::Searching)) all_home = false;
-    if (all_home) return end(tick, phase_ == Phase::Return ? "ok" : "the route broke and could not be repaired");
+    if (all_home) return end(tick, phase_ == Phase::Return ? MissionEnd::Ok : MissionEnd::RouteNotRepaired);
   }
   if (phase_ == Phase::Relay) {
     bool moving = false;
     for (int a = 0; a < agents_ && !moving; ++a) moving = alive[a] && states_[a] == AgentState::Searching;
-    if (!moving) return end(tick, "not enough agents to close the chain");
+    if (!moving) return end(tick, MissionEnd::NotEnoughAgents);
     if (limits_.max_relay_ticks > 0 && tick - discovery_tick_ >= limits_.max_relay_ticks)
-      return end(tick, "max_relay_ticks reached before the chain closed");
+      return end(tick, MissionEnd::MaxRelayTicks);
   }
   if (tick >= limits_.max_ticks) {
-    if (phase_ == Phase::Search) return end(tick, "max_ticks reached before discovery");
-    if (phase_ == Phase::Relay) return end(tick, "max_ticks reached before the chain closed");
-    if (phase_ == Phase::Repair) return end(tick, "max_ticks reached with the route broken");
-    return end(tick, "max_ticks reached before every agent returned");
+    if (phase_ == Phase::Search) return end(tick, MissionEnd::MaxTicksBeforeDiscovery);
+    if (phase_ == Phase::Relay) return end(tick, MissionEnd::MaxTicksBeforeClosure);
+    if (phase_ == Phase::Repair) return end(tick, MissionEnd::MaxTicksRouteBroken);
+    return end(tick, MissionEnd::MaxTicksBeforeReturn);
   }
 }
 

@@ -27,6 +27,21 @@ const char* phase_name(Phase p);
 // "search" -> Search, "relay" -> Relay, anything else -> Return.
 Phase last_phase(const std::string& stop_after);
 
+// Why a mission ended (its phase Done): the mission was done, or how it
+// failed. The text (mission_end_text) is what the result JSON says.
+enum class MissionEnd : uint8_t {
+  Running,                   // not ended
+  Ok,                        // the last phase asked for was reached
+  RouteNotRepaired,          // every agent home with the route still broken
+  NotEnoughAgents,           // Phase II with no searching agent left
+  MaxRelayTicks,             // Phase II past max_relay_ticks
+  MaxTicksBeforeDiscovery,   // max_ticks in Phase I
+  MaxTicksBeforeClosure,     // max_ticks in Phase II
+  MaxTicksRouteBroken,       // max_ticks in a repair
+  MaxTicksBeforeReturn,      // max_ticks with agents still flying home
+};
+const char* mission_end_text(MissionEnd e);
+
 struct Orders {
   std::vector<int> stop;     // agents to stop (in order)
   std::vector<int> hold;     // route agents: hold position
@@ -54,6 +69,8 @@ struct MissionLimits {
 
 class Mission {
  public:
+  // Keeps a pointer to `links`, which must outlive the mission (or its next
+  // relink()).
   Mission(const LinkTable& links, Cell base, Cell target, int agents, MissionLimits limits = {}, RelayRules rules = {});
 
   // After tick `tick`'s moves and sharing: true positions, who is alive and
@@ -75,7 +92,9 @@ class Mission {
 
   const std::vector<AgentState>& states() const { return states_; }
   Phase phase() const { return phase_; }
-  const std::string& reason() const { return reason_; }
+  MissionEnd end_reason() const { return end_; }
+  // mission_end_text(end_reason()): "" while running, "ok", or why it failed.
+  const char* reason() const { return mission_end_text(end_); }
   int64_t discovery_tick() const { return discovery_tick_; }
   int64_t closed_tick() const { return closed_tick_; }
   int64_t done_tick() const { return done_tick_; }
@@ -106,7 +125,7 @@ class Mission {
   void release(int agent, Orders& orders);
   void close(int64_t tick, Orders& orders);
   void settle(int64_t tick, const std::vector<bool>& alive);
-  void end(int64_t tick, std::string reason);
+  void end(int64_t tick, MissionEnd why);
 
   const LinkTable* links_;
   Cell base_, target_;
@@ -117,7 +136,7 @@ class Mission {
   ChainBuilder chain_;
   std::vector<AgentState> states_;
   std::vector<bool> dead_;
-  std::string reason_;
+  MissionEnd end_ = MissionEnd::Running;
   int64_t discovery_tick_ = -1, closed_tick_ = -1, done_tick_ = -1;
   std::vector<RouteRepair> repairs_;
   int64_t repair_progress_ = -1;  // the repair's first tick, then its last stop

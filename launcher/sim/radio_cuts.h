@@ -20,8 +20,11 @@ namespace antsar {
 
 class RadioCuts {
  public:
+  // Keeps a pointer to `links` (the uncut table), which must outlive it;
+  // the cut tables it makes are its own.
   RadioCuts(const LinkTable& links, const std::vector<FaultSpec>& faults);
-  // The links of tick `tick`.
+  // The links of tick `tick`: `links`, or a cut table that lives as long as
+  // this RadioCuts.
   const LinkTable& at(int64_t tick);
   bool any() const { return !cuts_.empty(); }
 

@@ -33,7 +33,8 @@ std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, cons
 // its own map): how both engines' agents compute what they report.
 class ControllerReports : public AgentReports {
  public:
-  // agent(id) gives the controller of agent `id` (nullptr: not here).
+  // agent(id) gives the controller of agent `id` (nullptr: not here); the
+  // controllers it gives must outlive their use here.
   explicit ControllerReports(std::function<AgentController*(int)> agent) : agent_(std::move(agent)) {}
   int home_distance(int id) const override;
   std::optional<Point> relay_point(int id) const override;

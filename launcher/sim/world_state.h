@@ -14,7 +14,8 @@ namespace antsar {
 
 class WorldState {
  public:
-  // All agents start at the grid's base.
+  // All agents start at the grid's base. Keeps a pointer to `grid`, which
+  // must outlive it; `beacon` is read here only.
   WorldState(const Grid& grid, const Eigen::ArrayXXd& beacon, int agents);
 
   const Grid& grid() const { return *grid_; }

@@ -504,10 +504,10 @@ TEST(Controller, CatchUpIntoAnInboxEqualsReceivingTheCatchUp) {
     receiver_b.moved(Dir::Stay, c, t);
     std::vector<PheromoneEntry> payload;
     sender_a.catch_up(2, t, payload);
-    const int size = sender_b.catch_up_into(2, t, inbox);
+    const int size = InProcessExchange::offer(sender_b, 2, t, inbox);
     EXPECT_EQ(size, static_cast<int>(payload.size())) << "tick " << t;
     receiver_a.receive(payload, t);
-    receiver_b.take(inbox, t);
+    InProcessExchange::take(receiver_b, inbox, t);
     EXPECT_TRUE(inbox.empty());
     ASSERT_EQ(receiver_a.map().values(), receiver_b.map().values()) << "tick " << t;
     std::vector<PheromoneEntry> la, lb;
@@ -522,16 +522,16 @@ TEST(Controller, CatchUpIntoAnInboxEqualsReceivingTheCatchUp) {
   // stamp, so both send it at the next exchange, and then nothing.
   std::vector<PheromoneEntry> payload;
   sender_a.catch_up(2, 16, payload);
-  EXPECT_EQ(sender_b.catch_up_into(2, 16, inbox), static_cast<int>(payload.size()));
+  EXPECT_EQ(InProcessExchange::offer(sender_b, 2, 16, inbox), static_cast<int>(payload.size()));
   EXPECT_EQ(payload.size(), 1u);
-  receiver_b.take(inbox, 16);
+  InProcessExchange::take(receiver_b, inbox, 16);
   payload.clear();
   sender_a.catch_up(2, 17, payload);
   EXPECT_TRUE(payload.empty());
-  EXPECT_EQ(sender_b.catch_up_into(2, 17, inbox), 0);
+  EXPECT_EQ(InProcessExchange::offer(sender_b, 2, 17, inbox), 0);
   // Peers outside the team: nothing, and no crash.
-  EXPECT_EQ(sender_b.catch_up_into(-1, 16, inbox), 0);
-  EXPECT_EQ(sender_b.catch_up_into(4, 16, inbox), 0);
+  EXPECT_EQ(InProcessExchange::offer(sender_b, -1, 16, inbox), 0);
+  EXPECT_EQ(InProcessExchange::offer(sender_b, 4, 16, inbox), 0);
 }
 
 TEST(Controller, ReceiveMergesByMaxAndCountsIgnored) {

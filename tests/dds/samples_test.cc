@@ -74,7 +74,6 @@ struct OrdersSample {
   std::vector<uint16_t> stop{1}, hold{2}, release{3}, resume{}, route{1, 2, 3}, repaired_route{1, 4, 3};
   std::vector<uint8_t> states = std::vector<uint8_t>(kAgents, 0);
   std::vector<antsar_RouteRepair> repairs = std::vector<antsar_RouteRepair>(1);
-  char reason[3] = "ok";
   antsar_Orders m{};
   OrdersSample() {
     m.run = 42;
@@ -84,7 +83,7 @@ struct OrdersSample {
     m.has_point = true;
     m.point_x = kW - 1;
     m.point_y = kH - 1;
-    m.reason = reason;
+    m.end = static_cast<uint8_t>(MissionEnd::Ok);
     repairs[0].agent = 2;
     repairs[0].broke = 4;
     repairs[0].repaired = -1;
@@ -117,6 +116,8 @@ TEST(OrdersSample, EachMalformedFieldIsRefused) {
   { OrdersSample o; o.states[4] = 5; EXPECT_FALSE(o.valid()) << "no such state"; }
   { OrdersSample o; o.m.phase = 4; EXPECT_TRUE(o.valid()) << "repair"; }
   { OrdersSample o; o.m.phase = 5; EXPECT_FALSE(o.valid()) << "no such phase"; }
+  { OrdersSample o; o.m.end = static_cast<uint8_t>(MissionEnd::MaxTicksBeforeReturn); EXPECT_TRUE(o.valid()) << "last end"; }
+  { OrdersSample o; o.m.end = static_cast<uint8_t>(MissionEnd::MaxTicksBeforeReturn) + 1; EXPECT_FALSE(o.valid()) << "no such end"; }
   { OrdersSample o; o.repairs[0].agent = kAgents; EXPECT_FALSE(o.valid()) << "a repair of no agent"; }
   { OrdersSample o; o.repairs[0].broke = -1; EXPECT_FALSE(o.valid()) << "a repair that never broke"; }
   { OrdersSample o; o.repairs[0].repaired = -2; EXPECT_FALSE(o.valid()) << "a repair tick that cannot be"; }

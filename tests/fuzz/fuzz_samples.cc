@@ -136,8 +136,7 @@ void orders(FuzzedDataProvider& in, int agents, int width, int height) {
   m.has_point = in.ConsumeBool();
   m.point_x = in.ConsumeIntegralInRange<int16_t>(-1, static_cast<int16_t>(width));
   m.point_y = in.ConsumeIntegralInRange<int16_t>(-1, static_cast<int16_t>(height));
-  char reason[] = "ok";
-  m.reason = reason;
+  m.end = in.ConsumeIntegralInRange<uint8_t>(0, 10);
   std::vector<std::vector<uint16_t>> repair_routes(in.ConsumeIntegralInRange(0, 3));
   std::vector<antsar_RouteRepair> repairs(repair_routes.size());
   for (size_t k = 0; k < repairs.size(); ++k) {
