@@ -1,5 +1,7 @@
 #include "launcher/sim/world_state.h"
 
+#include <algorithm>
+
 namespace antsar {
 
 WorldState::WorldState(const Grid& grid, const Eigen::ArrayXXd& beacon, int agents)
