@@ -28,6 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "launcher/process/child_process.h"
+#include "launcher/process/domain_claim.h"
 #include "launcher/process/exit_codes.h"
 #include "launcher/process/network.h"
 #include "launcher/sim/scenario_options.h"
@@ -131,53 +132,6 @@ struct AgentAtTick {
 // nullopt unless both are whole numbers, the agent 0..65535 and the tick >= 1.
 std::optional<AgentAtTick> parse_agent_at_tick(const std::string& v);
 
-struct Child {
-  std::string name;
-  pid_t pid = -1;
-  int first = -1, last = -1;  // the agent ids of an agent process
-  int status = 0;
-  bool done = false;
-  rusage usage{};
-  std::string log;  // where its output goes ("": our stderr)
-  std::vector<std::string> args;  // an agent process's command line (a restart starts it again)
-  bool reap(int flags) {
-    if (!done && wait4(pid, &status, flags, &usage) == pid) done = true;
-    return done;
-  }
-  // Whether it has ended, looked at without reaping it (the supervision
-  // loop reaps and reports it).
-  bool ended() const {
-    siginfo_t info{};
-    return done || (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid);
-  }
-};
-
-// Waits until `file` exists (the child's participant is up): false if the
-// child ended first, Ctrl-C came or `ms` passed.
-bool await_ready(const Child& c, const std::string& file, int ms) {
-  const auto deadline = Clock::now() + std::chrono::milliseconds(ms);
-  while (!fs::exists(file)) {
-    if (c.ended() || g_stop || Clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return true;
-}
-
-void end_children(std::vector<Child>& kids, std::chrono::milliseconds grace) {
-  for (auto& c : kids)
-    if (!c.done) kill(c.pid, SIGTERM);
-  const auto deadline = Clock::now() + grace;
-  auto reap = [&] {
-    bool all = true;
-    for (auto& c : kids) all = c.reap(WNOHANG) && all;
-    return all;
-  };
-  while (!reap() && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  for (auto& c : kids)
-    if (!c.done) kill(c.pid, SIGKILL);
-  for (auto& c : kids) c.reap(0);
-}
-
 // Adds what only the launcher sees (the children's CPU time and peak RSS) to
 // the result JSON under emulation.launcher.
 void add_process_figures(const std::string& json_file, const std::vector<Child>& kids, double wall) {
@@ -214,88 +168,6 @@ void add_process_figures(const std::string& json_file, const std::vector<Child>&
   std::ofstream(json_file) << j.dump(2) << "\n";
 }
 
-std::string describe(int status) {
-  if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status));
-  return "?";
-}
-
-// What follows `marker` on the last line of file `path` that holds it (""
-// if none): a child's own last word in its log.
-std::string last_said(const std::string& path, const std::string& marker) {
-  std::ifstream log(path);
-  std::string said;
-  for (std::string line; std::getline(log, line);)
-    if (const auto at = line.find(marker); at != std::string::npos) said = line.substr(at + marker.size());
-  return said;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
-
-// A DDS domain held for one run: an exclusive lock on
-// /tmp/antsar-domain-N.lock, which the kernel drops when this process ends
-// however it ends, so two runs on one host never share a domain.
-class DomainClaim {
- public:
-  DomainClaim() = default;
-  DomainClaim(const DomainClaim&) = delete;
-  DomainClaim& operator=(const DomainClaim&) = delete;
-  ~DomainClaim() {
-    if (fd_ >= 0) close(fd_);
-  }
-  // Claims `domain`; false if another run holds it (its pid in *holder).
-  bool claim(int domain, std::string* holder) {
-    const std::string path = "/tmp/antsar-domain-" + std::to_string(domain) + ".lock";
-    int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd < 0) fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);  // another user's file: lock it read-only
-    if (fd < 0) {
-      *holder = "unknown (cannot open " + path + ")";
-      return false;
-    }
-    if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
-      char buf[32] = {};
-      const ssize_t n = pread(fd, buf, sizeof buf - 1, 0);
-      *holder = n > 0 ? std::string(buf, static_cast<size_t>(n)) : "unknown";
-      close(fd);
-      return false;
-    }
-    const std::string me = std::to_string(getpid());
-    if (ftruncate(fd, 0) == 0 && pwrite(fd, me.data(), me.size(), 0) < 0) {
-      // the pid is only for the message of a clashing run
-    }
-    fd_ = fd;
-    domain_ = domain;
-    return true;
-  }
-  int domain() const { return domain_; }
-
- private:
-  int fd_ = -1;
-  int domain_ = -1;
-};
-
-// The run's domain: the one asked for (an error if another run on this host
-// holds it), else the first free one from 1 + pid % 200 on.
-void claim_domain(DomainClaim& claim, int requested) {
-  std::string holder;
-  if (requested >= 0) {
-    if (!claim.claim(requested, &holder))
-      throw std::invalid_argument("--domain " + std::to_string(requested) +
-                                  ": another antsar run on this host is using it (pid " + holder +
-                                  "); two runs on one domain would hear each other");
-    return;
-  }
-  const int start = static_cast<int>(getpid() % 200);
-  for (int k = 0; k < 200; ++k)
-    if (claim.claim(1 + (start + k) % 200, &holder)) return;
-  throw std::runtime_error("every DDS domain 1..200 is held by another antsar run on this host");
-}
-
 std::optional<AgentAtTick> parse_agent_at_tick(const std::string& v) {
   const auto at = v.find('@');
   if (at == std::string::npos) return std::nullopt;
@@ -308,163 +180,19 @@ std::optional<AgentAtTick> parse_agent_at_tick(const std::string& v) {
   return f;
 }
 
-int run_emulation(const Scenario& scenario, const RunSettings& rs) {
-  (void)scenario_grid(scenario);  // a bad maze or cell fails here, with its reason
-  // Faults name agents and ticks of this run: parsed and checked once,
-  // before anything starts.
-  // `unit` names the number after @: a TICK (within max_ticks) or MS.
-  const auto faults_of = [&](const std::vector<std::string>& list, const char* flag, const char* unit = "TICK") {
-    const bool ticks = std::string(unit) == "TICK";
-    std::vector<AgentAtTick> out;
-    for (const std::string& c : list) {
-      const auto f = parse_agent_at_tick(c);
-      if (!f) throw std::invalid_argument(std::string(flag) + ": expected AGENT@" + unit + ", got '" + c + "'");
-      if (f->agent >= scenario.agents)
-        throw std::invalid_argument(std::string(flag) + " " + c + ": no agent " + std::to_string(f->agent) + " in a team of " +
-                                    std::to_string(scenario.agents) + " (ids 0.." + std::to_string(scenario.agents - 1) + ")");
-      if (ticks && f->tick > scenario.max_ticks)
-        throw std::invalid_argument(std::string(flag) + " " + c + ": tick " + std::to_string(f->tick) +
-                                    " is past max_ticks " + std::to_string(scenario.max_ticks));
-      out.push_back(*f);
-    }
-    return out;
-  };
-  const std::vector<AgentAtTick> crashes = faults_of(rs.crashes, "--crash"), stalls = faults_of(rs.stalls, "--stall");
-  const std::vector<AgentAtTick> late = faults_of(rs.late, "--late-start", "MS");  // (agent, milliseconds)
-  const int agents = scenario.agents;
-  const int per = std::max(1, rs.per_process);
-  const int processes = (agents + per - 1) / per;
-  // Several agents per process mean few participants but large Delivery
-  // samples: a short heartbeat repairs their lost fragments sooner (600
-  // agents in 30 processes: 1.5 -> 4.7 ticks/s), while one process per agent
-  // discovers faster with the shipped 500 ms (100 processes: 5.8 vs 9.3 s).
-  // Under --dds-loss the configuration's own fast repair (1 ms) is faster.
-  const int heartbeat_ms = rs.heartbeat_ms > 0 ? rs.heartbeat_ms : (per > 1 && rs.dds_loss == 0 ? 50 : 0);
-  // Every identity the run needs, checked before anything starts: a bad one
-  // names its process, file and reason, and nothing runs.
-  std::string secure_dir;
-  if (!rs.secure.empty()) {
-    secure_dir = fs::absolute(rs.secure).string();
-    const auto now = static_cast<int64_t>(std::time(nullptr));
-    const auto check = [&](const std::string& process, const std::string& identity) {
-      try {
-        security::check_files(security::files_of(secure_dir, identity), now);
-      } catch (const security::PkiError& e) {
-        throw std::invalid_argument("--secure: the " + process + " cannot join: " + e.what());
-      }
-    };
-    check("world", "world");
-    check("relay", "relay");
-    for (int first = 0; first < agents; first += per)
-      check("agent process " + std::to_string(first) + "-" + std::to_string(std::min(agents, first + per) - 1),
-            security::agent_identity_in(secure_dir, first));
-  }
-  const Roles roles = parse_roles(rs.roles, agents, per);
-  if (!roles.all && (rs.domain < 0 || rs.run_id == 0))
-    throw std::invalid_argument("--roles " + rs.roles +
-                                ": a run split over launchers needs the same --domain and --run-id in every one");
-  if (rs.dry_run) {
-    // What this launcher would start; the interface is the host's where it
-    // will run (a container's, a node's), so it is not looked up here.
-    std::string parts;
-    if (roles.world) parts += "world, ";
-    if (roles.relay) parts += "relay, ";
-    if (roles.agents_lo <= roles.agents_hi)
-      parts += "agents " + std::to_string(roles.agents_lo) + "-" + std::to_string(roles.agents_hi) + " (" +
-               std::to_string((roles.agents_hi - roles.agents_lo) / per + 1) + " processes), ";
-    if (parts.size() >= 2) parts.resize(parts.size() - 2);  // the last ", "
-    std::printf("antsar run --dry-run: would start %s of a run of %d agents in %d processes; domain %s; run id %s; "
-                "interface %s; %s discovery%s%s\n",
-                parts.empty() ? "nothing" : parts.c_str(), agents, processes,
-                rs.domain < 0 ? "the first free one" : std::to_string(rs.domain).c_str(),
-                rs.run_id == 0 ? "its own" : std::to_string(rs.run_id).c_str(), rs.interface_name.c_str(),
-                rs.discovery.c_str(), rs.peers.empty() ? "" : ", hubs asked at ", rs.peers.c_str());
-    return 0;
-  }
-  const std::string address = ipv4_of_interface(rs.interface_name);  // throws, naming the interfaces there are
-  const pid_t me = getpid();
-  // The launcher of the world holds the domain for the run; one that starts
-  // only agents or the relay joins it (on this host or another).
-  DomainClaim claim;
-  int domain = rs.domain;
-  if (roles.world) {
-    claim_domain(claim, rs.domain);
-    domain = claim.domain();
-  }
-  const uint64_t run_id = rs.run_id != 0 ? rs.run_id
-                                         : (static_cast<uint64_t>(me) << 32) ^
-                                               static_cast<uint64_t>(Clock::now().time_since_epoch().count());
+// One launcher's part of an emulation run, from its checks to its exit code:
+// every check is made before anything starts (faults, identities, roles);
+// then the run folder, the processes in stages (world, relay, agents), the
+// watch over them (deaths told to the world, restarts, deadlines) and the
+// ending (every child ended, the result or the reason, the folder).
+class Launch {
+ public:
+  // Checks the run (throws std::invalid_argument naming the flag).
+  Launch(const Scenario& scenario, const RunSettings& rs);
+  // Starts the run's processes, watches them and returns the exit code.
+  int run();
 
-  char tmpl[] = "/tmp/antsar-run-XXXXXX";
-  const char* dir_c = mkdtemp(tmpl);
-  if (!dir_c) throw std::runtime_error("cannot create a run folder in /tmp");
-  const std::string dir = dir_c;
-  const std::string scenario_file = dir + "/scenario.toml";
-  write_text_file(scenario_file, scenario_toml(scenario));
-  const std::string json_file = rs.json.empty() || rs.json == "-" ? dir + "/result.json" : rs.json;
-  const std::string summary_file = dir + "/summary.txt";
-  const std::string logs = rs.log_dir.empty() ? dir : rs.log_dir;
-  if (!rs.log_dir.empty()) fs::create_directories(rs.log_dir);
-
-  const std::string bin = self_dir();
-  std::vector<std::string> common = {"--scenario", scenario_file, "--domain", std::to_string(domain),
-                                     "--run", std::to_string(run_id), "--clock", rs.clock,
-                                     "--tick-ms", std::to_string(rs.tick_ms), "--timeout-ms",
-                                     std::to_string(rs.timeout_ms), "--startup-ms", std::to_string(rs.startup_ms),
-                                     "--dds-loss", std::to_string(rs.dds_loss), "--parent-pid", std::to_string(me),
-                                     "--processes", std::to_string(processes), "--heartbeat-ms",
-                                     std::to_string(heartbeat_ms), "--discovery", rs.discovery};
-  if (!secure_dir.empty()) common.insert(common.end(), {"--secure", secure_dir});
-  common.insert(common.end(), {"--interface", rs.interface_name});
-  if (!rs.peers.empty()) common.insert(common.end(), {"--hub-address", rs.peers});
-  // Never by accident: a run off loopback says so first, quiet or not.
-  if (rs.interface_name != "lo")
-    std::fprintf(stderr, "antsar run: DDS on interface %s (%s), not loopback; %s discovery%s%s\n",
-                 rs.interface_name.c_str(), address.c_str(), rs.discovery.c_str(),
-                 rs.discovery == "star" ? ", hubs asked at " : "",
-                 rs.discovery == "star" ? (rs.peers.empty() ? address : rs.peers).c_str() : "");
-  auto with = [&](std::string exe, std::vector<std::string> extra) {
-    std::vector<std::string> a = {bin + "/" + exe};
-    a.insert(a.end(), common.begin(), common.end());
-    a.insert(a.end(), extra.begin(), extra.end());
-    return a;
-  };
-
-  // Cyclone runs ~6 threads a process and glibc gives each its own malloc
-  // arena; one arena keeps an agent process about 1 MB smaller.
-  setenv("MALLOC_ARENA_MAX", "1", /*overwrite=*/0);
-
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  sigaction(SIGHUP, &sa, nullptr);
-
-  std::vector<Child> kids;
-  // An agent process that ends is written here ("first last") and the world
-  // told by SIGUSR1: what the launcher sees is authoritative.
-  const std::string deaths_file = dir + "/deaths";
-  std::vector<std::string> wargs = {"--json", json_file, "--summary", summary_file, "--agents-per-process",
-                                    std::to_string(per), "--deaths-file", deaths_file};
-  if (!rs.svg.empty()) wargs.insert(wargs.end(), {"--svg", rs.svg});
-  if (!rs.quiet) wargs.push_back("--progress");
-  // The world's progress goes to our stderr; everything else to log files.
-  // The world, then the relay, then the agents, each stage once the one
-  // before has its participant up: with star discovery they are the hubs
-  // the agent processes ask, and an agent that asks before a hub is there
-  // would wait for its next periodic announcement.
-  bool started_all = false;
-  const auto stage = [&](const std::string& name, std::vector<std::string> args, const std::string& log) {
-    const std::string ready = dir + "/" + name + ".ready";
-    args.insert(args.end(), {"--ready-file", ready});
-    kids.push_back({name, spawn(args, log)});
-    kids.back().log = log;
-    return await_ready(kids.back(), ready, rs.startup_ms);
-  };
-  if ((!roles.world || stage("world", with("antsar-world", wargs), rs.quiet ? logs + "/world.log" : "")) &&
-      (!roles.relay ||
-       stage("relay", with("antsar-relay", {"--agents-per-process", std::to_string(per)}), logs + "/relay.log")))
-    started_all = true;
+ private:
   // Agent processes started late (--late-start), when their time comes.
   struct Deferred {
     Clock::time_point at;
@@ -473,178 +201,413 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
     std::string log;
     int first, last;
   };
-  std::vector<Deferred> later;
-  for (int p = 0; started_all && p < processes; ++p) {
-    const int first = p * per, last = std::min(agents, first + per) - 1;
-    if (first < roles.agents_lo || last > roles.agents_hi) continue;  // another launcher's
-    std::vector<std::string> a = {"--ids", std::to_string(first) + "-" + std::to_string(last), "--loss",
-                                  std::to_string(rs.loss), "--delay",
-                                  std::to_string(rs.delay_ms), "--jitter", std::to_string(rs.jitter_ms),
-                                  "--duplicate", std::to_string(rs.duplicate), "--fault-seed",
-                                  std::to_string(rs.fault_seed)};
-    auto add_fault = [&](const std::vector<AgentAtTick>& list, const char* flag) {
-      for (const AgentAtTick& f : list)
-        if (f.agent >= first && f.agent <= last) a.insert(a.end(), {flag, std::to_string(f.tick)});
-    };
-    add_fault(crashes, "--crash-at-tick");
-    add_fault(stalls, "--stall-at-tick");
-    int64_t delay_ms = 0;
-    for (const AgentAtTick& f : late)
-      if (f.agent >= first && f.agent <= last) delay_ms = std::max(delay_ms, f.tick);
-    Deferred d{Clock::now() + std::chrono::milliseconds(delay_ms), "agents " + std::to_string(first) + "-" +
-               std::to_string(last), with("antsar-agent", a), logs + "/agents-" + std::to_string(p) + ".log", first, last};
-    if (delay_ms > 0) later.push_back(std::move(d));
-    else {
-      kids.push_back({d.name, spawn(d.args, d.log), first, last});
-      kids.back().log = d.log;
-      kids.back().args = d.args;
-    }
-  }
-  if (!rs.quiet)
-    std::fprintf(stderr, "antsar run: %d agents in %d processes, world, relay; domain %d; logs in %s%s%s\n", agents,
-                 processes, domain, logs.c_str(), roles.all ? "" : "; this launcher: ", roles.all ? "" : rs.roles.c_str());
+  // `unit` names the number after @: a TICK (within max_ticks) or MS.
+  std::vector<AgentAtTick> faults_of(const std::vector<std::string>& list, const char* flag,
+                                     const char* unit = "TICK") const;
+  void check_identities();
+  int dry_run() const;
+  void prepare();
+  std::vector<std::string> with(const std::string& exe, const std::vector<std::string>& extra) const;
+  bool stage(const std::string& name, std::vector<std::string> args, const std::string& log);
+  void start();
+  Deferred agent_process(int p) const;
+  void spawn_child(const std::string& name, const std::vector<std::string>& args, const std::string& log, int first,
+                   int last);
+  void watch();
+  void take_ended();
+  void respawn(size_t k);
+  int restarts_left(int first, int last);
+  std::string refused_why(const Child& c) const;
+  int died(const char* name, const std::string& role, int status) const;
+  int finish();
 
-  const auto started = Clock::now();
-  int world_status = -1, relay_status = -1;
-  bool interrupted = false, timed_out = false, relay_died = false, stuck = false, world_died = false;
-  // A secured process that refused its identity: the run does not start.
-  std::string refused;
-  const auto refused_why = [&](const Child& c) {
-    const std::string why = c.log.empty() ? "" : last_said(c.log, "refused: ");
-    return "the " + c.name + " refused to start" + (why.empty() ? " (see its output above)" : ": " + why);
+  const Scenario& scenario_;
+  const RunSettings& rs_;
+  std::vector<AgentAtTick> crashes_, stalls_, late_;  // late_: (agent, milliseconds)
+  int agents_, per_, processes_, heartbeat_ms_;
+  std::string secure_dir_;
+  Roles roles_;
+  std::string address_;
+  pid_t me_ = 0;
+  DomainClaim claim_;
+  int domain_ = -1;
+  uint64_t run_id_ = 0;
+  std::string dir_, scenario_file_, json_file_, summary_file_, logs_, bin_, deaths_file_;
+  std::vector<std::string> common_;
+  std::vector<Child> kids_;
+  std::vector<Deferred> later_;
+  bool started_all_ = false;
+  Clock::time_point started_{};
+  int world_status_ = -1, relay_status_ = -1;
+  bool interrupted_ = false, timed_out_ = false, relay_died_ = false, stuck_ = false, world_died_ = false;
+  std::string refused_;  // a secured process that refused its identity: the run does not start
+  // Restart faults: how many times the process of agents first.. was
+  // started again, and the children to start again now.
+  std::map<int, int> respawned_;
+  std::vector<size_t> restart_;
+};
+
+Launch::Launch(const Scenario& scenario, const RunSettings& rs)
+    : scenario_(scenario),
+      rs_(rs),
+      agents_(scenario.agents),
+      per_(std::max(1, rs.per_process)),
+      processes_((agents_ + per_ - 1) / per_),
+      // Several agents per process mean few participants but large Delivery
+      // samples: a short heartbeat repairs their lost fragments sooner (600
+      // agents in 30 processes: 1.5 -> 4.7 ticks/s), while one process per
+      // agent discovers faster with the shipped 500 ms (100 processes: 5.8
+      // vs 9.3 s). Under --dds-loss the configuration's own fast repair
+      // (1 ms) is faster.
+      heartbeat_ms_(rs.heartbeat_ms > 0 ? rs.heartbeat_ms : (per_ > 1 && rs.dds_loss == 0 ? 50 : 0)) {
+  (void)scenario_grid(scenario);  // a bad maze or cell fails here, with its reason
+  // Faults name agents and ticks of this run: parsed and checked once,
+  // before anything starts.
+  crashes_ = faults_of(rs.crashes, "--crash");
+  stalls_ = faults_of(rs.stalls, "--stall");
+  late_ = faults_of(rs.late, "--late-start", "MS");
+  check_identities();
+  roles_ = parse_roles(rs.roles, agents_, per_);
+  if (!roles_.all && (rs.domain < 0 || rs.run_id == 0))
+    throw std::invalid_argument("--roles " + rs.roles +
+                                ": a run split over launchers needs the same --domain and --run-id in every one");
+}
+
+std::vector<AgentAtTick> Launch::faults_of(const std::vector<std::string>& list, const char* flag,
+                                           const char* unit) const {
+  const bool ticks = std::string(unit) == "TICK";
+  std::vector<AgentAtTick> out;
+  for (const std::string& c : list) {
+    const auto f = parse_agent_at_tick(c);
+    if (!f) throw std::invalid_argument(std::string(flag) + ": expected AGENT@" + unit + ", got '" + c + "'");
+    if (f->agent >= agents_)
+      throw std::invalid_argument(std::string(flag) + " " + c + ": no agent " + std::to_string(f->agent) +
+                                  " in a team of " + std::to_string(agents_) + " (ids 0.." +
+                                  std::to_string(agents_ - 1) + ")");
+    if (ticks && f->tick > scenario_.max_ticks)
+      throw std::invalid_argument(std::string(flag) + " " + c + ": tick " + std::to_string(f->tick) +
+                                  " is past max_ticks " + std::to_string(scenario_.max_ticks));
+    out.push_back(*f);
+  }
+  return out;
+}
+
+// Every identity the run needs, checked before anything starts: a bad one
+// names its process, file and reason, and nothing runs.
+void Launch::check_identities() {
+  if (rs_.secure.empty()) return;
+  secure_dir_ = fs::absolute(rs_.secure).string();
+  const auto now = static_cast<int64_t>(std::time(nullptr));
+  const auto check = [&](const std::string& process, const std::string& identity) {
+    try {
+      security::check_files(security::files_of(secure_dir_, identity), now);
+    } catch (const security::PkiError& e) {
+      throw std::invalid_argument("--secure: the " + process + " cannot join: " + e.what());
+    }
   };
-  if (!started_all && !g_stop) {
-    const Child& c = kids.back();  // the stage that did not come up
+  check("world", "world");
+  check("relay", "relay");
+  for (int first = 0; first < agents_; first += per_)
+    check("agent process " + std::to_string(first) + "-" + std::to_string(std::min(agents_, first + per_) - 1),
+          security::agent_identity_in(secure_dir_, first));
+}
+
+// What this launcher would start; the interface is the host's where it will
+// run (a container's, a node's), so it is not looked up here.
+int Launch::dry_run() const {
+  std::string parts;
+  if (roles_.world) parts += "world, ";
+  if (roles_.relay) parts += "relay, ";
+  if (roles_.agents_lo <= roles_.agents_hi)
+    parts += "agents " + std::to_string(roles_.agents_lo) + "-" + std::to_string(roles_.agents_hi) + " (" +
+             std::to_string((roles_.agents_hi - roles_.agents_lo) / per_ + 1) + " processes), ";
+  if (parts.size() >= 2) parts.resize(parts.size() - 2);  // the last ", "
+  std::printf("antsar run --dry-run: would start %s of a run of %d agents in %d processes; domain %s; run id %s; "
+              "interface %s; %s discovery%s%s\n",
+              parts.empty() ? "nothing" : parts.c_str(), agents_, processes_,
+              rs_.domain < 0 ? "the first free one" : std::to_string(rs_.domain).c_str(),
+              rs_.run_id == 0 ? "its own" : std::to_string(rs_.run_id).c_str(), rs_.interface_name.c_str(),
+              rs_.discovery.c_str(), rs_.peers.empty() ? "" : ", hubs asked at ", rs_.peers.c_str());
+  return 0;
+}
+
+// The domain, the run id, the run folder and the arguments every process
+// gets.
+void Launch::prepare() {
+  address_ = ipv4_of_interface(rs_.interface_name);  // throws, naming the interfaces there are
+  me_ = getpid();
+  // The launcher of the world holds the domain for the run; one that starts
+  // only agents or the relay joins it (on this host or another).
+  domain_ = rs_.domain;
+  if (roles_.world) {
+    claim_domain(claim_, rs_.domain);
+    domain_ = claim_.domain();
+  }
+  run_id_ = rs_.run_id != 0 ? rs_.run_id
+                            : (static_cast<uint64_t>(me_) << 32) ^
+                                  static_cast<uint64_t>(Clock::now().time_since_epoch().count());
+  char tmpl[] = "/tmp/antsar-run-XXXXXX";
+  const char* dir_c = mkdtemp(tmpl);
+  if (!dir_c) throw std::runtime_error("cannot create a run folder in /tmp");
+  dir_ = dir_c;
+  scenario_file_ = dir_ + "/scenario.toml";
+  write_text_file(scenario_file_, scenario_toml(scenario_));
+  json_file_ = rs_.json.empty() || rs_.json == "-" ? dir_ + "/result.json" : rs_.json;
+  summary_file_ = dir_ + "/summary.txt";
+  logs_ = rs_.log_dir.empty() ? dir_ : rs_.log_dir;
+  if (!rs_.log_dir.empty()) fs::create_directories(rs_.log_dir);
+  // An agent process that ends is written here ("first last") and the world
+  // told by SIGUSR1: what the launcher sees is authoritative.
+  deaths_file_ = dir_ + "/deaths";
+
+  bin_ = self_dir();
+  common_ = {"--scenario", scenario_file_, "--domain", std::to_string(domain_),
+             "--run", std::to_string(run_id_), "--clock", rs_.clock,
+             "--tick-ms", std::to_string(rs_.tick_ms), "--timeout-ms",
+             std::to_string(rs_.timeout_ms), "--startup-ms", std::to_string(rs_.startup_ms),
+             "--dds-loss", std::to_string(rs_.dds_loss), "--parent-pid", std::to_string(me_),
+             "--processes", std::to_string(processes_), "--heartbeat-ms",
+             std::to_string(heartbeat_ms_), "--discovery", rs_.discovery};
+  if (!secure_dir_.empty()) common_.insert(common_.end(), {"--secure", secure_dir_});
+  common_.insert(common_.end(), {"--interface", rs_.interface_name});
+  if (!rs_.peers.empty()) common_.insert(common_.end(), {"--hub-address", rs_.peers});
+  // Never by accident: a run off loopback says so first, quiet or not.
+  if (rs_.interface_name != "lo")
+    std::fprintf(stderr, "antsar run: DDS on interface %s (%s), not loopback; %s discovery%s%s\n",
+                 rs_.interface_name.c_str(), address_.c_str(), rs_.discovery.c_str(),
+                 rs_.discovery == "star" ? ", hubs asked at " : "",
+                 rs_.discovery == "star" ? (rs_.peers.empty() ? address_ : rs_.peers).c_str() : "");
+}
+
+std::vector<std::string> Launch::with(const std::string& exe, const std::vector<std::string>& extra) const {
+  std::vector<std::string> a = {bin_ + "/" + exe};
+  a.insert(a.end(), common_.begin(), common_.end());
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+void Launch::spawn_child(const std::string& name, const std::vector<std::string>& args, const std::string& log,
+                         int first, int last) {
+  kids_.push_back({name, spawn(args, log), first, last});
+  kids_.back().log = log;
+  kids_.back().args = args;
+}
+
+// One stage: its process, then its participant up (its ready file).
+bool Launch::stage(const std::string& name, std::vector<std::string> args, const std::string& log) {
+  const std::string ready = dir_ + "/" + name + ".ready";
+  args.insert(args.end(), {"--ready-file", ready});
+  kids_.push_back({name, spawn(args, log)});
+  kids_.back().log = log;
+  return await_ready(kids_.back(), ready, rs_.startup_ms, g_stop);
+}
+
+Launch::Deferred Launch::agent_process(int p) const {
+  const int first = p * per_, last = std::min(agents_, first + per_) - 1;
+  std::vector<std::string> a = {"--ids", std::to_string(first) + "-" + std::to_string(last), "--loss",
+                                std::to_string(rs_.loss), "--delay",
+                                std::to_string(rs_.delay_ms), "--jitter", std::to_string(rs_.jitter_ms),
+                                "--duplicate", std::to_string(rs_.duplicate), "--fault-seed",
+                                std::to_string(rs_.fault_seed)};
+  auto add_fault = [&](const std::vector<AgentAtTick>& list, const char* flag) {
+    for (const AgentAtTick& f : list)
+      if (f.agent >= first && f.agent <= last) a.insert(a.end(), {flag, std::to_string(f.tick)});
+  };
+  add_fault(crashes_, "--crash-at-tick");
+  add_fault(stalls_, "--stall-at-tick");
+  int64_t delay_ms = 0;
+  for (const AgentAtTick& f : late_)
+    if (f.agent >= first && f.agent <= last) delay_ms = std::max(delay_ms, f.tick);
+  return {Clock::now() + std::chrono::milliseconds(delay_ms),
+          "agents " + std::to_string(first) + "-" + std::to_string(last), with("antsar-agent", a),
+          logs_ + "/agents-" + std::to_string(p) + ".log", first, last};
+}
+
+// The world, then the relay, then the agents, each stage once the one
+// before has its participant up: with star discovery they are the hubs the
+// agent processes ask, and an agent that asks before a hub is there would
+// wait for its next periodic announcement. The world's progress goes to
+// our stderr; everything else to log files.
+void Launch::start() {
+  // Cyclone runs ~6 threads a process and glibc gives each its own malloc
+  // arena; one arena keeps an agent process about 1 MB smaller.
+  setenv("MALLOC_ARENA_MAX", "1", /*overwrite=*/0);
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);
+
+  std::vector<std::string> wargs = {"--json", json_file_, "--summary", summary_file_, "--agents-per-process",
+                                    std::to_string(per_), "--deaths-file", deaths_file_};
+  if (!rs_.svg.empty()) wargs.insert(wargs.end(), {"--svg", rs_.svg});
+  if (!rs_.quiet) wargs.push_back("--progress");
+  if ((!roles_.world || stage("world", with("antsar-world", wargs), rs_.quiet ? logs_ + "/world.log" : "")) &&
+      (!roles_.relay ||
+       stage("relay", with("antsar-relay", {"--agents-per-process", std::to_string(per_)}), logs_ + "/relay.log")))
+    started_all_ = true;
+  for (int p = 0; started_all_ && p < processes_; ++p) {
+    Deferred d = agent_process(p);
+    if (d.first < roles_.agents_lo || d.last > roles_.agents_hi) continue;  // another launcher's
+    if (d.at > Clock::now()) later_.push_back(std::move(d));
+    else spawn_child(d.name, d.args, d.log, d.first, d.last);
+  }
+  if (!rs_.quiet)
+    std::fprintf(stderr, "antsar run: %d agents in %d processes, world, relay; domain %d; logs in %s%s%s\n", agents_,
+                 processes_, domain_, logs_.c_str(), roles_.all ? "" : "; this launcher: ",
+                 roles_.all ? "" : rs_.roles.c_str());
+  started_ = Clock::now();
+  if (!started_all_ && !g_stop) {
+    const Child& c = kids_.back();  // the stage that did not come up
     if (!c.ended()) {
       std::fprintf(stderr, "antsar run: error: the %s did not start its DDS participant within --startup-ms (%d ms)\n",
-                   c.name.c_str(), rs.startup_ms);
-      stuck = true;
+                   c.name.c_str(), rs_.startup_ms);
+      stuck_ = true;
     }
   }
-  // Without the world here, this launcher's part ends when all it started
-  // has ended (the agents and the relay end with the world's last tick).
-  const auto part_done = [&] {
-    return !roles.world && later.empty() && std::all_of(kids.begin(), kids.end(), [](const Child& c) { return c.done; });
-  };
-  // Restart faults: how many more times the process of agents first..last
-  // may be started again (one per restart fault that can name them).
-  std::map<int, int> respawned;
-  std::vector<size_t> restart;
-  const auto restarts_left = [&](int first, int last) {
-    int n = 0;
-    for (const FaultSpec& f : scenario.faults) {
-      bool names = false;
-      for (int a = first; a <= last; ++a) names = names || f.restarts(a);
-      n += names;
+}
+
+std::string Launch::refused_why(const Child& c) const {
+  const std::string why = c.log.empty() ? "" : last_said(c.log, "refused: ");
+  return "the " + c.name + " refused to start" + (why.empty() ? " (see its output above)" : ": " + why);
+}
+
+// How many more times the process of agents first..last may be started
+// again (one per restart fault that can name them).
+int Launch::restarts_left(int first, int last) {
+  int n = 0;
+  for (const FaultSpec& f : scenario_.faults) {
+    bool names = false;
+    for (int a = first; a <= last; ++a) names = names || f.restarts(a);
+    n += names;
+  }
+  return n - respawned_[first];
+}
+
+// The children that ended since the last look, each judged.
+void Launch::take_ended() {
+  for (auto& c : kids_) {
+    if (c.done || !c.reap(WNOHANG)) continue;
+    const bool clean = WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
+    if (WIFEXITED(c.status) && WEXITSTATUS(c.status) == kRefusedExit) {
+      refused_ = refused_why(c);
+      break;
     }
-    return n - respawned[first];
+    if (c.name == "world") {
+      world_status_ = c.status;
+    } else if (c.name == "relay" && !clean) {
+      // Nothing can close the chain without it: the run ends now, not at
+      // the world's deadline.
+      relay_status_ = c.status;
+      relay_died_ = true;
+    } else if (c.first >= 0 && !clean) {
+      // An agent process that fails has died: the world hears it now (a
+      // clean exit comes only after the world's last tick).
+      std::ofstream(deaths_file_, std::ios::app) << c.first << " " << c.last << "\n";
+      if (roles_.world && !kids_[0].done) kill(kids_[0].pid, SIGUSR1);  // kids_[0] is the world
+      if (!rs_.quiet) std::fprintf(stderr, "antsar run: %s ended (%s)\n", c.name.c_str(), describe(c.status).c_str());
+      if (restarts_left(c.first, c.last) > 0) restart_.push_back(&c - kids_.data());
+    }
+  }
+}
+
+// A restart fault to come for its agents: the process starts again at once
+// and waits in standby until the world admits its agents (the fault's tick
+// is the world's to judge). Its one-off faults are not given again.
+void Launch::respawn(size_t k) {
+  const Child old = kids_[k];
+  ++respawned_[old.first];
+  std::vector<std::string> args;
+  for (size_t i = 0; i < old.args.size(); ++i) {
+    if (old.args[i] == "--crash-at-tick" || old.args[i] == "--stall-at-tick") {
+      ++i;
+      continue;
+    }
+    args.push_back(old.args[i]);
+  }
+  args.push_back("--rejoin");
+  kids_.push_back({old.name, spawn(args, old.log), old.first, old.last});
+  kids_.back().log = old.log;
+  kids_.back().args = old.args;
+  if (!rs_.quiet) std::fprintf(stderr, "antsar run: %s started again (a restart is scheduled)\n", old.name.c_str());
+}
+
+// Until the world ends (or the relay dies, a start-up failed, a signal or
+// the wall-clock timeout came); without the world here, until all this
+// launcher started has ended (the agents and the relay end with the
+// world's last tick).
+void Launch::watch() {
+  const auto part_done = [&] {
+    return !roles_.world && later_.empty() &&
+           std::all_of(kids_.begin(), kids_.end(), [](const Child& c) { return c.done; });
   };
-  while (world_status < 0 && !relay_died && !stuck && refused.empty() && !part_done()) {
-    std::erase_if(later, [&](const Deferred& d) {
+  while (world_status_ < 0 && !relay_died_ && !stuck_ && refused_.empty() && !part_done()) {
+    std::erase_if(later_, [&](const Deferred& d) {
       if (Clock::now() < d.at) return false;
-      kids.push_back({d.name, spawn(d.args, d.log), d.first, d.last});
-      kids.back().log = d.log;
-      kids.back().args = d.args;
+      spawn_child(d.name, d.args, d.log, d.first, d.last);
       return true;
     });
     if (g_stop) {
-      interrupted = true;
+      interrupted_ = true;
       break;
     }
-    if (rs.wall_timeout_s > 0 && Clock::now() - started > std::chrono::seconds(rs.wall_timeout_s)) {
-      timed_out = true;
+    if (rs_.wall_timeout_s > 0 && Clock::now() - started_ > std::chrono::seconds(rs_.wall_timeout_s)) {
+      timed_out_ = true;
       break;
     }
-    for (auto& c : kids) {
-      if (c.done || !c.reap(WNOHANG)) continue;
-      const bool clean = WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
-      if (WIFEXITED(c.status) && WEXITSTATUS(c.status) == kRefusedExit) {
-        refused = refused_why(c);
-        break;
-      }
-      if (c.name == "world") {
-        world_status = c.status;
-      } else if (c.name == "relay" && !clean) {
-        // Nothing can close the chain without it: the run ends now, not at
-        // the world's deadline.
-        relay_status = c.status;
-        relay_died = true;
-      } else if (c.first >= 0 && !clean) {
-        // An agent process that fails has died: the world hears it now
-        // (a clean exit comes only after the world's last tick).
-        std::ofstream(deaths_file, std::ios::app) << c.first << " " << c.last << "\n";
-        if (roles.world && !kids[0].done) kill(kids[0].pid, SIGUSR1);  // kids[0] is the world
-        if (!rs.quiet) std::fprintf(stderr, "antsar run: %s ended (%s)\n", c.name.c_str(), describe(c.status).c_str());
-        if (restarts_left(c.first, c.last) > 0) restart.push_back(&c - kids.data());
-      }
-    }
-    // A restart fault to come for its agents: the process starts again at
-    // once and waits in standby until the world admits its agents (the
-    // fault's tick is the world's to judge). Its one-off faults are not
-    // given again.
-    for (const size_t k : restart) {
-      const Child old = kids[k];
-      ++respawned[old.first];
-      std::vector<std::string> args;
-      for (size_t i = 0; i < old.args.size(); ++i) {
-        if (old.args[i] == "--crash-at-tick" || old.args[i] == "--stall-at-tick") {
-          ++i;
-          continue;
-        }
-        args.push_back(old.args[i]);
-      }
-      args.push_back("--rejoin");
-      kids.push_back({old.name, spawn(args, old.log), old.first, old.last});
-      kids.back().log = old.log;
-      kids.back().args = old.args;
-      if (!rs.quiet) std::fprintf(stderr, "antsar run: %s started again (a restart is scheduled)\n", old.name.c_str());
-    }
-    restart.clear();
+    take_ended();
+    for (const size_t k : restart_) respawn(k);
+    restart_.clear();
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+}
+
+// A process whose death ends the run (the relay, a killed world): a result
+// that says so, written like the world's, with the logs kept; exit 1.
+int Launch::died(const char* name, const std::string& role, int status) const {
+  std::fprintf(stderr, "antsar run: the %s died (%s); the run ends: %s died\n", name, describe(status).c_str(),
+               role.c_str());
+  const nlohmann::json j = {{"ok", false},
+                            {"found", false},
+                            {"reason", role + " died"},
+                            {"emulation", {{role + "_status", describe(status)}}}};
+  std::ofstream(json_file_) << j.dump(2) << "\n";
+  if (rs_.json == "-") std::cout << j.dump(2) << "\n";
+  return 1;
+}
+
+// Every child ended, then the exit code and what the user is shown.
+int Launch::finish() {
   // Give the others a moment to finish their reports, then end them all.
-  end_children(kids, std::chrono::milliseconds(world_status >= 0 ? 3000 : 500));
-  // A process whose death ends the run (the relay, a killed world): a result
-  // that says so, written like the world's, with the logs kept; exit 1.
-  const auto died = [&](const char* name, const std::string& role, int status) {
-    std::fprintf(stderr, "antsar run: the %s died (%s); the run ends: %s died\n", name, describe(status).c_str(),
-                 role.c_str());
-    const nlohmann::json j = {{"ok", false},
-                              {"found", false},
-                              {"reason", role + " died"},
-                              {"emulation", {{role + "_status", describe(status)}}}};
-    std::ofstream(json_file) << j.dump(2) << "\n";
-    if (rs.json == "-") std::cout << j.dump(2) << "\n";
-    return 1;
-  };
+  end_children(kids_, std::chrono::milliseconds(world_status_ >= 0 ? 3000 : 500));
   int code;
   bool never_started = false;  // its logs are kept
-  if (!refused.empty()) {
-    std::fprintf(stderr, "antsar run: error: %s; every process ended\n", refused.c_str());
+  if (!refused_.empty()) {
+    std::fprintf(stderr, "antsar run: error: %s; every process ended\n", refused_.c_str());
     code = 2;
-  } else if (relay_died) {
-    code = died("relay", "relay", relay_status);
-  } else if (stuck) {
+  } else if (relay_died_) {
+    code = died("relay", "relay", relay_status_);
+  } else if (stuck_) {
     code = 2;
-  } else if (interrupted || timed_out) {
+  } else if (interrupted_ || timed_out_) {
     std::fprintf(stderr, "antsar run: %s; every process ended\n",
-                 interrupted ? "interrupted" : "wall-clock timeout (--wall-timeout)");
-    code = interrupted ? 130 : 1;
-  } else if (!roles.world) {
+                 interrupted_ ? "interrupted" : "wall-clock timeout (--wall-timeout)");
+    code = interrupted_ ? 130 : 1;
+  } else if (!roles_.world) {
     int failed = 0;
-    for (const Child& c : kids) failed += !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0);
-    std::fprintf(stderr, "antsar run: --roles %s: %zu process(es) ended, %d of them not cleanly%s\n", rs.roles.c_str(),
-                 kids.size(), failed, failed ? "; see their logs" : "");
+    for (const Child& c : kids_) failed += !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0);
+    std::fprintf(stderr, "antsar run: --roles %s: %zu process(es) ended, %d of them not cleanly%s\n", rs_.roles.c_str(),
+                 kids_.size(), failed, failed ? "; see their logs" : "");
     code = failed ? 1 : 0;
-  } else if (WIFSIGNALED(world_status) && WTERMSIG(world_status) == SIGKILL) {
+  } else if (WIFSIGNALED(world_status_) && WTERMSIG(world_status_) == SIGKILL) {
     // Killed (a fault of the schedule, or from outside), as for the relay.
-    world_died = true;
-    code = died("world-server", "world", world_status);
-  } else if (!WIFEXITED(world_status) || WEXITSTATUS(world_status) > 1) {
+    world_died_ = true;
+    code = died("world-server", "world", world_status_);
+  } else if (!WIFEXITED(world_status_) || WEXITSTATUS(world_status_) > 1) {
     // Its own error line, if its output went to a file.
-    const std::string why = rs.quiet ? last_said(logs + "/world.log", "error: ") : "";
-    const std::string where = rs.quiet ? logs + "/world.log" : "its output above";
-    if (WIFEXITED(world_status) && WEXITSTATUS(world_status) == kNotAllReadyExit) {
+    const std::string why = rs_.quiet ? last_said(logs_ + "/world.log", "error: ") : "";
+    const std::string where = rs_.quiet ? logs_ + "/world.log" : "its output above";
+    if (WIFEXITED(world_status_) && WEXITSTATUS(world_status_) == kNotAllReadyExit) {
       // Not an error of antsar's: a process (a host) that never came.
       std::fprintf(stderr, "antsar run: the run never started%s%s; see %s\n", why.empty() ? "" : ": ", why.c_str(),
                    where.c_str());
@@ -652,23 +615,33 @@ int run_emulation(const Scenario& scenario, const RunSettings& rs) {
       never_started = true;
     } else {
       std::fprintf(stderr, "antsar run: error: the world-server failed (%s)%s%s; see %s\n",
-                   describe(world_status).c_str(), why.empty() ? "" : ": ", why.c_str(), where.c_str());
+                   describe(world_status_).c_str(), why.empty() ? "" : ": ", why.c_str(), where.c_str());
       code = 2;
     }
   } else {
-    code = WEXITSTATUS(world_status);
-    add_process_figures(json_file, kids, std::chrono::duration<double>(Clock::now() - started).count());
-    if (!rs.quiet && rs.json != "-") std::cout << slurp(summary_file);
-    if (rs.json == "-") std::cout << slurp(json_file);
-    if (!rs.quiet && !rs.svg.empty() && rs.json != "-") std::cout << "picture:  " << rs.svg << "\n";
+    code = WEXITSTATUS(world_status_);
+    add_process_figures(json_file_, kids_, std::chrono::duration<double>(Clock::now() - started_).count());
+    if (!rs_.quiet && rs_.json != "-") std::cout << slurp(summary_file_);
+    if (rs_.json == "-") std::cout << slurp(json_file_);
+    if (!rs_.quiet && !rs_.svg.empty() && rs_.json != "-") std::cout << "picture:  " << rs_.svg << "\n";
   }
   // A run that failed for a scenario reason (exit 1) is an ordinary result;
   // the folder (with the logs, unless --log-dir has them) is kept only when
   // something broke.
-  if (code <= 1 && !relay_died && !world_died && !never_started) fs::remove_all(dir);
-  else std::fprintf(stderr, "antsar run: run folder kept: %s\n", dir.c_str());
+  if (code <= 1 && !relay_died_ && !world_died_ && !never_started) fs::remove_all(dir_);
+  else std::fprintf(stderr, "antsar run: run folder kept: %s\n", dir_.c_str());
   return code;
 }
+
+int Launch::run() {
+  if (rs_.dry_run) return dry_run();
+  prepare();
+  start();
+  watch();
+  return finish();
+}
+
+int run_emulation(const Scenario& scenario, const RunSettings& rs) { return Launch(scenario, rs).run(); }
 
 struct BenchSettings {
   std::vector<int> agents = {10, 25, 50, 100};

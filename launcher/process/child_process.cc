@@ -7,7 +7,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace antsar {
 
@@ -39,6 +42,53 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log, bool o
     _exit(127);
   }
   return pid;
+}
+
+using Clock = std::chrono::steady_clock;
+
+bool await_ready(const Child& c, const std::string& file, int ms, const volatile sig_atomic_t& stop) {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(ms);
+  while (!std::filesystem::exists(file)) {
+    if (c.ended() || stop || Clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+void end_children(std::vector<Child>& kids, std::chrono::milliseconds grace) {
+  for (auto& c : kids)
+    if (!c.done) kill(c.pid, SIGTERM);
+  const auto deadline = Clock::now() + grace;
+  auto reap = [&] {
+    bool all = true;
+    for (auto& c : kids) all = c.reap(WNOHANG) && all;
+    return all;
+  };
+  while (!reap() && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (auto& c : kids)
+    if (!c.done) kill(c.pid, SIGKILL);
+  for (auto& c : kids) c.reap(0);
+}
+
+std::string describe(int status) {
+  if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status));
+  return "?";
+}
+
+std::string last_said(const std::string& path, const std::string& marker) {
+  std::ifstream log(path);
+  std::string said;
+  for (std::string line; std::getline(log, line);)
+    if (const auto at = line.find(marker); at != std::string::npos) said = line.substr(at + marker.size());
+  return said;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
 }
 
 }  // namespace antsar
