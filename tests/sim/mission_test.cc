@@ -67,6 +67,16 @@ using States = std::vector<AgentState>;
 std::vector<Cell> discovery_layout() { return {kTarget, {7, 2}, {1, 3}, {10, 3}}; }
 const std::vector<bool> kAll4(4, true);
 
+// The four agents of discovery_layout() with their homes, T found at tick 5
+// (A and B stopped, C and R searching).
+struct FoundAtFive {
+  FoundAtFive() { m.after_tick(5, pos, kAll4, rep); }
+  Scene sc;
+  Mission m{sc.links, kBase, kTarget, 4};
+  HandReports rep{std::vector<int>{8, 7, 2, 11}};
+  std::vector<Cell> pos = discovery_layout();
+};
+
 TEST(Mission, NoDiscoveryWhileNobodyStandsOnTheTarget) {
   Scene sc;
   Mission m(sc.links, kBase, kTarget, 4);
@@ -242,11 +252,10 @@ TEST(Mission, EveryAgentStoppedAtDiscoveryEndsTheRunAtOnce) {
 }
 
 TEST(Mission, TheChainClosesThroughStoppedAgentsAndReleasesTheOthers) {
-  Scene sc;
-  Mission m(sc.links, kBase, kTarget, 4);
-  HandReports rep({8, 7, 2, 11});
-  auto pos = discovery_layout();
-  m.after_tick(5, pos, kAll4, rep);
+  FoundAtFive f;
+  Mission& m = f.m;
+  HandReports& rep = f.rep;
+  std::vector<Cell>& pos = f.pos;
   ASSERT_EQ(m.states(), (States{S::Stopped, S::Stopped, S::Searching, S::Searching}));
 
   // Tick 6: C at (5,1), home 4, links B (2.24 m) and S (4 m): stopped, and
@@ -308,11 +317,10 @@ TEST(Mission, ARunLimitedToRelayEndsOkWhenTheChainCloses) {
 }
 
 TEST(Mission, AReleasedAgentStandingOnTheBaseIsHomeAtOnce) {
-  Scene sc;
-  Mission m(sc.links, kBase, kTarget, 4);
-  HandReports rep({8, 7, 2, 11});
-  auto pos = discovery_layout();
-  m.after_tick(5, pos, kAll4, rep);
+  FoundAtFive f;
+  Mission& m = f.m;
+  HandReports& rep = f.rep;
+  std::vector<Cell>& pos = f.pos;
   pos[2] = {5, 1};
   rep.home[2] = 4;
   pos[3] = kBase;  // R is at S when released
@@ -374,11 +382,10 @@ TEST(Mission, ADeadAgentIsNeverStoppedHeldReleasedOrOnTheRoute) {
 }
 
 TEST(Mission, WhenTsAgentDiesTheStoppedAgentsResumeAndTheSearchStartsOver) {
-  Scene sc;
-  Mission m(sc.links, kBase, kTarget, 4);
-  HandReports rep({8, 7, 2, 11});
-  auto pos = discovery_layout();
-  m.after_tick(5, pos, kAll4, rep);
+  FoundAtFive f;
+  Mission& m = f.m;
+  HandReports& rep = f.rep;
+  std::vector<Cell>& pos = f.pos;
   ASSERT_EQ(m.stopped_count(), 2);
   Orders o = m.after_tick(6, pos, {false, true, true, true}, rep);
   EXPECT_EQ(o.resume, (Ids{1}));
@@ -399,11 +406,10 @@ TEST(Mission, WhenTsAgentDiesTheStoppedAgentsResumeAndTheSearchStartsOver) {
 }
 
 TEST(Mission, ADeadChainAgentFreesTheAgentsStoppedAfterIt) {
-  Scene sc;
-  Mission m(sc.links, kBase, kTarget, 4);
-  HandReports rep({8, 7, 2, 11});
-  auto pos = discovery_layout();
-  m.after_tick(5, pos, kAll4, rep);
+  FoundAtFive f;
+  Mission& m = f.m;
+  HandReports& rep = f.rep;
+  std::vector<Cell>& pos = f.pos;
   // Tick 6: R at (7,3), home 6, links L = B (1 m): stopped; it does not
   // link S, so the chain stays open: 0, 1, 3.
   pos[3] = {7, 3};
@@ -467,11 +473,10 @@ TEST(Mission, WhileTheChainIsOpenOrdersCarryLsRelayPoint) {
 }
 
 TEST(Mission, ARouteAgentDyingAfterClosureOpensARepairAndCallsOutTheAgentsAtHome) {
-  Scene sc;
-  Mission m(sc.links, kBase, kTarget, 4);
-  HandReports rep({8, 7, 2, 11});
-  auto pos = discovery_layout();
-  m.after_tick(5, pos, kAll4, rep);
+  FoundAtFive f;
+  Mission& m = f.m;
+  HandReports& rep = f.rep;
+  std::vector<Cell>& pos = f.pos;
   pos[2] = {5, 1};
   rep.home[2] = 4;
   m.after_tick(6, pos, kAll4, rep);
