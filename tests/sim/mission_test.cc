@@ -70,9 +70,9 @@ const std::vector<bool> kAll4(4, true);
 // The four agents of discovery_layout() with their homes, T found at tick 5
 // (A and B stopped, C and R searching).
 struct FoundAtFive {
-  FoundAtFive() { m.after_tick(5, pos, kAll4, rep); }
+  explicit FoundAtFive(MissionLimits lim = {}) : m(sc.links, kBase, kTarget, 4, lim) { m.after_tick(5, pos, kAll4, rep); }
   Scene sc;
-  Mission m{sc.links, kBase, kTarget, 4};
+  Mission m;
   HandReports rep{std::vector<int>{8, 7, 2, 11}};
   std::vector<Cell> pos = discovery_layout();
 };
@@ -195,12 +195,11 @@ TEST(Mission, MaxTicksBeforeDiscoveryEndsTheRunWithItsReason) {
 }
 
 TEST(Mission, MaxTicksDuringPhaseTwoEndsBeforeTheChainClosed) {
-  Scene sc;
   MissionLimits lim;
   lim.max_ticks = 6;
-  Mission m(sc.links, kBase, kTarget, 4, lim);
-  HandReports rep({8, 7, 2, 11});
-  m.after_tick(5, discovery_layout(), kAll4, rep);
+  FoundAtFive f(lim);
+  Mission& m = f.m;
+  HandReports& rep = f.rep;
   ASSERT_EQ(m.phase(), Phase::Relay);
   m.after_tick(6, discovery_layout(), kAll4, rep);  // C never comes close
   EXPECT_EQ(m.phase(), Phase::Done);
@@ -209,12 +208,11 @@ TEST(Mission, MaxTicksDuringPhaseTwoEndsBeforeTheChainClosed) {
 }
 
 TEST(Mission, MaxRelayTicksCountsFromDiscovery) {
-  Scene sc;
   MissionLimits lim;
   lim.max_relay_ticks = 3;
-  Mission m(sc.links, kBase, kTarget, 4, lim);
-  HandReports rep({8, 7, 2, 11});
-  m.after_tick(5, discovery_layout(), kAll4, rep);
+  FoundAtFive f(lim);
+  Mission& m = f.m;
+  HandReports& rep = f.rep;
   m.after_tick(6, discovery_layout(), kAll4, rep);
   m.after_tick(7, discovery_layout(), kAll4, rep);
   EXPECT_EQ(m.phase(), Phase::Relay);
