@@ -19,10 +19,9 @@ namespace antsar::emu {
 
 static_assert(sizeof(antsar_PheromoneEntry) == sizeof(PheromoneEntry));
 
-AgentNode::AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, const Faults& f, int64_t crash_at,
-          int64_t stall_at, bool rejoin)
+AgentNode::AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, const Faults& f,
+                     int64_t crash_at, int64_t stall_at, bool rejoin)
     : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
-      rejoining_(rejoin),
       p_(make_participant(opt, Role::Agent, first)), setup_t_(p_), orders_t_(p_), move_t_(p_),
       status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_),
       orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders())),
@@ -30,7 +29,8 @@ AgentNode::AgentNode(const ProcessOptions& opt, const Scenario& s, int first, in
       pher_out_(p_, delivery_t_, mine(dds::topic_qos::pheromone())), moves_(p_, move_t_, mine(dds::topic_qos::move())),
       status_(p_, status_t_, mine(dds::topic_qos::agent_status())),
       reports_(p_, report_t_, mine(dds::topic_qos::agent_report())),
-      home_out_(p_, home_t_, mine(dds::topic_qos::home_reports())) {
+      home_out_(p_, home_t_, mine(dds::topic_qos::home_reports())),
+      rejoining_(rejoin) {
   bool restarts = false;
   for (const FaultSpec& fault : s.faults) restarts = restarts || fault.kind == FaultSpec::Kind::Restart;
   if (restarts) {
