@@ -397,8 +397,7 @@ void Launch::spawn_child(const std::string& name, const std::vector<std::string>
 bool Launch::stage(const std::string& name, std::vector<std::string> args, const std::string& log) {
   const std::string ready = dir_ + "/" + name + ".ready";
   args.insert(args.end(), {"--ready-file", ready});
-  kids_.push_back({name, spawn(args, log)});
-  kids_.back().log = log;
+  spawn_child(name, args, log, -1, -1);
   return await_ready(kids_.back(), ready, rs_.startup_ms, g_stop);
 }
 

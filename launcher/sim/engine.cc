@@ -182,8 +182,7 @@ void Engine::restart(const FaultSpec& f, RunResult::FaultRecord& rec) {
 // pair's last exchange), then merged; the maps and the message counts are
 // those of sending every payload in full.
 void Engine::share(uint32_t tick) {
-  // share() runs only when the scenario shares.
-  for (int i = 0; i < n(); ++i) participating_[i] = shares(true, alive_[i], team_[i].state());
+  for (int i = 0; i < n(); ++i) participating_[i] = shares(scenario_.sharing, alive_[i], team_[i].state());
   medium_.update(world_.positions(), participating_);
   for (int i = 0; i < n(); ++i) {
     if (!participating_[i]) continue;

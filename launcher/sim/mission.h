@@ -38,7 +38,8 @@ enum class MissionEnd : uint8_t {
   MaxTicksBeforeDiscovery,   // max_ticks in Phase I
   MaxTicksBeforeClosure,     // max_ticks in Phase II
   MaxTicksRouteBroken,       // max_ticks in a repair
-  MaxTicksBeforeReturn,      // max_ticks with agents still flying home
+  MaxTicksBeforeReturn,      // max_ticks with agents still flying home (the last: valid_orders
+                             // bounds the wire's octet by it)
 };
 const char* mission_end_text(MissionEnd e);
 
