@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
         if (now - last < std::chrono::milliseconds(200)) return;
         last = now;
         std::fprintf(stderr, "\r  tick %lld  phase %-6s  searching %d  coverage %.1f%%   ",
-                     static_cast<long long>(p.tick), p.phase, p.searching, 100 * p.coverage);
+                     static_cast<long long>(p.tick), phase_name(p.phase), p.searching, 100 * p.coverage);
       };
     }
     const RunResult r = run_scenario(scenario, opts);

@@ -136,56 +136,66 @@ bool AgentNode::accept(const Inbound& m, int receiver) const {
   return std::binary_search(from.begin(), from.end(), m.sender);
 }
 
-void AgentNode::send_pheromones(int64_t tick) {
-  // Every message of this tick in one sample (a packet, not one per
-  // message): entries first, then the messages pointing into them.
-  std::vector<PheromoneEntry> entries;
-  std::vector<uint32_t> starts;
-  struct Out {
-    uint16_t sender, receiver;
-    uint8_t kind;
-    size_t first, count;
-  };
-  std::vector<Out> out;
-  auto send = [&](Hosted& h, int receiver, uint8_t kind, size_t first, size_t n) {
-    const auto sender = static_cast<uint16_t>(h.ctrl.id());
-    out.push_back({sender, static_cast<uint16_t>(receiver), kind, first, n});
-    ++h.sent;
-    h.bytes += message_bytes(static_cast<int64_t>(n));
-    if (faults_.duplicated(sender, receiver, tick, kind, h.sense.pos)) {
-      out.push_back(out.back());
-      ++faults_acted_;
-    }
-  };
-  for (auto& hp : team_) {
-    Hosted& h = *hp;
-    if (!shares(s_.sharing, h.alive, h.ctrl.state())) continue;
-    if (!h.neighbours.empty()) {
-      entries.push_back(h.ctrl.last_deposit());
-      send(h, dds::kBroadcast, dds::kPheromoneDeposit, entries.size() - 1, 1);
-    }
-    h.ctrl.catch_up(h.newcomers, static_cast<uint32_t>(tick), entries, starts);  // appends; starts index entries
-    for (size_t k = 0; k < h.newcomers.size(); ++k)
-      send(h, h.newcomers[k], dds::kPheromoneCatchUp, starts[k], starts[k + 1] - starts[k]);
+void AgentNode::DdsRadio::begin(uint32_t tick) {
+  tick_ = tick;
+  entries_.clear();
+  out_.clear();
+  for (auto& h : node_.team_) h->heard.clear();
+}
+
+void AgentNode::DdsRadio::add(Hosted& h, int receiver, uint8_t kind, size_t first, size_t count) {
+  const auto sender = static_cast<uint16_t>(h.ctrl.id());
+  out_.push_back({sender, static_cast<uint16_t>(receiver), kind, first, count});
+  ++h.sent;
+  h.bytes += message_bytes(static_cast<int64_t>(count));
+  if (node_.faults_.duplicated(sender, receiver, tick_, kind, h.sense.pos)) {
+    out_.push_back(out_.back());
+    ++node_.faults_acted_;
   }
-  if (out.empty()) return;
-  std::vector<antsar_Pheromone> msgs(out.size());
-  for (size_t k = 0; k < out.size(); ++k) {
+}
+
+void AgentNode::DdsRadio::send(AgentController& a) {
+  Hosted& h = node_.agent(a.id());
+  if (!h.neighbours.empty()) {
+    entries_.push_back(a.last_deposit());
+    add(h, dds::kBroadcast, dds::kPheromoneDeposit, entries_.size() - 1, 1);
+  }
+  a.catch_up(h.newcomers, static_cast<uint32_t>(tick_), entries_, starts_);  // appends; starts_ index entries_
+  for (size_t k = 0; k < h.newcomers.size(); ++k)
+    add(h, h.newcomers[k], dds::kPheromoneCatchUp, starts_[k], starts_[k + 1] - starts_[k]);
+}
+
+// Every message of this tick in one sample (a packet, not one per message).
+void AgentNode::DdsRadio::write() {
+  if (out_.empty()) return;
+  std::vector<antsar_Pheromone> msgs(out_.size());
+  for (size_t k = 0; k < out_.size(); ++k) {
     antsar_Pheromone& m = msgs[k];
-    m.sender = out[k].sender;
-    m.tick = static_cast<int32_t>(tick);
-    m.receiver = out[k].receiver;
-    m.kind = out[k].kind;
-    m.entries._buffer = reinterpret_cast<antsar_PheromoneEntry*>(entries.data() + out[k].first);
-    m.entries._length = m.entries._maximum = static_cast<uint32_t>(out[k].count);
+    m.sender = out_[k].sender;
+    m.tick = static_cast<int32_t>(tick_);
+    m.receiver = out_[k].receiver;
+    m.kind = out_[k].kind;
+    m.entries._buffer = reinterpret_cast<antsar_PheromoneEntry*>(entries_.data() + out_[k].first);
+    m.entries._length = m.entries._maximum = static_cast<uint32_t>(out_[k].count);
     m.entries._release = false;
   }
   antsar_Delivery d{};
-  d.run = opt_.run;
-  d.tick = static_cast<int32_t>(tick);
-  d.first = static_cast<uint16_t>(first_);
+  d.run = node_.opt_.run;
+  d.tick = static_cast<int32_t>(tick_);
+  d.first = static_cast<uint16_t>(node_.first_);
   dds::borrow(d.messages, msgs);
-  pher_out_.write(d);
+  node_.pher_out_.write(d);
+}
+
+void AgentNode::DdsRadio::carry() {
+  write();
+  node_.receive_pheromones(tick_);
+}
+
+void AgentNode::DdsRadio::collect(AgentController& a) {
+  Hosted& h = node_.agent(a.id());
+  h.dropped_entries += a.receive(h.heard, static_cast<uint32_t>(tick_));
+  h.heard.clear();
 }
 
 void AgentNode::merge_delayed(int64_t tick, bool all) {
@@ -200,6 +210,10 @@ void AgentNode::merge_delayed(int64_t tick, bool all) {
   }
 }
 
+// The radio's wait for this tick's delivery: each message the medium
+// brings passes the radio filter and the fault layer (lost, delayed) and
+// joins its receiver's `heard`; a lockstep run waits until every expected
+// message is in or the delivery says nothing more is coming.
 void AgentNode::receive_pheromones(int64_t tick) {
   // What each hosted agent expects this tick: (sender, kind) pairs the
   // fault layer does not drop.
@@ -245,7 +259,7 @@ void AgentNode::receive_pheromones(int64_t tick) {
             ++faults_acted_;
             delayed_.push_back({Clk::now() + std::chrono::milliseconds(d), me, m.entries});
           } else {
-            h.dropped_entries += h.ctrl.receive(m.entries, static_cast<uint32_t>(tick));
+            h.heard.insert(h.heard.end(), m.entries.begin(), m.entries.end());  // merged when it collects
           }
         }
       }
@@ -275,7 +289,10 @@ void AgentNode::apply(const OrdersMsg& o) {
         if (h.ctrl.map().known(c)) h.known_at_disc.push_back(static_cast<uint32_t>(c));
     }
     if (o.orders.closed) h.e_close = h.ctrl.energy();
-    obey(h.ctrl, o.orders, h.sense.pos);
+    if (!obey(h.ctrl, o.orders, h.sense.pos)) {
+      ++h.stranded;
+      h.stranded_by_close += closed_at_ < 0 || o.tick <= closed_at_;
+    }
   }
   if (o.phase == Phase::Done) done_ = true;
 }
@@ -519,6 +536,8 @@ void AgentNode::report() {
     r.return_energy = h.ctrl.return_energy();
     r.energy_at_discovery = h.e_disc;
     r.energy_at_close = h.e_close;
+    r.stranded = static_cast<uint16_t>(h.stranded);
+    r.stranded_by_close = static_cast<uint16_t>(h.stranded_by_close);
     r.sent = h.sent;
     r.bytes = h.bytes;
     r.dropped_entries = h.dropped_entries;
@@ -570,8 +589,9 @@ int AgentNode::run() {
     }
     on_tick(t);
     if (tick_ > 0) {
-      send_pheromones(tick_);
-      receive_pheromones(tick_);
+      exchange(
+          radio_, static_cast<uint32_t>(tick_), count_, [this](int k) -> AgentController& { return team_[k]->ctrl; },
+          [this](int k) { return shares(s_.sharing, team_[k]->alive, team_[k]->ctrl.state()); });
       merge_delayed(tick_, false);
       if (t.reports_due) send_home_reports(tick_, t.phase == static_cast<uint8_t>(Phase::Repair));
       await_orders(tick_);

@@ -23,6 +23,7 @@
 #include "launcher/dds/protocol.h"
 #include "launcher/dds/topics.h"
 #include "launcher/nodes/process.h"
+#include "launcher/sim/exchange.h"
 #include "launcher/sim/scenario.h"
 
 namespace antsar::emu {
@@ -50,7 +51,9 @@ class AgentNode {
     bool alive = true;
     bool lived = true;  // alive at some time in this process (a restarted process's agents: once rejoined)
     std::vector<int> neighbours, newcomers;  // of the tick being processed
+    std::vector<PheromoneEntry> heard;       // this tick's, until it collects
     double e_disc = 0, e_close = 0;
+    int stranded = 0, stranded_by_close = 0;  // releases it could not obey (AgentAccount)
     std::vector<uint32_t> known_at_disc;
     uint64_t sent = 0, bytes = 0, dropped_entries = 0, hovers = 0;
   };
@@ -76,6 +79,33 @@ class AgentNode {
     uint8_t phase = 0;
     bool reports_due = false;
     std::vector<ViewAgent> agents;
+  };
+
+  // The agent side of the radio over DDS (launcher/sim/exchange.h): a
+  // tick's messages of every hosted agent go to the medium (the world) in
+  // one batch; what the medium delivers passes the radio filter and the
+  // fault layer and waits in each agent's `heard` until it collects.
+  class DdsRadio final : public Radio {
+   public:
+    explicit DdsRadio(AgentNode& node) : node_(node) {}
+    void begin(uint32_t tick) override;
+    void send(AgentController& a) override;
+    void carry() override;
+    void collect(AgentController& a) override;
+
+   private:
+    struct Out {
+      uint16_t sender, receiver;
+      uint8_t kind;
+      size_t first, count;  // entries_[first .. first + count)
+    };
+    void add(Hosted& h, int receiver, uint8_t kind, size_t first, size_t count);
+    void write();
+    AgentNode& node_;
+    int64_t tick_ = 0;
+    std::vector<PheromoneEntry> entries_;  // this tick's batch: entries first,
+    std::vector<Out> out_;                 // then the messages pointing into them
+    std::vector<uint32_t> starts_;
   };
 
   struct Delayed {
@@ -113,7 +143,6 @@ class AgentNode {
   // Acts on the Rejoins taken for this tick and drops older ones (an
   // earlier process's, or stale); later ones wait.
   void rejoin_at(int64_t tick);
-  void send_pheromones(int64_t tick);
   void receive_pheromones(int64_t tick);
   void take_pheromones();
   void take_one(const antsar_Pheromone& m);
@@ -149,6 +178,7 @@ class AgentNode {
   dds::Writer<antsar_AgentReport> reports_;
   dds::Writer<antsar_HomeReports> home_out_;
   std::set<int64_t> delivered_;  // ticks whose Delivery has arrived
+  DdsRadio radio_{*this};
 
   int width_ = 0, height_ = 0;
   std::vector<std::unique_ptr<Hosted>> team_;

@@ -30,7 +30,7 @@ namespace antsar::emu {
 WorldServer::WorldServer(const ProcessOptions& opt, const Scenario& s, const WorldOutputs& out)
     : opt_(opt), s_(s), out_(out), grid_(scenario_grid(s)), links_(grid_, s.radio), cuts_(links_, s.faults),
       beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents), medium_(links_, s.agents),
-      p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
+      recorder_(s, grid_), p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
       report_t_(p_), result_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_),
       moves_(p_, move_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::move()).partition(kAnySender)),
       status_(p_, status_t_, dds::topic_qos::agent_status().partitions({kAnySender, kRelayPartition})),
@@ -356,14 +356,9 @@ bool WorldServer::await_orders(int64_t tick) {
         return;
       }
       OrdersMsg o = orders_from_idl(m);
-      if (o.orders.discovered) {
-        steps_at_disc_ = world_.team_steps();
-        coverage_at_disc_ = world_.coverage();
-      }
-      if (o.orders.closed) {
-        route_cells_.clear();
-        for (int a : o.route) route_cells_.push_back(world_.position(a));
-      }
+      if (o.orders.discovered) recorder_.discovered(o.tick, o.target_agent, world_);
+      if (o.orders.closed)
+        recorder_.closed(o.tick, o.route, o.route_cost, static_cast<int>(o.orders.release.size()), world_);
       states_ = o.states;
       if (o.tick == tick) got = true;
       last_orders_ = std::move(o);
@@ -529,69 +524,35 @@ void WorldServer::progress(int64_t tick, Phase phase, bool force) {
   std::fflush(stderr);
 }
 
+// The result from the recorder's snapshots, the relay's last orders and
+// every agent's final report (an agent never heard at the end counts with
+// the energy of its last move).
 RunResult WorldServer::assemble(int64_t ticks) {
-  RunResult r;
   const OrdersMsg& o = last_orders_;
-  auto energy_of = [&](int i) { return reports_in_[i].have ? reports_in_[i].r.energy : last_energy_[i]; };
-  r.ticks = ticks;
-  r.reason = failure_.empty() ? mission_end_text(o.end) : failure_;
-  r.ok = failure_.empty() && o.end == MissionEnd::Ok;
-  if (o.discovery_tick >= 0) {
-    r.found = true;
-    r.phase1.ticks = o.discovery_tick;
-    r.phase1.team_steps = steps_at_disc_;
-    double e = 0;
-    for (int i = 0; i < n(); ++i) e += reports_in_[i].r.energy_at_discovery;
-    r.phase1.team_energy = e;
-    r.phase1.coverage = coverage_at_disc_;
-    std::vector<uint8_t> known(grid_.size(), 0);
-    for (const Report& rep : reports_in_)
-      for (uint32_t c : rep.known)
-        if (c < known.size()) known[c] = 1;
-    r.phase1.mapped_coverage = known_share(known, grid_);
-    r.phase1.target_agent = o.target_agent;
-  }
-  if (o.closed_tick >= 0) {
-    r.phase2.closed = true;
-    r.phase2.ticks = o.closed_tick - o.discovery_tick;
-    r.repairs = o.repairs;
-    r.phase2.route = o.route;
-    r.phase2.route_cells = route_cells_;
-    r.phase2.hops = static_cast<int>(o.route.size());
-    r.phase2.cost = o.route_cost;
-    r.phase2.stopped = o.stopped;
-    double close = 0, disc = 0;
-    for (int i = 0; i < n(); ++i) close += reports_in_[i].r.energy_at_close;
-    for (int i = 0; i < n(); ++i) disc += reports_in_[i].r.energy_at_discovery;
-    r.phase2.energy = close - disc;
-    r.ret.ticks = ticks - o.closed_tick;
-    int released = 0, stranded = 0;
-    for (int i = 0; i < n(); ++i) {
-      const auto st = static_cast<AgentState>(reports_in_[i].r.state);
-      const bool on_route = std::find(o.route.begin(), o.route.end(), i) != o.route.end();
-      if (!on_route && reports_in_[i].have) (st == AgentState::Holding ? stranded : released)++;
-      if (st == AgentState::Holding) r.ret.hover_energy += energy_of(i) - reports_in_[i].r.energy_at_close;
-      r.ret.energy += reports_in_[i].r.return_energy;
-    }
-    r.ret.released = released;
-    r.ret.stranded = stranded;
-  }
-  uint64_t agent_hovers = 0;
-  for (int i = 0; i < n(); ++i) {
-    const Report& rep = reports_in_[i];
-    r.messages.sent += static_cast<int64_t>(rep.r.sent);
-    r.messages.bytes += static_cast<int64_t>(rep.r.bytes);
-    r.messages.dropped += static_cast<int64_t>(rep.r.dropped_entries);
-    agent_hovers += rep.r.hovers;
-  }
-  for (int i = 0; i < n(); ++i) r.total_energy += energy_of(i);
-  r.phase2.stopped = o.stopped;
+  std::vector<AgentAccount> accounts(n());
+  RunResult::Messages messages;
   // Final states as the agents report them (a released agent that knew no
   // way home holds: the relay's mirror cannot know that).
   std::vector<AgentState> states = states_;
-  for (int i = 0; i < n(); ++i)
-    if (reports_in_[i].have) states[i] = static_cast<AgentState>(std::min<uint8_t>(reports_in_[i].r.state, 4));
-  finish_result(r, s_, grid_, world_.positions(), world_.visits(), states);
+  for (int i = 0; i < n(); ++i) {
+    const Report& rep = reports_in_[i];
+    AgentAccount& a = accounts[i];
+    a.reported = rep.have;
+    a.state = static_cast<AgentState>(std::min<uint8_t>(rep.r.state, 4));
+    a.energy = rep.have ? rep.r.energy : last_energy_[i];
+    a.return_energy = rep.r.return_energy;
+    a.energy_at_discovery = rep.r.energy_at_discovery;
+    a.energy_at_close = rep.r.energy_at_close;
+    a.stranded = rep.r.stranded;
+    a.stranded_by_close = rep.r.stranded_by_close;
+    for (uint32_t c : rep.known) recorder_.known_at_discovery(c);
+    messages.sent += static_cast<int64_t>(rep.r.sent);
+    messages.bytes += static_cast<int64_t>(rep.r.bytes);
+    messages.dropped += static_cast<int64_t>(rep.r.dropped_entries);
+    if (rep.have) states[i] = a.state;
+  }
+  RunResult r = recorder_.finish(ticks, failure_, MissionOutcome{o.end, o.stopped, o.repairs}, accounts, messages,
+                                 world_, states);
   // The schedule as it acted: the tick each fault was due at, as this world
   // saw the run (-1: never reached); for a kill, how many of its agents
   // the world found dead.
@@ -610,7 +571,16 @@ RunResult WorldServer::assemble(int64_t ticks) {
     else if (std::max<int64_t>(f.tick, 1) <= ticks) rec.tick = std::max<int64_t>(f.tick, 1);  // ticks count from 1
     for (int a : rec.agents) rec.killed += std::count(deaths_.begin(), deaths_.end(), a) > 0;
   }
+  r.extra_json = emulation_figures(ticks).dump();
+  return r;
+}
 
+// What the emulation adds to the result: its own counters, the deaths and
+// comebacks, and whether the run is the one antsar sim gives (and if not,
+// why not).
+nlohmann::json WorldServer::emulation_figures(int64_t ticks) {
+  uint64_t agent_hovers = 0;
+  for (const Report& rep : reports_in_) agent_hovers += rep.r.hovers;
   nlohmann::json e;
   const double wall = std::chrono::duration<double>(Clk::now() - run_start_).count();
   e["clock"] = opt_.clock == Clock::Lockstep ? "lockstep" : "free";
@@ -685,8 +655,7 @@ RunResult WorldServer::assemble(int64_t ticks) {
   e["deterministic"] = deterministic;
   e["nondeterminism"] = why;
   nondeterminism_ = because;
-  r.extra_json = e.dump();
-  return r;
+  return e;
 }
 
 int WorldServer::run() {

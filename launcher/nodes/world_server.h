@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "launcher/nodes/process.h"
 #include "launcher/sim/medium.h"
 #include "launcher/sim/radio_cuts.h"
+#include "launcher/sim/recorder.h"
 #include "launcher/sim/result.h"
 #include "launcher/sim/world_state.h"
 #include "world/grid.h"
@@ -78,6 +80,7 @@ class WorldServer {
   void collect_reports();
   void forward_pheromones(int64_t tick);
   RunResult assemble(int64_t ticks);
+  nlohmann::json emulation_figures(int64_t ticks);  // the result's "emulation" object
   void progress(int64_t tick, Phase phase, bool force);
 
   const ProcessOptions& opt_;
@@ -89,6 +92,7 @@ class WorldServer {
   Eigen::ArrayXXd beacon_;
   WorldState world_;
   Medium medium_;
+  Recorder recorder_;  // the discovery and closing snapshots; the result at the end
   dds::Participant p_;
   dds::Topic<antsar_Setup> setup_t_;
   dds::Topic<antsar_WorldTick> tick_t_;
@@ -141,10 +145,6 @@ class WorldServer {
   double neighbour_sum_ = 0, sharing_sum_ = 0;
   int64_t tick_ = 0;
   OrdersMsg last_orders_;
-  // Facts at discovery and at closing.
-  int64_t steps_at_disc_ = 0;
-  double coverage_at_disc_ = 0;
-  std::vector<Cell> route_cells_;
   uint64_t hovers_ = 0, bad_moves_ = 0, bad_orders_ = 0, other_run_ = 0;
   std::string nondeterminism_;  // why the run may differ from antsar sim's ("": it does not)
   // Samples from a writer that is no agent process's, whose ids are not

@@ -1,7 +1,8 @@
 # launcher/sim/: the simulation core over world/, agent/ and relay/: the
 # scenario and its fault schedule, the world state, the radio medium, the
 # mission (Phase I/II logic and route repair), the team, the in-process
-# engine and the run's result (JSON and SVG). No DDS, no processes.
+# engine, the recorder of a run's result (both engines') and the result
+# itself (JSON and SVG). No DDS, no processes.
 add_library(antsar_sim
   scenario.cc
   scenario_options.cc
@@ -9,9 +10,11 @@ add_library(antsar_sim
   radio_cuts.cc
   world_state.cc
   medium.cc
+  in_process_radio.cc
   mission.cc
   team.cc
   engine.cc
+  recorder.cc
   result.cc
   svg.cc)
 target_include_directories(antsar_sim PUBLIC ${PROJECT_SOURCE_DIR})

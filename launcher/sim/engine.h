@@ -6,6 +6,7 @@
 
 #include <functional>
 
+#include "launcher/sim/mission.h"
 #include "launcher/sim/result.h"
 #include "launcher/sim/scenario.h"
 
@@ -13,7 +14,7 @@ namespace antsar {
 
 struct Progress {
   int64_t tick = 0;
-  const char* phase = "";  // "search", "relay", "return", "done"
+  Phase phase = Phase::Search;
   int searching = 0;
   double coverage = 0.0;
 };

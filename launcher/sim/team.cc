@@ -63,14 +63,6 @@ std::vector<AgentController> make_team(const Scenario& s, const Grid& grid, cons
   return team;
 }
 
-double mapped_coverage(const std::vector<AgentController>& team, const Grid& grid) {
-  std::vector<uint8_t> known(grid.size(), 0);
-  for (const auto& a : team)
-    for (int c = 0; c < grid.size(); ++c)
-      if (a.map().known(c)) known[c] = 1;
-  return known_share(known, grid);
-}
-
 double known_share(const std::vector<uint8_t>& known, const Grid& grid) {
   int count = 0;
   for (int c = 0; c < grid.size(); ++c) count += known[c] && grid.open(grid.cell(c));

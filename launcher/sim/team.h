@@ -46,8 +46,6 @@ class ControllerReports : public AgentReports {
 // The limits and readings of a scenario's mission.
 MissionLimits mission_limits(const Scenario& s);
 
-// Share of open cells known (non-zero) in the union of the team's maps.
-double mapped_coverage(const std::vector<AgentController>& team, const Grid& grid);
 // Share of open cells marked in `known` (one flag per grid index).
 double known_share(const std::vector<uint8_t>& known, const Grid& grid);
 

@@ -95,11 +95,12 @@ std::vector<std::string> with(std::vector<std::string> base, std::vector<std::st
 INSTANTIATE_TEST_SUITE_P(
     Scenarios, Equivalence,
     testing::Values(
-        std::make_tuple(Case{"m1_random", with(kM1_10, {"--model", "random"})}, 180),
-        std::make_tuple(Case{"m1_AA", with(kM1_10, {"--model", "AA"})}, 181),
+        // The models run the same controller and the same exchange code in
+        // both engines (tests/sim/exchange_test.cc holds every model's
+        // in-process exchange to full payloads): over DDS, the default
+        // model, and iAA-B, whose beacon prior crosses the wire in Setup.
         std::make_tuple(Case{"m1_iAA", with(kM1_10, {"--model", "iAA"})}, 182),
         std::make_tuple(Case{"m1_iAAB", with(kM1_10, {"--model", "iAA-B"})}, 183),
-        std::make_tuple(Case{"m1_iAAR", with(kM1_10, {"--model", "iAA-R"})}, 184),
         std::make_tuple(Case{"m1_penetrable", with(kM1_10, {"--walls", "penetrable", "--seed", "3"})}, 185),
         std::make_tuple(Case{"umaze_penetrable", {"--agents", "8", "--walls", "penetrable"}}, 186),
         std::make_tuple(Case{"umaze_depth_procedure", {"--agents", "20", "--seed", "1"}}, 187),

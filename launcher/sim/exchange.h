@@ -1,0 +1,56 @@
+// The pheromone exchange of SPEC section 3, written once for both engines:
+// each tick every sharing agent sends (its deposit to the peers its radio
+// reaches, a catch-up to each peer that just came into range), the radio
+// carries the messages, and every sharing agent merges what it heard.
+// exchange() is that tick code; a Radio is the agent side of the medium
+// behind it, in-process (the engine's fast path, in_process_radio.h) or
+// over DDS (an agent process's, launcher/nodes/agent_node.h). The agents
+// never see which: they hand over entries and take entries back.
+#pragma once
+
+#include <cstdint>
+
+#include "agent/controller.h"
+
+namespace antsar {
+
+class Radio {
+ public:
+  virtual ~Radio() = default;
+  // Starts tick `tick`'s exchange: nothing sent, nothing heard yet.
+  virtual void begin(uint32_t tick) = 0;
+  // Agent `a` shares this tick (shares() holds): its deposit goes to every
+  // peer in range (when there is one), its catch-up to every newcomer.
+  virtual void send(AgentController& a) = 0;
+  // Carries everything sent this tick to its receivers (over DDS: writes
+  // this host's messages and waits for what its agents are to hear).
+  virtual void carry() = 0;
+  // Merges into agent `a`'s map what its radio heard this tick. May be
+  // called for different agents at the same time.
+  virtual void collect(AgentController& a) = 0;
+};
+
+// Runs fn(k) for k in [0, count), one after the other.
+struct Serially {
+  template <class Fn>
+  void operator()(int count, Fn fn) const {
+    for (int k = 0; k < count; ++k) fn(k);
+  }
+};
+
+// Tick `tick`'s exchange among the `count` agents one host runs: agent(k)
+// is hosted agent k's controller, sharing(k) whether it takes part this
+// tick. for_each(count, fn) runs fn for every k (in any order, on any
+// threads: each collect touches one agent's map).
+template <class AgentAt, class Sharing, class ForEach = Serially>
+void exchange(Radio& radio, uint32_t tick, int count, AgentAt agent, Sharing sharing, ForEach for_each = {}) {
+  radio.begin(tick);
+  for (int k = 0; k < count; ++k)
+    if (sharing(k)) radio.send(agent(k));
+  radio.carry();
+  for_each(count, [&](int k) {
+    if (sharing(k)) radio.collect(agent(k));
+  });
+}
+
+}  // namespace antsar
