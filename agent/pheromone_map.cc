@@ -84,10 +84,10 @@ ANTSAR_TILE_KERNEL uint32_t take32(float* b, float* v, uint32_t* st, uint32_t st
 // A 32-bit `since` for 16-bit stamps: every narrow stamp is <= 65535.
 uint16_t narrow_since(uint32_t since) { return static_cast<uint16_t>(std::min<uint32_t>(since, PheromoneMap::kNarrowMax)); }
 
-const char* widening_reason(float value, uint32_t stamp) {
-  if (stamp > PheromoneMap::kNarrowMax) return "stamp above 65535";
-  if (value > static_cast<float>(PheromoneMap::kNarrowMax)) return "value above 65535";
-  return "fractional value";
+WideningReason widening_reason(float value, uint32_t stamp) {
+  if (stamp > PheromoneMap::kNarrowMax) return WideningReason::StampAbove65535;
+  if (value > static_cast<float>(PheromoneMap::kNarrowMax)) return WideningReason::ValueAbove65535;
+  return WideningReason::FractionalValue;
 }
 
 std::shared_ptr<const PheromoneMap::Layout> make_tile_layout(int width, int height) {
@@ -146,6 +146,18 @@ std::shared_ptr<const PheromoneMap::Layout> PheromoneMap::compact_layout(int wid
   return l;
 }
 
+const char* widening_text(WideningReason r) {
+  switch (r) {
+    case WideningReason::None: return "";
+    case WideningReason::StartedWide: return "started wide";
+    case WideningReason::FractionalValue: return "fractional value";
+    case WideningReason::ValueAbove65535: return "value above 65535";
+    case WideningReason::StampAbove65535: return "stamp above 65535";
+    case WideningReason::Evaporation: return "evaporation";
+  }
+  return "";
+}
+
 const char* tile_kernel_isa() {
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
   __builtin_cpu_init();
@@ -170,7 +182,7 @@ PheromoneMap::PheromoneMap(int width, int height, bool wide, std::shared_ptr<con
   if (wide_) {
     v32_.assign(slots, 0.0f);
     s32_.assign(slots, 0);
-    widening_ = {0, "started wide"};
+    widening_ = {0, WideningReason::StartedWide};
   } else {
     v16_.assign(slots, 0);
     s16_.assign(slots, 0);
@@ -202,7 +214,7 @@ void PheromoneMap::raise(uint32_t tile, uint32_t stamp) {
   if (at >= 0) newer_[at] = t;
 }
 
-void PheromoneMap::widen(uint32_t stamp, const char* reason) {
+void PheromoneMap::widen(uint32_t stamp, WideningReason reason) {
   if (wide_) return;
   v32_.assign(v16_.begin(), v16_.end());
   s32_.assign(s16_.begin(), s16_.end());
@@ -250,7 +262,7 @@ void PheromoneMap::merge(std::span<const PheromoneEntry> entries, uint32_t stamp
 
 void PheromoneMap::scale(float factor, uint32_t stamp) {
   if (factor == 1.0f) return;  // x 1 changes nothing
-  widen(std::max(stamp, newest_ >= 0 ? tile_stamp_[newest_] : 0), "evaporation");
+  widen(std::max(stamp, newest_ >= 0 ? tile_stamp_[newest_] : 0), WideningReason::Evaporation);
   for (float& v : v32_) {
     const bool was_known = v > 0.0f;
     v *= factor;
@@ -308,7 +320,7 @@ int PheromoneMap::offer_since(uint32_t since, PheromoneInbox& inbox) const {
 
 int PheromoneMap::take(PheromoneInbox& inbox, uint32_t stamp) {
   if (inbox.layout_ != layout_) return 0;
-  if (!wide_ && stamp > kNarrowMax && !inbox.empty()) widen(stamp, "stamp above 65535");
+  if (!wide_ && stamp > kNarrowMax && !inbox.empty()) widen(stamp, WideningReason::StampAbove65535);
   int grown = 0;
   // A narrow map offered values it may not hold: cell by cell, each merge
   // widening the map if it must.

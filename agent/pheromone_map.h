@@ -54,10 +54,23 @@ class PheromoneInbox;
 // "portable C++" on other architectures.
 const char* tile_kernel_isa();
 
+// Why a map left its 16-bit form.
+enum class WideningReason : uint8_t {
+  None,             // it never did
+  StartedWide,      // it was made in its 32-bit form (AgentConfig::wide_map)
+  FractionalValue,  // a value with a fraction came
+  ValueAbove65535,
+  StampAbove65535,
+  Evaporation,      // evaporation makes every value fractional
+};
+// "started wide", "fractional value", "value above 65535", "stamp above
+// 65535", "evaporation" ("" for None): the words of the result JSON.
+const char* widening_text(WideningReason r);
+
 // Why a map left its 16-bit form, and at which stamp.
 struct MapWidening {
   uint32_t stamp = 0;  // 0: never widened
-  std::string reason;  // "fractional value", "value above 65535", "stamp above 65535", "evaporation"
+  WideningReason reason = WideningReason::None;
 };
 
 class PheromoneMap {
@@ -193,7 +206,7 @@ class PheromoneMap {
   // its place in the recency list: the front, since stamps never decrease.
   void raise(uint32_t t, uint32_t stamp);
   // Converts to the 32-bit form (exact), recording why at `stamp`.
-  void widen(uint32_t stamp, const char* reason);
+  void widen(uint32_t stamp, WideningReason reason);
   bool merge_widened(uint32_t slot, float value, uint32_t stamp);
 
   // fn(tile) for every tile with a stamp > since, newest first.

@@ -145,7 +145,7 @@ std::string result_json(const RunResult& r, int indent) {
     nlohmann::json e = {{"map_storage", r.engine.map_storage}};
     if (r.engine.widened_at_tick >= 0) {
       e["widened_at_tick"] = r.engine.widened_at_tick;
-      e["widened_because"] = r.engine.widened_because;
+      e["widened_because"] = widening_text(r.engine.widened_because);
     }
     j["engine"] = e;
   }

@@ -72,7 +72,7 @@ struct RunResult {
   struct Engine {
     std::string map_storage;
     int64_t widened_at_tick = -1;
-    std::string widened_because;
+    WideningReason widened_because = WideningReason::None;
   } engine;
 
   // The scenario's faults as they acted, in schedule order (in the JSON as

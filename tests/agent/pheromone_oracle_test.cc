@@ -136,7 +136,7 @@ void run_history(uint64_t seed, int w, int h, uint32_t first_stamp, bool evapora
   if (first_stamp <= PheromoneMap::kNarrowMax && stamp > PheromoneMap::kNarrowMax + 2 && !evaporate) {
     EXPECT_TRUE(fast.wide());
     if (whole) {
-      EXPECT_EQ(fast.widening().reason, "stamp above 65535");
+      EXPECT_EQ(fast.widening().reason, WideningReason::StampAbove65535);
     }
     EXPECT_GT(fast.widening().stamp, 0u);
   }
@@ -278,7 +278,7 @@ TEST(PheromoneMapOracle, ValuesBeyondTheNarrowFormWiden) {
   m.deposit(5, 1.0f, stamp + 2);
   slow.deposit(5, 1.0f, stamp + 2);
   EXPECT_TRUE(m.wide());
-  EXPECT_EQ(m.widening().reason, "value above 65535");
+  EXPECT_EQ(m.widening().reason, WideningReason::ValueAbove65535);
   EXPECT_EQ(m.widening().stamp, stamp + 2);
   ASSERT_NO_FATAL_FAILURE(expect_same(m, slow, 100, "past 65535"));
 
@@ -288,13 +288,13 @@ TEST(PheromoneMapOracle, ValuesBeyondTheNarrowFormWiden) {
   EXPECT_FALSE(e.wide());
   e.scale(0.5f);
   EXPECT_TRUE(e.wide());
-  EXPECT_EQ(e.widening().reason, "evaporation");
+  EXPECT_EQ(e.widening().reason, WideningReason::Evaporation);
   EXPECT_EQ(e.value(2), 0.5f);
 
   PheromoneMap a(10, 10), b(10, 10);
   b.merge(7, 2.5f, 9);
   EXPECT_TRUE(b.wide());
-  EXPECT_EQ(b.widening().reason, "fractional value");
+  EXPECT_EQ(b.widening().reason, WideningReason::FractionalValue);
   // A narrow receiver offered a wide sender's catch-up widens at take().
   a.deposit(3, 1.0f, 4);
   PheromoneInbox inbox(a);

@@ -135,7 +135,7 @@ TEST(MapStorage, TheResultNamesWhenAndWhyTheMapsWidened) {
     }
     ASSERT_GT(r.ticks, w.tick);
     EXPECT_EQ(r.engine.map_storage, "32-bit");
-    EXPECT_EQ(r.engine.widened_because, w.because);
+    EXPECT_STREQ(widening_text(r.engine.widened_because), w.because);
     // The stamp 65,536 is a merge of tick 65,535 or the deposit of 65,536.
     if (w.tick == 65535) {
       EXPECT_GE(r.engine.widened_at_tick, 65535);
