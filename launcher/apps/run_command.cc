@@ -388,9 +388,14 @@ std::vector<std::string> Launch::with(const std::string& exe, const std::vector<
 
 void Launch::spawn_child(const std::string& name, const std::vector<std::string>& args, const std::string& log,
                          int first, int last) {
-  kids_.push_back({name, spawn(args, log), first, last});
-  kids_.back().log = log;
-  kids_.back().args = args;
+  Child c;
+  c.name = name;
+  c.pid = spawn(args, log);
+  c.first = first;
+  c.last = last;
+  c.log = log;
+  c.args = args;
+  kids_.push_back(std::move(c));
 }
 
 // One stage: its process, then its participant up (its ready file).
@@ -525,9 +530,8 @@ void Launch::respawn(size_t k) {
     args.push_back(old.args[i]);
   }
   args.push_back("--rejoin");
-  kids_.push_back({old.name, spawn(args, old.log), old.first, old.last});
-  kids_.back().log = old.log;
-  kids_.back().args = old.args;
+  spawn_child(old.name, args, old.log, old.first, old.last);
+  kids_.back().args = old.args;  // a later restart starts from the first command line
   if (!rs_.quiet) std::fprintf(stderr, "antsar run: %s started again (a restart is scheduled)\n", old.name.c_str());
 }
 

@@ -8,6 +8,7 @@
 // never see which: they hand over entries and take entries back.
 #pragma once
 
+#include <concepts>
 #include <cstdint>
 
 #include "agent/controller.h"
@@ -40,10 +41,13 @@ struct Serially {
 
 // Tick `tick`'s exchange among the `count` agents one host runs: agent(k)
 // is hosted agent k's controller, sharing(k) whether it takes part this
-// tick. for_each(count, fn) runs fn for every k (in any order, on any
-// threads: each collect touches one agent's map).
-template <class AgentAt, class Sharing, class ForEach = Serially>
-void exchange(Radio& radio, uint32_t tick, int count, AgentAt agent, Sharing sharing, ForEach for_each = {}) {
+// tick. for_each(count, fn) runs fn for every k that shares, at least (in
+// any order, on any threads: each collect touches one agent's map).
+// A radio of a final class is called directly (the engine's: no virtual
+// call per agent and tick).
+template <class R, class AgentAt, class Sharing, class ForEach = Serially>
+  requires std::derived_from<R, Radio>
+void exchange(R& radio, uint32_t tick, int count, AgentAt agent, Sharing sharing, ForEach for_each = {}) {
   radio.begin(tick);
   for (int k = 0; k < count; ++k)
     if (sharing(k)) radio.send(agent(k));

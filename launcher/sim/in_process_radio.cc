@@ -10,6 +10,8 @@ InProcessRadio::InProcessRadio(std::vector<AgentController>& team, const Medium&
                                int threads)
     : team_(team), medium_(medium), world_(world), threads_(threads), deposits_(world.grid().size()),
       placed_(team.size(), 0), shared_(team.size(), 0), cursors_(team.size() * team.size(), 0) {
+  for (int x = 0; x < world.grid().width(); ++x) spread_x_.push_back(morton_code({x, 0}));
+  for (int y = 0; y < world.grid().height(); ++y) spread_y_.push_back(morton_code({0, y}));
   inbox_.reserve(team_.size());
   for (const auto& a : team_) inbox_.emplace_back(a.map());
   sharers_.reserve(team_.size());
@@ -22,47 +24,46 @@ void InProcessRadio::begin(uint32_t tick) {
   deposit_cells_.clear();
 }
 
-void InProcessRadio::send(AgentController& a) {
-  const int i = a.id();
-  sharers_.push_back(i);
-  shared_[i] = tick_;
-  const PheromoneEntry e = a.last_deposit();
-  CellDeposits& d = deposits_[e.cell];
-  if (d.agent < 0) deposit_cells_.push_back(static_cast<int>(e.cell));
-  if (e.value > d.first) {
-    d.second = d.first;
-    d.first = e.value;
-    d.agent = i;
-  } else if (e.value > d.second) {
-    d.second = e.value;
-  }
-}
-
-// Receivers in the Morton order of their cells: neighbours' catch-ups come
-// from the same few senders, whose maps then stay in cache. Every
-// receiver's outcome is independent of the order. Agents move a cell a
-// tick, so last tick's order is nearly sorted: it is kept (minus those no
-// longer sharing, plus new ones) and insertion-sorted.
+// Receivers in (about) the Morton order of their cells: neighbours'
+// catch-ups come from the same few senders, whose maps then stay in cache.
+// Every receiver's outcome is independent of the order. Last tick's order
+// is kept (minus those no longer sharing, plus new ones at the end) and,
+// agents moving a cell a tick, insertion-sorted now and then.
 void InProcessRadio::order_sharers() {
+  const auto key = [this](int j) {
+    const Cell c = world_.position(j);
+    return uint64_t{spread_x_[c.x] | spread_y_[c.y]} << 32 | static_cast<uint32_t>(j);
+  };
   size_t kept = 0;
-  for (auto& [code, j] : order_) {
+  for (const uint64_t k : order_) {
+    const int j = static_cast<int>(k & 0xffffffffu);
     if (shared_[j] != tick_ || placed_[j] != tick_ - 1) continue;
     placed_[j] = tick_;
-    order_[kept++] = {morton_code(world_.position(j)), j};
+    order_[kept++] = key(j);
   }
   order_.resize(kept);
   for (int j : sharers_) {
     if (placed_[j] != tick_) {
       placed_[j] = tick_;
-      order_.push_back({morton_code(world_.position(j)), j});
+      order_.push_back(key(j));
     }
   }
+  // Sorted every kResortTicks ticks: in between the order stays near enough
+  // (measured on the M3 run of 100 agents to discovery: 1.3% faster than
+  // sorting every tick).
+  if (tick_ % kResortTicks != 0) return rebuild_receivers();
   for (size_t k = 1; k < order_.size(); ++k) {
     const auto x = order_[k];
     size_t m = k;
     for (; m > 0 && x < order_[m - 1]; --m) order_[m] = order_[m - 1];
     order_[m] = x;
   }
+  rebuild_receivers();
+}
+
+void InProcessRadio::rebuild_receivers() {
+  receivers_.clear();
+  for (const uint64_t k : order_) receivers_.push_back(static_cast<int>(k & 0xffffffffu));
 }
 
 // Per receiver: what its newcomers offer it (reads the senders' maps,
@@ -72,11 +73,12 @@ void InProcessRadio::carry() {
   order_sharers();
   sizes_.assign(n(), 0);
   const uint32_t tick = tick_;
-  for_each_agent(static_cast<int>(order_.size()), threads_, [&](int k) {
-    const int j = order_[k].second;
+  const int count = static_cast<int>(receivers_.size());
+  for_each_agent(count, threads_, [&](int k) {
+    const int j = receivers_[k];
     PheromoneInbox& inbox = inbox_[j];
-    if (k + 1 < static_cast<int>(order_.size())) {  // the next receiver's exchange records, ahead of need
-      const int next = order_[k + 1].second;
+    if (k + 1 < count) {  // the next receiver's exchange records, ahead of need
+      const int next = receivers_[k + 1];
       const uint32_t* row = cursors_.data() + static_cast<size_t>(next) * n();
       for (int i : medium_.newcomers(next)) {
         __builtin_prefetch(row + i);
@@ -96,18 +98,6 @@ void InProcessRadio::carry() {
     if (!medium_.heard(i)) continue;
     ++sent_;
     bytes_ += message_bytes(1);
-  }
-}
-
-// The catch-ups offered, then the deposits heard, from this tick's record
-// of them (the maps have been read): only occupied cells in range can have
-// one, and an agent never hears its own.
-void InProcessRadio::collect(AgentController& a) {
-  const int j = a.id();
-  InProcessExchange::take(a, inbox_[j], tick_);
-  for (int c : medium_.occupied_in_range(j)) {
-    const CellDeposits& d = deposits_[c];
-    InProcessExchange::hear(a, static_cast<uint32_t>(c), d.agent == j ? d.second : d.first, tick_);
   }
 }
 

@@ -13,7 +13,7 @@
 #pragma once
 
 #include <cstdint>
-#include <utility>
+#include <span>
 #include <vector>
 
 #include "agent/controller.h"
@@ -23,7 +23,7 @@
 
 namespace antsar {
 
-class InProcessRadio : public Radio {
+class InProcessRadio final : public Radio {
  public:
   // The radio of `team` (agent i is team[i]) over `medium`, which the
   // caller updates before each tick's exchange; `threads` for carry().
@@ -38,6 +38,10 @@ class InProcessRadio : public Radio {
   // start empty, while its peers' records of it stand (they do not know).
   void forget(int a);
 
+  // This tick's sharers in the Morton order of their cells (after carry()):
+  // collecting in this order keeps the deposits they hear in cache.
+  std::span<const int> receivers() const { return receivers_; }
+
   // Messages carried so far and their bytes (message_bytes).
   int64_t sent() const { return sent_; }
   int64_t bytes() const { return bytes_; }
@@ -49,7 +53,12 @@ class InProcessRadio : public Radio {
     int agent = -1;
   };
   int n() const { return static_cast<int>(team_.size()); }
+  // Agent a's id, from where it sits in the team (team[i] is agent i), not
+  // read from the controller: one cache line fewer per agent and tick.
+  int id_of(const AgentController& a) const { return static_cast<int>(&a - team_.data()); }
   void order_sharers();
+  void rebuild_receivers();
+  static constexpr uint32_t kResortTicks = 4;
 
   std::vector<AgentController>& team_;
   const Medium& medium_;
@@ -61,7 +70,13 @@ class InProcessRadio : public Radio {
   std::vector<int64_t> sizes_;            // per receiver: bytes of the catch-ups it was sent
   std::vector<CellDeposits> deposits_;    // per grid cell, this tick
   std::vector<int> deposit_cells_;        // cells with a deposit this tick
-  std::vector<std::pair<uint32_t, int>> order_;  // (Morton code of the cell, id) of this tick's sharers
+  // This tick's sharers as Morton code of the cell << 32 | id (one integer
+  // compare orders them by cell, then id).
+  std::vector<uint64_t> order_;
+  // morton_code(c) == spread_x_[c.x] | spread_y_[c.y]: the grid's rows and
+  // columns spread once, two loads a code.
+  std::vector<uint32_t> spread_x_, spread_y_;
+  std::vector<int> receivers_;                    // their ids, in that order
   std::vector<uint32_t> placed_;  // per agent: the last tick it was in order_ (0: never)
   std::vector<uint32_t> shared_;  // per agent: the last tick it sent (0: never)
   // Every pair's exchange record (the stamp of its last catch-up), row j
@@ -69,5 +84,36 @@ class InProcessRadio : public Radio {
   std::vector<uint32_t> cursors_;
   int64_t sent_ = 0, bytes_ = 0;
 };
+
+// Inline: the engine calls them through exchange() for every agent and tick.
+inline void InProcessRadio::send(AgentController& a) {
+  const int i = id_of(a);
+  sharers_.push_back(i);
+  shared_[i] = tick_;
+  const PheromoneEntry e = a.last_deposit();
+  CellDeposits& d = deposits_[e.cell];
+  if (d.agent < 0) deposit_cells_.push_back(static_cast<int>(e.cell));
+  if (e.value > d.first) {
+    d.second = d.first;
+    d.first = e.value;
+    d.agent = i;
+  } else if (e.value > d.second) {
+    d.second = e.value;
+  }
+}
+
+// The catch-ups offered, then the deposits heard, from this tick's record
+// of them (the maps have been read): only occupied cells in range can have
+// one, and an agent never hears its own.
+inline void InProcessRadio::collect(AgentController& a) {
+  const int j = id_of(a);
+  const uint32_t tick = tick_;
+  InProcessExchange::take(a, inbox_[j], tick);
+  const CellDeposits* deposits = deposits_.data();  // held in a register across the merges
+  for (int c : medium_.occupied_in_range(j)) {
+    const CellDeposits& d = deposits[c];
+    InProcessExchange::hear(a, static_cast<uint32_t>(c), d.agent == j ? d.second : d.first, tick);
+  }
+}
 
 }  // namespace antsar

@@ -79,12 +79,14 @@ void Mission::note_deaths(int64_t tick, const std::vector<bool>& alive, Orders& 
   // Every death of the tick first: an agent a cut frees may be dying too.
   std::vector<int> newly;
   for (int a = 0; a < agents_; ++a) {
-    if (!alive[a] && !dead_[a]) newly.push_back(a);
-    if (alive[a] && dead_[a]) {  // restarted: searching again; after closure it flies home
-      dead_[a] = false;
-      states_[a] = AgentState::Searching;
-      if (phase_ == Phase::Return) release(a, orders);
+    if (alive[a] != dead_[a]) continue;  // as it was: alive and not dead, or dead and known dead
+    if (!alive[a]) {
+      newly.push_back(a);
+      continue;
     }
+    dead_[a] = false;  // restarted: searching again; after closure it flies home
+    states_[a] = AgentState::Searching;
+    if (phase_ == Phase::Return) release(a, orders);
   }
   for (int a : newly) dead_[a] = true;
   for (int a : newly) {
