@@ -14,4 +14,19 @@ inline constexpr const char* kUMaze =
     "#T....................#\n"
     "#######################\n";
 
+// 7 x 5, 12 open cells, S at (1,1) and T at (5,3):
+//   x 0123456
+//   0 #######
+//   1 #S.#..#
+//   2 #.....#
+//   3 #.#.#T#
+//   4 #######
+inline constexpr const char* kSmallMaze =
+    "#######\n"
+    "#S.#..#\n"
+    "#.....#\n"
+    "#.#.#T#\n"
+    "#######\n";
+inline constexpr int kSmallMazeOpen = 12;
+
 }  // namespace antsar::test

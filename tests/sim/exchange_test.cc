@@ -116,26 +116,43 @@ struct Swarm {
 // (tests/apps runs it over DDS for the models whose setup crosses the wire).
 class ExchangeOfModel : public testing::TestWithParam<Model> {};
 
+// The same swarm twice, one over each radio.
+struct TwoRadios {
+  explicit TwoRadios(const Scenario& s)
+      : fast(s), full(s), in_process(fast.team, fast.medium, fast.world, 1), payloads(full.team, full.medium) {}
+  void tick(uint32_t t) {
+    fast.tick(t, in_process);
+    full.tick(t, payloads);
+  }
+  Swarm fast, full;
+  InProcessRadio in_process;
+  PayloadRadio payloads;
+};
+
+// Both swarms stand alike and their maps hold the same values and stamps.
+void expect_same_swarms(const Swarm& fast, const Swarm& full, uint32_t t) {
+  for (size_t i = 0; i < fast.team.size(); ++i) {
+    ASSERT_EQ(fast.world.position(static_cast<int>(i)), full.world.position(static_cast<int>(i)))
+        << "agent " << i << " tick " << t;
+    const PheromoneMap& a = fast.team[i].map();
+    const PheromoneMap& b = full.team[i].map();
+    ASSERT_EQ(a.values(), b.values()) << "agent " << i << " tick " << t;
+    for (int c = 0; c < a.size(); ++c) ASSERT_EQ(a.stamp(c), b.stamp(c)) << "agent " << i << " cell " << c;
+  }
+}
+
 TEST_P(ExchangeOfModel, TheInProcessRadioGivesWhatFullPayloadsGive) {
   Scenario s;
   s.agents = 24;
   s.model.model = GetParam();
-  Swarm fast(s), full(s);
-  InProcessRadio in_process(fast.team, fast.medium, fast.world, 1);
-  PayloadRadio payloads(full.team, full.medium);
+  TwoRadios two(s);
   for (uint32_t t = 1; t <= 250; ++t) {
-    fast.tick(t, in_process);
-    full.tick(t, payloads);
-    for (int i = 0; i < s.agents; ++i) {
-      ASSERT_EQ(fast.world.position(i), full.world.position(i)) << "agent " << i << " tick " << t;
-      ASSERT_EQ(fast.team[i].map().values(), full.team[i].map().values()) << "agent " << i << " tick " << t;
-      for (int c = 0; c < fast.team[i].map().size(); ++c)
-        ASSERT_EQ(fast.team[i].map().stamp(c), full.team[i].map().stamp(c)) << "agent " << i << " cell " << c;
-    }
+    two.tick(t);
+    ASSERT_NO_FATAL_FAILURE(expect_same_swarms(two.fast, two.full, t));
   }
-  EXPECT_GT(payloads.sent, 0);
-  EXPECT_EQ(in_process.sent(), payloads.sent);
-  EXPECT_EQ(in_process.bytes(), payloads.bytes);
+  EXPECT_GT(two.payloads.sent, 0);
+  EXPECT_EQ(two.in_process.sent(), two.payloads.sent);
+  EXPECT_EQ(two.in_process.bytes(), two.payloads.bytes);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, ExchangeOfModel,
@@ -167,29 +184,22 @@ TEST(Exchange, TheInProcessRadioDoesNotDependOnItsThreads) {
 TEST(Exchange, ARestartedAgentExchangesAsAFreshProcessWould) {
   Scenario s;
   s.agents = 8;
-  Swarm fast(s), full(s);
-  InProcessRadio in_process(fast.team, fast.medium, fast.world, 1);
-  PayloadRadio payloads(full.team, full.medium);
-  for (uint32_t t = 1; t <= 60; ++t) {
-    fast.tick(t, in_process);
-    full.tick(t, payloads);
-  }
-  for (Swarm* w : {&fast, &full}) {
+  TwoRadios two(s);
+  for (uint32_t t = 1; t <= 60; ++t) two.tick(t);
+  for (Swarm* w : {&two.fast, &two.full}) {
     AgentController& a = w->team[3];
     a.restart(w->world.position(3), a.energy(), a.return_energy());
   }
-  in_process.forget(3);
-  EXPECT_EQ(fast.team[3].map().known_count(), 0);
-  const int64_t before = payloads.bytes;
+  two.in_process.forget(3);
+  EXPECT_EQ(two.fast.team[3].map().known_count(), 0);
+  const int64_t before = two.payloads.bytes;
   for (uint32_t t = 61; t <= 200; ++t) {
-    fast.tick(t, in_process);
-    full.tick(t, payloads);
-    for (int i = 0; i < s.agents; ++i)
-      ASSERT_EQ(fast.team[i].map().values(), full.team[i].map().values()) << "agent " << i << " tick " << t;
+    two.tick(t);
+    ASSERT_NO_FATAL_FAILURE(expect_same_swarms(two.fast, two.full, t));
   }
-  EXPECT_GT(payloads.bytes, before);
-  EXPECT_GT(fast.team[3].map().known_count(), 0);
-  EXPECT_EQ(in_process.bytes(), payloads.bytes);
+  EXPECT_GT(two.payloads.bytes, before);
+  EXPECT_GT(two.fast.team[3].map().known_count(), 0);
+  EXPECT_EQ(two.in_process.bytes(), two.payloads.bytes);
 }
 
 }  // namespace

@@ -265,7 +265,9 @@ TEST(FaultSchedule, ALinkTableWithoutACutIsSymmetricAndKeepsSelfLinks) {
       EXPECT_EQ(part.cost(c, l.cell), part.cost(l.cell, c));
       removed += across;
     }
-    if (g.open(Cell{c % g.width(), c / g.width()})) EXPECT_GE(part.cost(c, c), 0.0) << "self link of " << c;
+    if (g.open(Cell{c % g.width(), c / g.width()})) {
+      EXPECT_GE(part.cost(c, c), 0.0) << "self link of " << c;
+    }
   }
   EXPECT_GT(removed, 0);
 }

@@ -7,21 +7,15 @@
 
 #include <Eigen/Core>
 
+#include "tests/test_mazes.h"
 #include "world/maze_io.h"
 
 namespace antsar {
 namespace {
 
-// 7 x 5, 12 open cells.
-const char* kMaze =
-    "#######\n"
-    "#S.#..#\n"
-    "#.....#\n"
-    "#.#.#T#\n"
-    "#######\n";
-
+// On the 7 x 5 maze of tests/test_mazes.h (12 open cells).
 struct Fixture {
-  Fixture() : grid(parse_maze(kMaze, "rec")), beacon(Eigen::ArrayXXd::Zero(grid.height(), grid.width())),
+  Fixture() : grid(parse_maze(test::kSmallMaze, "rec")), beacon(Eigen::ArrayXXd::Zero(grid.height(), grid.width())),
               world(grid, beacon, 3), recorder(s, grid) {
     s.agents = 3;
   }

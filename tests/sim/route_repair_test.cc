@@ -73,7 +73,9 @@ TEST(RouteRepair, TheAgentNextToSIsReplacedAndEveryoneStillGoesHome) {
   EXPECT_EQ(r.phase2.ticks, base.phase2.ticks);
   for (size_t a = 0; a < r.final_states.size(); ++a) {
     const bool on_route = std::count(x.route.begin(), x.route.end(), static_cast<int>(a)) > 0;
-    if (static_cast<int>(a) != last && !on_route) EXPECT_EQ(r.final_states[a], AgentState::Home) << "agent " << a;
+    if (static_cast<int>(a) != last && !on_route) {
+      EXPECT_EQ(r.final_states[a], AgentState::Home) << "agent " << a;
+    }
   }
   const std::string json = result_json(r);
   EXPECT_NE(json.find("\"repairs\""), std::string::npos);

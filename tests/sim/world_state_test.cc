@@ -7,25 +7,15 @@
 
 #include <Eigen/Core>
 
+#include "tests/test_mazes.h"
 #include "world/maze_io.h"
 
 namespace antsar {
 namespace {
 
-// 7 x 5, 12 open cells:
-//   x 0123456
-//   0 #######
-//   1 #S.#..#
-//   2 #.....#
-//   3 #.#.#T#
-//   4 #######
-const char* kMaze =
-    "#######\n"
-    "#S.#..#\n"
-    "#.....#\n"
-    "#.#.#T#\n"
-    "#######\n";
-constexpr int kOpen = 12;
+// The 7 x 5 maze of tests/test_mazes.h.
+const char* kMaze = test::kSmallMaze;
+constexpr int kOpen = test::kSmallMazeOpen;
 constexpr Cell kBase{1, 1};
 constexpr Cell kTarget{5, 3};
 

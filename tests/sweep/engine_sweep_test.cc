@@ -93,7 +93,9 @@ TEST_F(EngineSweep, BuiltinsAreValidForTheEngine) {
     SCOPED_TRACE(builtin.name);
     const bool over_dds = std::string_view(builtin.name).ends_with("-dds");
     const Backend& b = over_dds ? dds : inproc;
-    if (over_dds) EXPECT_THROW(load_experiment(builtin.name, inproc), SweepError) << "refused in-process";
+    if (over_dds) {
+      EXPECT_THROW(load_experiment(builtin.name, inproc), SweepError) << "refused in-process";
+    }
     Experiment e = load_experiment(builtin.name, b);
     Plan plan = make_plan(e, b);
     EXPECT_FALSE(plan.runs.empty());
