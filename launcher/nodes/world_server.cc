@@ -579,8 +579,13 @@ RunResult WorldServer::assemble(int64_t ticks) {
 // comebacks, and whether the run is the one antsar sim gives (and if not,
 // why not).
 nlohmann::json WorldServer::emulation_figures(int64_t ticks) {
-  uint64_t agent_hovers = 0;
-  for (const Report& rep : reports_in_) agent_hovers += rep.r.hovers;
+  // A counter of the agents' final reports, summed over them.
+  const auto total = [this](uint64_t antsar_AgentReport::*field) {
+    uint64_t sum = 0;
+    for (const Report& rep : reports_in_) sum += rep.r.*field;
+    return sum;
+  };
+  const uint64_t agent_hovers = total(&antsar_AgentReport::hovers);
   nlohmann::json e;
   const double wall = std::chrono::duration<double>(Clk::now() - run_start_).count();
   e["clock"] = opt_.clock == Clock::Lockstep ? "lockstep" : "free";
@@ -613,28 +618,18 @@ nlohmann::json WorldServer::emulation_figures(int64_t ticks) {
   for (int i = 0; i < n(); ++i) missing += !reports_in_[i].have;
   e["missing_reports"] = missing;
   // Sample counters are per process (in each process's first report).
-  uint64_t samples_in = 0, samples_ok = 0, samples_bad = 0, samples_filtered = 0;
-  for (const Report& rep : reports_in_) {
-    samples_in += rep.r.samples_in;
-    samples_ok += rep.r.samples_accepted;
-    samples_bad += rep.r.samples_rejected;
-    samples_filtered += rep.r.samples_filtered;
-  }
-  e["pheromone_samples_in"] = samples_in;
-  e["pheromone_samples_accepted"] = samples_ok;
-  e["pheromone_samples_rejected"] = samples_bad;
-  e["pheromone_samples_filtered"] = samples_filtered;
+  e["pheromone_samples_in"] = total(&antsar_AgentReport::samples_in);
+  e["pheromone_samples_accepted"] = total(&antsar_AgentReport::samples_accepted);
+  e["pheromone_samples_rejected"] = total(&antsar_AgentReport::samples_rejected);
+  e["pheromone_samples_filtered"] = total(&antsar_AgentReport::samples_filtered);
   e["agent_hovers"] = agent_hovers;
   // Honest determinism: every way this run's ticks can differ from antsar
   // sim's, counted. The run is the deterministic one (deterministic: true)
   // only in lockstep with every count 0.
-  uint64_t messages_missing = 0, faults_acted = 0, samples_late = 0, views_missing = 0;
-  for (const Report& rep : reports_in_) {
-    samples_late += rep.r.samples_late;
-    messages_missing += rep.r.messages_missing;
-    views_missing += rep.r.views_missing;
-    faults_acted += rep.r.faults_acted;
-  }
+  const uint64_t messages_missing = total(&antsar_AgentReport::messages_missing);
+  const uint64_t faults_acted = total(&antsar_AgentReport::faults_acted);
+  const uint64_t samples_late = total(&antsar_AgentReport::samples_late);
+  const uint64_t views_missing = total(&antsar_AgentReport::views_missing);
   const nlohmann::json why = {{"moves_past_deadline", hovers_},
                               {"agent_hovers", agent_hovers},
                               {"medium_messages_missing", medium_missing_},
