@@ -128,19 +128,10 @@ void AgentNode::take_one(const antsar_Pheromone& m) {
   inbox_[m.tick].push_back(std::move(in));
 }
 
-// The radio filter: a deposit is heard from a sharing peer in range this
-// tick, a catch-up only from a peer that just came into range.
-bool AgentNode::accept(const Inbound& m, int receiver) const {
-  const Hosted& h = *team_[receiver - first_];
-  const auto& from = m.kind == dds::kPheromoneDeposit ? h.neighbours : h.newcomers;
-  return std::binary_search(from.begin(), from.end(), m.sender);
-}
-
 void AgentNode::DdsRadio::begin(uint32_t tick) {
   tick_ = tick;
   entries_.clear();
   out_.clear();
-  for (auto& h : node_.team_) h->heard.clear();
 }
 
 void AgentNode::DdsRadio::add(Hosted& h, int receiver, uint8_t kind, size_t first, size_t count) {
@@ -192,11 +183,10 @@ void AgentNode::DdsRadio::carry() {
   node_.receive_pheromones(tick_);
 }
 
-void AgentNode::DdsRadio::collect(AgentController& a) {
-  Hosted& h = node_.agent(a.id());
-  h.dropped_entries += a.receive(h.heard, static_cast<uint32_t>(tick_));
-  h.heard.clear();
-}
+// Nothing is left to merge: carry() merged every message as it arrived
+// (each payload of this host was built before, in send()). Holding a
+// tick's messages until here cost a packed process 3 MB of RSS.
+void AgentNode::DdsRadio::collect(AgentController&) {}
 
 void AgentNode::merge_delayed(int64_t tick, bool all) {
   const auto now = Clk::now();
@@ -212,27 +202,56 @@ void AgentNode::merge_delayed(int64_t tick, bool all) {
 
 // The radio's wait for this tick's delivery: each message the medium
 // brings passes the radio filter and the fault layer (lost, delayed) and
-// joins its receiver's `heard`; a lockstep run waits until every expected
-// message is in or the delivery says nothing more is coming.
+// is merged into its receiver's map; a lockstep run waits until every
+// expected message is in or the delivery says nothing more is coming.
 void AgentNode::receive_pheromones(int64_t tick) {
-  // What each hosted agent expects this tick: (sender, kind) pairs the
-  // fault layer does not drop.
-  std::vector<std::set<std::pair<int, int>>> expected(count_);
+  // What each hosted agent's radio takes this tick, per peer in range and
+  // kind, in lists beside the view's (a set of pairs cost a fifth of a
+  // packed process's CPU).
+  size_t missing = 0;
   for (int k = 0; k < count_; ++k) {
     Hosted& h = *team_[k];
-    if (!h.alive) continue;
+    h.deposits.clear();
+    h.catch_ups.clear();
+    if (!shares(s_.sharing, h.alive, h.ctrl.state())) continue;
     const int me = h.ctrl.id();
-    for (int j : h.neighbours)
-      if (!faults_.lost(j, me, tick, dds::kPheromoneDeposit, h.sense.pos)) expected[k].insert({j, dds::kPheromoneDeposit});
-      else ++faults_acted_;
-    for (int j : h.newcomers)
-      if (!faults_.lost(j, me, tick, dds::kPheromoneCatchUp, h.sense.pos)) expected[k].insert({j, dds::kPheromoneCatchUp});
-      else ++faults_acted_;
+    const auto expect = [&](int j, uint8_t kind) {
+      const bool lost = faults_.lost(j, me, tick, kind, h.sense.pos);
+      faults_acted_ += lost;
+      missing += !lost;
+      return lost ? Hearing::Lost : Hearing::Expected;
+    };
+    for (int j : h.neighbours) h.deposits.push_back(expect(j, dds::kPheromoneDeposit));
+    for (int j : h.newcomers) h.catch_ups.push_back(expect(j, dds::kPheromoneCatchUp));
   }
-  auto missing = [&] {
-    size_t n = 0;
-    for (auto& e : expected) n += e.size();
-    return n;
+  // One message for hosted agent k: the radio filter, the fault layer,
+  // then the merge (of every accepted copy: the merge is idempotent; only
+  // the first one counts). An agent that does not share hears nothing.
+  const auto hear = [&](const Inbound& m, int k) {
+    Hosted& h = *team_[k];
+    const int me = h.ctrl.id();
+    if (!shares(s_.sharing, h.alive, h.ctrl.state()) || m.sender == me) return;
+    const bool deposit = m.kind == dds::kPheromoneDeposit;
+    const std::vector<int>& from = deposit ? h.neighbours : h.newcomers;
+    const auto at = std::lower_bound(from.begin(), from.end(), m.sender);
+    if (at == from.end() || *at != m.sender) {
+      ++filtered_;  // not in range, or not a newcomer
+      return;
+    }
+    Hearing& state = (deposit ? h.deposits : h.catch_ups)[static_cast<size_t>(at - from.begin())];
+    if (state == Hearing::Lost) return;
+    if (state == Hearing::Expected) {
+      state = Hearing::Got;
+      --missing;
+      ++accepted_;
+    }
+    const int d = faults_.delay(m.sender, me, tick, m.kind, h.sense.pos);
+    if (d > 0) {
+      ++faults_acted_;
+      delayed_.push_back({Clk::now() + std::chrono::milliseconds(d), me, m.entries});
+    } else {
+      h.dropped_entries += h.ctrl.receive(m.entries, static_cast<uint32_t>(tick));
+    }
   };
 
   const auto deadline = after_ms(opt_.timeout_ms);
@@ -241,37 +260,22 @@ void AgentNode::receive_pheromones(int64_t tick) {
     take_pheromones();
     auto it = inbox_.find(tick);
     if (it != inbox_.end()) {
-      for (Inbound& m : it->second) {
-        for (int k = 0; k < count_; ++k) {
-          Hosted& h = *team_[k];
-          const int me = h.ctrl.id();
-          if (!h.alive || (m.receiver != dds::kBroadcast && m.receiver != me) || m.sender == me) continue;
-          if (!accept(m, me)) {
-            ++filtered_;
-            continue;
-          }
-          if (faults_.lost(m.sender, me, tick, m.kind, h.sense.pos)) continue;
-          // Every accepted copy is merged (the merge is idempotent); only
-          // the first one counts.
-          if (expected[k].erase({m.sender, m.kind}) > 0) ++accepted_;
-          const int d = faults_.delay(m.sender, me, tick, m.kind, h.sense.pos);
-          if (d > 0) {
-            ++faults_acted_;
-            delayed_.push_back({Clk::now() + std::chrono::milliseconds(d), me, m.entries});
-          } else {
-            h.heard.insert(h.heard.end(), m.entries.begin(), m.entries.end());  // merged when it collects
-          }
+      for (const Inbound& m : it->second) {
+        if (m.receiver != dds::kBroadcast) {
+          if (hosts(m.receiver)) hear(m, m.receiver - first_);  // a catch-up (valid_pheromone)
+          continue;
         }
+        for (int k = 0; k < count_; ++k) hear(m, k);  // a deposit
       }
       inbox_.erase(it);
     }
     // The medium sends one Delivery per tick: once it is here, nothing
     // more of this tick is coming.
-    if (!wait || missing() == 0 || delivered_.count(tick) || Clk::now() > deadline) break;
+    if (!wait || missing == 0 || delivered_.count(tick) || Clk::now() > deadline) break;
     deliveries_.wait_until(std::min(deadline, after_ms(50)));
   }
-  missing_ += missing();
-  if (missing() > 0) spdlog::debug("agents {}+: {} pheromone messages missing at tick {}", first_, missing(), tick);
+  missing_ += missing;
+  if (missing > 0) spdlog::debug("agents {}+: {} pheromone messages missing at tick {}", first_, missing, tick);
   inbox_.erase(inbox_.begin(), inbox_.lower_bound(tick + 1));
   delivered_.erase(delivered_.begin(), delivered_.lower_bound(tick + 1));
 }

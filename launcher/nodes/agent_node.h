@@ -44,6 +44,7 @@ class AgentNode {
   int run();
 
  private:
+  enum class Hearing : uint8_t { Lost, Expected, Got };
   struct Hosted {
     explicit Hosted(const AgentConfig& c) : ctrl(c) {}
     AgentController ctrl;
@@ -51,7 +52,10 @@ class AgentNode {
     bool alive = true;
     bool lived = true;  // alive at some time in this process (a restarted process's agents: once rejoined)
     std::vector<int> neighbours, newcomers;  // of the tick being processed
-    std::vector<PheromoneEntry> heard;       // this tick's, until it collects
+    // The radio filter of the tick being received, one entry per neighbour
+    // (its deposit) and per newcomer (its catch-up): the world's view says
+    // who is in range, the fault layer may have lost the message.
+    std::vector<Hearing> deposits, catch_ups;
     double e_disc = 0, e_close = 0;
     int stranded = 0, stranded_by_close = 0;  // releases it could not obey (AgentAccount)
     std::vector<uint32_t> known_at_disc;
@@ -84,7 +88,7 @@ class AgentNode {
   // The agent side of the radio over DDS (launcher/sim/exchange.h): a
   // tick's messages of every hosted agent go to the medium (the world) in
   // one batch; what the medium delivers passes the radio filter and the
-  // fault layer and waits in each agent's `heard` until it collects.
+  // fault layer and is merged as it arrives (collect() finds it done).
   class DdsRadio final : public Radio {
    public:
     explicit DdsRadio(AgentNode& node) : node_(node) {}
@@ -146,7 +150,6 @@ class AgentNode {
   void receive_pheromones(int64_t tick);
   void take_pheromones();
   void take_one(const antsar_Pheromone& m);
-  bool accept(const Inbound& m, int receiver) const;
   void merge_delayed(int64_t tick, bool all);
   bool await_orders(int64_t tick);
   void apply(const OrdersMsg& o);

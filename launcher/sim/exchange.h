@@ -26,8 +26,9 @@ class Radio {
   // Carries everything sent this tick to its receivers (over DDS: writes
   // this host's messages and waits for what its agents are to hear).
   virtual void carry() = 0;
-  // Merges into agent `a`'s map what its radio heard this tick. May be
-  // called for different agents at the same time.
+  // Merges into agent `a`'s map what its radio heard this tick (a radio
+  // may have merged it in carry(), as it arrived: every payload of its
+  // host was built before). May be called for different agents at once.
   virtual void collect(AgentController& a) = 0;
 };
 
