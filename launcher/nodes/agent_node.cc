@@ -183,10 +183,6 @@ void AgentNode::DdsRadio::carry() {
   node_.receive_pheromones(tick_);
 }
 
-// Nothing is left to merge: carry() merged every message as it arrived
-// (each payload of this host was built before, in send()). Holding a
-// tick's messages until here cost a packed process 3 MB of RSS.
-void AgentNode::DdsRadio::collect(AgentController&) {}
 
 void AgentNode::merge_delayed(int64_t tick, bool all) {
   const auto now = Clk::now();

@@ -88,14 +88,14 @@ class AgentNode {
   // The agent side of the radio over DDS (launcher/sim/exchange.h): a
   // tick's messages of every hosted agent go to the medium (the world) in
   // one batch; what the medium delivers passes the radio filter and the
-  // fault layer and is merged as it arrives (collect() finds it done).
+  // fault layer and is merged as it arrives (holding a tick's messages
+  // until all are in cost a packed process 3 MB of RSS).
   class DdsRadio final : public Radio {
    public:
     explicit DdsRadio(AgentNode& node) : node_(node) {}
     void begin(uint32_t tick) override;
     void send(AgentController& a) override;
     void carry() override;
-    void collect(AgentController& a) override;
 
    private:
     struct Out {

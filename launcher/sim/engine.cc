@@ -143,18 +143,13 @@ void Engine::restart(const FaultSpec& f, RunResult::FaultRecord& rec) {
 }
 
 // The medium's step (who is in range among the sharing agents), then the
-// exchange, on the engine's threads; the sharers collect in the radio's
-// Morton order (measured: 4% of the M3 100-agent run against id order).
+// exchange (the radio runs on the engine's threads).
 void Engine::share(uint32_t tick) {
   for (int i = 0; i < n(); ++i) participating_[i] = shares(scenario_.sharing, alive_[i], team_[i].state());
   medium_.update(world_.positions(), participating_);
   exchange(
       radio_, tick, n(), [this](int i) -> AgentController& { return team_[i]; },
-      [this](int i) { return participating_[i]; },
-      [this](int, auto fn) {
-        const std::span<const int> order = radio_.receivers();
-        for_each_agent(static_cast<int>(order.size()), options_.threads, [&](int k) { fn(order[k]); });
-      });
+      [this](int i) { return participating_[i]; });
 }
 
 // The mission's orders of this tick, obeyed by every live agent; the

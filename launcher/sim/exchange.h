@@ -1,7 +1,7 @@
 // The pheromone exchange of SPEC section 3, written once for both engines:
 // each tick every sharing agent sends (its deposit to the peers its radio
-// reaches, a catch-up to each peer that just came into range), the radio
-// carries the messages, and every sharing agent merges what it heard.
+// reaches, a catch-up to each peer that just came into range), then the
+// radio carries the messages and every sharing agent merges what it heard.
 // exchange() is that tick code; a Radio is the agent side of the medium
 // behind it, in-process (the engine's fast path, in_process_radio.h) or
 // over DDS (an agent process's, launcher/nodes/agent_node.h). The agents
@@ -23,39 +23,23 @@ class Radio {
   // Agent `a` shares this tick (shares() holds): its deposit goes to every
   // peer in range (when there is one), its catch-up to every newcomer.
   virtual void send(AgentController& a) = 0;
-  // Carries everything sent this tick to its receivers (over DDS: writes
-  // this host's messages and waits for what its agents are to hear).
+  // Carries everything sent this tick to its receivers, the agents that
+  // sent, and merges into each one's map what it heard. Every payload was
+  // built in send(), from the post-deposit maps, before any merge.
   virtual void carry() = 0;
-  // Merges into agent `a`'s map what its radio heard this tick (a radio
-  // may have merged it in carry(), as it arrived: every payload of its
-  // host was built before). May be called for different agents at once.
-  virtual void collect(AgentController& a) = 0;
-};
-
-// Runs fn(k) for k in [0, count), one after the other.
-struct Serially {
-  template <class Fn>
-  void operator()(int count, Fn fn) const {
-    for (int k = 0; k < count; ++k) fn(k);
-  }
 };
 
 // Tick `tick`'s exchange among the `count` agents one host runs: agent(k)
 // is hosted agent k's controller, sharing(k) whether it takes part this
-// tick. for_each(count, fn) runs fn for every k that shares, at least (in
-// any order, on any threads: each collect touches one agent's map).
-// A radio of a final class is called directly (the engine's: no virtual
-// call per agent and tick).
-template <class R, class AgentAt, class Sharing, class ForEach = Serially>
+// tick. A radio of a final class is called directly (the engine's: no
+// virtual call per agent and tick).
+template <class R, class AgentAt, class Sharing>
   requires std::derived_from<R, Radio>
-void exchange(R& radio, uint32_t tick, int count, AgentAt agent, Sharing sharing, ForEach for_each = {}) {
+void exchange(R& radio, uint32_t tick, int count, AgentAt agent, Sharing sharing) {
   radio.begin(tick);
   for (int k = 0; k < count; ++k)
     if (sharing(k)) radio.send(agent(k));
   radio.carry();
-  for_each(count, [&](int k) {
-    if (sharing(k)) radio.collect(agent(k));
-  });
 }
 
 }  // namespace antsar

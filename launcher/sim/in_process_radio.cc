@@ -67,8 +67,9 @@ void InProcessRadio::rebuild_receivers() {
 }
 
 // Per receiver: what its newcomers offer it (reads the senders' maps,
-// writes its inbox and that pair's exchange record), then the counts:
-// a catch-up per newcomer, a deposit per agent someone hears.
+// writes its inbox and that pair's exchange record), then the counts (a
+// catch-up per newcomer, a deposit per agent someone hears), then the
+// merges.
 void InProcessRadio::carry() {
   order_sharers();
   sizes_.assign(n(), 0);
@@ -98,6 +99,22 @@ void InProcessRadio::carry() {
     if (!medium_.heard(i)) continue;
     ++sent_;
     bytes_ += message_bytes(1);
+  }
+  // Every payload has been read: the receivers merge, in the same order.
+  for_each_agent(count, threads_, [&](int k) { merge(receivers_[k]); });
+}
+
+// The catch-ups offered, then the deposits heard, from this tick's record
+// of them (the maps have been read): only occupied cells in range can have
+// one, and an agent never hears its own.
+void InProcessRadio::merge(int j) {
+  AgentController& a = team_[j];
+  const uint32_t tick = tick_;
+  InProcessExchange::take(a, inbox_[j], tick);
+  const CellDeposits* deposits = deposits_.data();  // held in a register across the merges
+  for (int c : medium_.occupied_in_range(j)) {
+    const CellDeposits& d = deposits[c];
+    InProcessExchange::hear(a, static_cast<uint32_t>(c), d.agent == j ? d.second : d.first, tick);
   }
 }
 

@@ -5,7 +5,8 @@
 // its newcomers' catch-ups would carry (each sender's cells changed since
 // the pair's last exchange), and merged when it collects. Every payload is
 // read from the post-deposit maps before anyone merges, so the outcome
-// does not depend on the order of delivery. The maps and the message
+// does not depend on the order of delivery (each receiver merges once the
+// whole tick is offered). The maps and the message
 // counts are those of sending every payload in full (tests/sim).
 //
 // An InProcessRadio keeps references to the team, the medium and the world
@@ -32,15 +33,10 @@ class InProcessRadio final : public Radio {
   void begin(uint32_t tick) override;
   void send(AgentController& a) override;
   void carry() override;
-  void collect(AgentController& a) override;
 
   // Agent `a` restarted with a fresh map: its own records of its exchanges
   // start empty, while its peers' records of it stand (they do not know).
   void forget(int a);
-
-  // This tick's sharers in the Morton order of their cells (after carry()):
-  // collecting in this order keeps the deposits they hear in cache.
-  std::span<const int> receivers() const { return receivers_; }
 
   // Messages carried so far and their bytes (message_bytes).
   int64_t sent() const { return sent_; }
@@ -57,6 +53,7 @@ class InProcessRadio final : public Radio {
   // read from the controller: one cache line fewer per agent and tick.
   int id_of(const AgentController& a) const { return static_cast<int>(&a - team_.data()); }
   void order_sharers();
+  void merge(int j);
   void rebuild_receivers();
   static constexpr uint32_t kResortTicks = 4;
 
@@ -85,7 +82,7 @@ class InProcessRadio final : public Radio {
   int64_t sent_ = 0, bytes_ = 0;
 };
 
-// Inline: the engine calls them through exchange() for every agent and tick.
+// Inline: the engine calls it through exchange() for every agent and tick.
 inline void InProcessRadio::send(AgentController& a) {
   const int i = id_of(a);
   sharers_.push_back(i);
@@ -99,20 +96,6 @@ inline void InProcessRadio::send(AgentController& a) {
     d.agent = i;
   } else if (e.value > d.second) {
     d.second = e.value;
-  }
-}
-
-// The catch-ups offered, then the deposits heard, from this tick's record
-// of them (the maps have been read): only occupied cells in range can have
-// one, and an agent never hears its own.
-inline void InProcessRadio::collect(AgentController& a) {
-  const int j = id_of(a);
-  const uint32_t tick = tick_;
-  InProcessExchange::take(a, inbox_[j], tick);
-  const CellDeposits* deposits = deposits_.data();  // held in a register across the merges
-  for (int c : medium_.occupied_in_range(j)) {
-    const CellDeposits& d = deposits[c];
-    InProcessExchange::hear(a, static_cast<uint32_t>(c), d.agent == j ? d.second : d.first, tick);
   }
 }
 

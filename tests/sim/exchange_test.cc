@@ -28,11 +28,10 @@ class LogRadio : public Radio {
   void begin(uint32_t tick) override { log.push_back("begin " + std::to_string(tick)); }
   void send(AgentController& a) override { log.push_back("send " + std::to_string(a.id())); }
   void carry() override { log.push_back("carry"); }
-  void collect(AgentController& a) override { log.push_back("collect " + std::to_string(a.id())); }
   std::vector<std::string> log;
 };
 
-TEST(Exchange, EverySharerSendsThenTheRadioCarriesThenEverySharerCollects) {
+TEST(Exchange, EverySharerSendsThenTheRadioCarries) {
   Scenario s;
   s.agents = 4;
   const Grid grid = scenario_grid(s);
@@ -40,7 +39,7 @@ TEST(Exchange, EverySharerSendsThenTheRadioCarriesThenEverySharerCollects) {
   LogRadio radio;
   const std::vector<bool> sharing = {true, false, true, false};
   exchange(radio, 7, 4, [&](int k) -> AgentController& { return team[k]; }, [&](int k) { return sharing[k]; });
-  EXPECT_EQ(radio.log, (std::vector<std::string>{"begin 7", "send 0", "send 2", "carry", "collect 0", "collect 2"}));
+  EXPECT_EQ(radio.log, (std::vector<std::string>{"begin 7", "send 0", "send 2", "carry"}));
   // Nobody sharing: the radio still opens and carries the tick (a process
   // whose agents all hover still hears its delivery).
   radio.log.clear();
@@ -49,7 +48,8 @@ TEST(Exchange, EverySharerSendsThenTheRadioCarriesThenEverySharerCollects) {
 }
 
 // The agent processes' way, in one address space: every payload built in
-// full and merged by receive() (the medium's lists say who hears whom).
+// full and merged by receive() (the medium's lists say who hears whom),
+// each by the agents that sent, once every payload is built.
 class PayloadRadio : public Radio {
  public:
   PayloadRadio(std::vector<AgentController>& team, const Medium& medium)
@@ -57,9 +57,11 @@ class PayloadRadio : public Radio {
   void begin(uint32_t tick) override {
     tick_ = tick;
     for (auto& h : heard_) h.clear();
+    senders_.clear();
   }
   void send(AgentController& a) override {
     const int i = a.id();
+    senders_.push_back(i);
     if (!medium_.neighbours(i).empty()) {
       for (int j : medium_.neighbours(i)) heard_[j].push_back(a.last_deposit());
       ++sent;
@@ -73,8 +75,9 @@ class PayloadRadio : public Radio {
       bytes += message_bytes(static_cast<int64_t>(payload.size()));
     }
   }
-  void carry() override {}
-  void collect(AgentController& a) override { EXPECT_EQ(a.receive(heard_[a.id()], tick_), 0); }
+  void carry() override {
+    for (int i : senders_) EXPECT_EQ(team_[i].receive(heard_[i], tick_), 0);
+  }
   int64_t sent = 0, bytes = 0;
 
  private:
@@ -82,6 +85,7 @@ class PayloadRadio : public Radio {
   const Medium& medium_;
   uint32_t tick_ = 0;
   std::vector<std::vector<PheromoneEntry>> heard_;
+  std::vector<int> senders_;
 };
 
 // One team, its world and its medium; steps a tick the engine's way.
