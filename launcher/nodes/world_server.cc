@@ -538,6 +538,7 @@ RunResult WorldServer::assemble(int64_t ticks) {
     const Report& rep = reports_in_[i];
     AgentAccount& a = accounts[i];
     a.reported = rep.have;
+    a.alive = alive_[i];
     a.state = static_cast<AgentState>(std::min<uint8_t>(rep.r.state, 4));
     a.energy = rep.have ? rep.r.energy : last_energy_[i];
     a.return_energy = rep.r.return_energy;

@@ -239,6 +239,7 @@ RunResult Engine::run() {
     a.state = team_[i].state();
     a.energy = team_[i].energy();
     a.return_energy = team_[i].return_energy();
+    a.alive = alive_[i];
   }
   const MissionOutcome outcome{mission_.end_reason(), mission_.stopped_count(), mission_.repairs()};
   RunResult::Messages messages;

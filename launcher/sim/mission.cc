@@ -266,7 +266,10 @@ void Mission::settle(int64_t tick, const std::vector<bool>& alive) {
       return end(tick, MissionEnd::MaxRelayTicks);
   }
   if (tick >= limits_.max_ticks) {
-    if (phase_ == Phase::Search) return end(tick, MissionEnd::MaxTicksBeforeDiscovery);
+    // A search that started over (T's agent died) follows a discovery: the
+    // chain is what never closed.
+    if (phase_ == Phase::Search)
+      return end(tick, discovery_tick_ < 0 ? MissionEnd::MaxTicksBeforeDiscovery : MissionEnd::MaxTicksBeforeClosure);
     if (phase_ == Phase::Relay) return end(tick, MissionEnd::MaxTicksBeforeClosure);
     if (phase_ == Phase::Repair) return end(tick, MissionEnd::MaxTicksRouteBroken);
     return end(tick, MissionEnd::MaxTicksBeforeReturn);

@@ -72,6 +72,7 @@ RunResult Recorder::finish(int64_t ticks, const std::string& failure, const Miss
   r.total_energy = total;
   r.repairs = mission.repairs;
   finish_result(r, s_, grid_, world.positions(), world.visits(), states);
+  for (const AgentAccount& a : agents) r.final_dead.push_back(!a.alive);
   return r;
 }
 

@@ -26,6 +26,7 @@ namespace antsar {
 // What one agent knows of itself at the end of a run.
 struct AgentAccount {
   bool reported = true;  // false: its account never came (the fields are then 0)
+  bool alive = true;     // false: killed, or its process died (RunResult::final_dead)
   AgentState state = AgentState::Searching;
   double energy = 0.0;
   double return_energy = 0.0;

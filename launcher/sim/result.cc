@@ -137,6 +137,7 @@ std::string result_json(const RunResult& r, int indent) {
                       {"cell", cell_json(r.final_positions[i])},
                       {"state", i < r.final_states.size() ? state_name(r.final_states[i]) : "?"},
                       {"on_route", on_route}});
+    if (i < r.final_dead.size() && r.final_dead[i]) agents.back()["dead"] = true;
   }
   j["agents"] = agents;
   j["scenario"] = scenario_json(r.scenario);

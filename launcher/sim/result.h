@@ -104,6 +104,9 @@ struct RunResult {
   // route relays, moving and released ones).
   std::vector<Cell> final_positions;
   std::vector<AgentState> final_states;
+  // Agents dead at the end (a kill, or a process that died), in the JSON as
+  // "dead": true on those agents only; a dead agent's state is its last.
+  std::vector<bool> final_dead;
   // For pictures (not in the JSON): visit counts.
   std::vector<uint32_t> visits;  // per grid cell
 };

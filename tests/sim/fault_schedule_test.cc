@@ -206,6 +206,12 @@ TEST(FaultSchedule, SimRestartsDeadAgentsWhereTheyFellWithAnEmptyMap) {
   EXPECT_EQ(r.faults[1].tick, 60);
   EXPECT_EQ(r.faults[1].agents, (std::vector<int>{7, 9}));
   EXPECT_EQ(r.faults[1].restarted, 1) << "9 was alive: only 7 comes back";
+  // The result says who is dead at the end: 3 (never restarted), not 7.
+  const nlohmann::json agents = nlohmann::json::parse(result_json(r))["agents"];
+  EXPECT_EQ(agents[3].value("dead", false), true);
+  EXPECT_FALSE(agents[7].contains("dead"));
+  EXPECT_FALSE(agents[9].contains("dead"));
+  EXPECT_FALSE(nlohmann::json::parse(result_json(sim("")))["agents"][3].contains("dead")) << "only dead agents say so";
   EXPECT_NE(result_json(r), result_json(killed)) << "agent 7 searches again";
   EXPECT_EQ(r.final_positions[3], killed.final_positions[3]) << "3 stays dead where it fell";
   EXPECT_EQ(result_json(r), result_json(sim("kill 3,7 at 40; restart 7,9 at 60"))) << "deterministic";

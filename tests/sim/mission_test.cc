@@ -207,6 +207,23 @@ TEST(Mission, MaxTicksDuringPhaseTwoEndsBeforeTheChainClosed) {
   EXPECT_EQ(m.done_tick(), 6);
 }
 
+// After T's agent died the search starts over; the victim was found, so a
+// run that ends there ends before the chain closed, not before discovery.
+TEST(Mission, MaxTicksInASearchThatStartedOverEndsBeforeTheChainClosed) {
+  MissionLimits lim;
+  lim.max_ticks = 7;
+  FoundAtFive f(lim);
+  Mission& m = f.m;
+  m.after_tick(6, f.pos, {false, true, true, true}, f.rep);
+  ASSERT_EQ(m.phase(), Phase::Search);
+  std::vector<Cell> away = f.pos;
+  away[0] = {8, 1};  // nobody alive on T
+  m.after_tick(7, away, {false, true, true, true}, f.rep);
+  EXPECT_EQ(m.phase(), Phase::Done);
+  EXPECT_EQ(m.end_reason(), MissionEnd::MaxTicksBeforeClosure);
+  EXPECT_EQ(m.discovery_tick(), 5);
+}
+
 TEST(Mission, MaxRelayTicksCountsFromDiscovery) {
   MissionLimits lim;
   lim.max_relay_ticks = 3;
