@@ -61,8 +61,10 @@ Mission::Mission(const LinkTable& links, Cell base, Cell target, int agents, Mis
 bool Mission::wants_reports(std::span<const Cell> positions, const std::vector<bool>& alive) const {
   if (phase_ == Phase::Relay || phase_ == Phase::Repair) return true;
   if (phase_ != Phase::Search) return false;
+  // An agent alive again (a restart) searches from this tick's
+  // after_tick() on, whatever its state was when it died.
   for (int a = 0; a < agents_; ++a)
-    if (alive[a] && states_[a] == AgentState::Searching && positions[a] == target_) return true;
+    if (alive[a] && (states_[a] == AgentState::Searching || dead_[a]) && positions[a] == target_) return true;
   return false;
 }
 

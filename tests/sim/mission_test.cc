@@ -420,6 +420,21 @@ TEST(Mission, WhenTsAgentDiesTheStoppedAgentsResumeAndTheSearchStartsOver) {
   EXPECT_EQ(m.phase(), Phase::Relay);
 }
 
+// T's agent dies (the search starts over) and is restarted where it fell,
+// on T: the next tick asks for reports, as the discovery it makes needs them.
+TEST(Mission, ARestartedAgentOnTheTargetIsAskedForReports) {
+  FoundAtFive f;
+  Mission& m = f.m;
+  m.after_tick(6, f.pos, {false, true, true, true}, f.rep);
+  ASSERT_EQ(m.phase(), Phase::Search);
+  EXPECT_FALSE(m.wants_reports(f.pos, {false, true, true, true})) << "nobody alive on T";
+  EXPECT_TRUE(m.wants_reports(f.pos, kAll4)) << "A is back, on T";
+  const Orders o = m.after_tick(7, f.pos, kAll4, f.rep);
+  EXPECT_EQ(m.target_agent(), 0);
+  EXPECT_EQ(m.phase(), Phase::Relay);
+  EXPECT_FALSE(o.discovered) << "not a second discovery";
+}
+
 TEST(Mission, ADeadChainAgentFreesTheAgentsStoppedAfterIt) {
   FoundAtFive f;
   Mission& m = f.m;
