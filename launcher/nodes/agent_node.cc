@@ -183,7 +183,6 @@ void AgentNode::DdsRadio::carry() {
   node_.receive_pheromones(tick_);
 }
 
-
 void AgentNode::merge_delayed(int64_t tick, bool all) {
   const auto now = Clk::now();
   for (auto it = delayed_.begin(); it != delayed_.end();) {

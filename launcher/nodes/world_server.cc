@@ -30,7 +30,8 @@ namespace antsar::emu {
 WorldServer::WorldServer(const ProcessOptions& opt, const Scenario& s, const WorldOutputs& out)
     : opt_(opt), s_(s), out_(out), grid_(scenario_grid(s)), links_(grid_, s.radio), cuts_(links_, s.faults),
       beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents), medium_(links_, s.agents),
-      recorder_(s, grid_), p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_), status_t_(p_), orders_t_(p_),
+      recorder_(s, grid_), p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_),
+      status_t_(p_), orders_t_(p_),
       report_t_(p_), result_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_),
       moves_(p_, move_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::move()).partition(kAnySender)),
       status_(p_, status_t_, dds::topic_qos::agent_status().partitions({kAnySender, kRelayPartition})),

@@ -3,11 +3,11 @@
 // this tick's deposits per cell (the deposits heard at one cell reduce to
 // their maximum); each receiver's inbox is raised, tile by tile, to what
 // its newcomers' catch-ups would carry (each sender's cells changed since
-// the pair's last exchange), and merged when it collects. Every payload is
-// read from the post-deposit maps before anyone merges, so the outcome
-// does not depend on the order of delivery (each receiver merges once the
-// whole tick is offered). The maps and the message
-// counts are those of sending every payload in full (tests/sim).
+// the pair's last exchange). Every payload is read from the post-deposit
+// maps before anyone merges (carry() offers the whole tick, then each
+// receiver takes its inbox and the deposits it hears), so the outcome does
+// not depend on the order of delivery. The maps and the message counts are
+// those of sending every payload in full (tests/sim/exchange_test.cc).
 //
 // An InProcessRadio keeps references to the team, the medium and the world
 // it is given: all three must outlive it.
@@ -31,6 +31,7 @@ class InProcessRadio final : public Radio {
   InProcessRadio(std::vector<AgentController>& team, const Medium& medium, const WorldState& world, int threads);
 
   void begin(uint32_t tick) override;
+  // `a` is one of the team's controllers (its place there is its id).
   void send(AgentController& a) override;
   void carry() override;
 

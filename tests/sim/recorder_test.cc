@@ -115,7 +115,8 @@ TEST(Recorder, AFailureOverridesTheMissionsEnd) {
   EXPECT_FALSE(r.phase2.closed);
   EXPECT_EQ(r.phase1.ticks, 0);
   EXPECT_EQ(r.ret.ticks, 0);
-  const RunResult timeout = f.recorder.finish(50, "", {MissionEnd::MaxTicksBeforeDiscovery, 0, {}}, accounts, {}, f.world, states);
+  const RunResult timeout =
+      f.recorder.finish(50, "", {MissionEnd::MaxTicksBeforeDiscovery, 0, {}}, accounts, {}, f.world, states);
   EXPECT_FALSE(timeout.ok);
   EXPECT_EQ(timeout.reason, mission_end_text(MissionEnd::MaxTicksBeforeDiscovery));
 }
