@@ -204,11 +204,13 @@ void AgentNode::receive_pheromones(int64_t tick) {
   // kind, in lists beside the view's (a set of pairs cost a fifth of a
   // packed process's CPU).
   size_t missing = 0;
+  std::vector<char> listening(count_, 0);  // shares this tick: only those hear
   for (int k = 0; k < count_; ++k) {
     Hosted& h = *team_[k];
     h.deposits.clear();
     h.catch_ups.clear();
-    if (!shares(s_.sharing, h.alive, h.ctrl.state())) continue;
+    listening[k] = shares(s_.sharing, h.alive, h.ctrl.state());
+    if (!listening[k]) continue;
     const int me = h.ctrl.id();
     const auto expect = [&](int j, uint8_t kind) {
       const bool lost = faults_.lost(j, me, tick, kind, h.sense.pos);
@@ -225,7 +227,7 @@ void AgentNode::receive_pheromones(int64_t tick) {
   const auto hear = [&](const Inbound& m, int k) {
     Hosted& h = *team_[k];
     const int me = h.ctrl.id();
-    if (!shares(s_.sharing, h.alive, h.ctrl.state()) || m.sender == me) return;
+    if (!listening[k] || m.sender == me) return;
     const bool deposit = m.kind == dds::kPheromoneDeposit;
     const std::vector<int>& from = deposit ? h.neighbours : h.newcomers;
     const auto at = std::lower_bound(from.begin(), from.end(), m.sender);
@@ -281,17 +283,13 @@ void AgentNode::apply(const OrdersMsg& o) {
   for (auto& hp : team_) {
     Hosted& h = *hp;
     if (!h.alive) continue;
+    h.account.before_orders(o.orders, h.ctrl.energy());
     if (o.orders.discovered) {
-      h.e_disc = h.ctrl.energy();
       h.known_at_disc.clear();
       for (int c = 0; c < h.ctrl.map().size(); ++c)
         if (h.ctrl.map().known(c)) h.known_at_disc.push_back(static_cast<uint32_t>(c));
     }
-    if (o.orders.closed) h.e_close = h.ctrl.energy();
-    if (!obey(h.ctrl, o.orders, h.sense.pos)) {
-      ++h.stranded;
-      h.stranded_by_close += closed_at_ < 0 || o.tick <= closed_at_;
-    }
+    if (!obey(h.ctrl, o.orders, h.sense.pos)) h.account.note_stranding(closed_at_ >= 0 && closed_at_ < o.tick);
   }
   if (o.phase == Phase::Done) done_ = true;
 }
@@ -533,10 +531,10 @@ void AgentNode::report() {
     r.state = static_cast<uint8_t>(h.ctrl.state());
     r.energy = h.ctrl.energy();
     r.return_energy = h.ctrl.return_energy();
-    r.energy_at_discovery = h.e_disc;
-    r.energy_at_close = h.e_close;
-    r.stranded = static_cast<uint16_t>(h.stranded);
-    r.stranded_by_close = static_cast<uint16_t>(h.stranded_by_close);
+    r.energy_at_discovery = h.account.energy_at_discovery;
+    r.energy_at_close = h.account.energy_at_close;
+    r.stranded = static_cast<uint16_t>(h.account.stranded);
+    r.stranded_by_close = static_cast<uint16_t>(h.account.stranded_by_close);
     r.sent = h.sent;
     r.bytes = h.bytes;
     r.dropped_entries = h.dropped_entries;

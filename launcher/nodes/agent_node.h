@@ -24,6 +24,7 @@
 #include "launcher/dds/topics.h"
 #include "launcher/nodes/process.h"
 #include "launcher/sim/exchange.h"
+#include "launcher/sim/recorder.h"
 #include "launcher/sim/scenario.h"
 
 namespace antsar::emu {
@@ -56,8 +57,7 @@ class AgentNode {
     // (its deposit) and per newcomer (its catch-up): the world's view says
     // who is in range, the fault layer may have lost the message.
     std::vector<Hearing> deposits, catch_ups;
-    double e_disc = 0, e_close = 0;
-    int stranded = 0, stranded_by_close = 0;  // releases it could not obey (AgentAccount)
+    AgentAccount account;  // energies at discovery and closing, strandings
     std::vector<uint32_t> known_at_disc;
     uint64_t sent = 0, bytes = 0, dropped_entries = 0, hovers = 0;
   };

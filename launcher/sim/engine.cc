@@ -157,13 +157,10 @@ void Engine::share(uint32_t tick) {
 void Engine::carry_out(const Orders& orders, int64_t tick) {
   if (orders.discovered) {
     recorder_.discovered(tick, mission_.target_agent(), world_);
-    for (int i = 0; i < n(); ++i) {
-      accounts_[i].energy_at_discovery = team_[i].energy();
-      recorder_.known_at_discovery(team_[i].map());
-    }
+    for (const AgentController& a : team_) recorder_.known_at_discovery(a.map());
   }
-  if (orders.closed)
-    for (int i = 0; i < n(); ++i) accounts_[i].energy_at_close = team_[i].energy();
+  if (orders.discovered || orders.closed)
+    for (int i = 0; i < n(); ++i) accounts_[i].before_orders(orders, team_[i].energy());
   // Orders that change nothing (no command, and the relay point every
   // agent has already) leave the team alone.
   if (orders.commands() || orders.relay_point != point_in_force_) {
@@ -172,8 +169,7 @@ void Engine::carry_out(const Orders& orders, int64_t tick) {
       if (!alive_[i]) continue;
       if (!obey(team_[i], orders, world_.position(i))) {
         mission_.stranded(i);  // its map knows no way home: it stays as a relay
-        ++accounts_[i].stranded;
-        accounts_[i].stranded_by_close += !recorder_.closed();
+        accounts_[i].note_stranding(recorder_.closed());
       }
     }
   }

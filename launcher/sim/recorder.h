@@ -36,6 +36,19 @@ struct AgentAccount {
   // all and up to the closing tick.
   int stranded = 0;
   int stranded_by_close = 0;
+
+  // The agent's part of a tick's orders, the same in both engines: its
+  // energy before the discovery's and the closing's orders act, and a
+  // release it could not obey (`closed_earlier`: the chain closed on an
+  // earlier tick).
+  void before_orders(const Orders& o, double energy) {
+    if (o.discovered) energy_at_discovery = energy;
+    if (o.closed) energy_at_close = energy;
+  }
+  void note_stranding(bool closed_earlier) {
+    ++stranded;
+    stranded_by_close += !closed_earlier;
+  }
 };
 
 // The mission's last word on the run (the relay's, in the emulation).
