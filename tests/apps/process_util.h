@@ -3,7 +3,6 @@
 #pragma once
 
 #include <dirent.h>
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +15,8 @@
 #include <thread>
 #include <vector>
 
+#include "launcher/process/child_process.h"
+
 namespace antsar::test {
 
 inline std::string bin(const std::string& name) { return std::string(ANTSAR_BINARY_DIR) + "/bin/" + name; }
@@ -25,24 +26,13 @@ struct Proc {
   std::string log;
 };
 
+// The launcher's own spawn() (launcher/process/child_process.h), into a
+// fresh log.
 inline Proc start(const std::vector<std::string>& args, const std::string& log) {
   Proc p;
   p.log = log;
-  // Everything the child needs is ready before fork: it only dups and execs.
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  p.pid = fork();
-  if (p.pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
-      close(fd);
-    }
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
+  std::ofstream(log, std::ios::trunc).close();
+  p.pid = spawn(args, log);
   return p;
 }
 
