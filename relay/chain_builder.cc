@@ -146,4 +146,31 @@ std::vector<int> ChainBuilder::drop(int agent) {
   return freed;
 }
 
+ChainBuilder::State ChainBuilder::state() const {
+  return {stopped_, order_, home_, anchors_, route_, point_, target_agent_, last_, closed_, repairing_, route_cost_};
+}
+
+bool ChainBuilder::restore(const State& s) {
+  const int n = static_cast<int>(stopped_.size());
+  const auto ids = [n](const std::vector<int>& v) {
+    return std::all_of(v.begin(), v.end(), [n](int a) { return a >= 0 && a < n; });
+  };
+  const auto id_or_none = [n](int a) { return a >= -1 && a < n; };
+  if (s.stopped.size() != stopped_.size() || s.home.size() != home_.size() || s.point.size() != point_.size() ||
+      !ids(s.order) || !ids(s.anchors) || !ids(s.route) || !id_or_none(s.target_agent) || !id_or_none(s.last))
+    return false;
+  stopped_ = s.stopped;
+  order_ = s.order;
+  home_ = s.home;
+  anchors_ = s.anchors;
+  route_ = s.route;
+  point_ = s.point;
+  target_agent_ = s.target_agent;
+  last_ = s.last;
+  closed_ = s.closed;
+  repairing_ = s.repairing;
+  route_cost_ = s.route_cost;
+  return true;
+}
+
 }  // namespace antsar

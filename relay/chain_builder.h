@@ -73,6 +73,21 @@ class ChainBuilder {
   bool reopen(int dead);
   bool repairing() const { return repairing_; }
 
+  // Everything the builder has decided so far, as plain data (a relay that
+  // restarts takes up from it: launcher/sim/mission_checkpoint.h).
+  struct State {
+    std::vector<bool> stopped;
+    std::vector<int> order, home, anchors, route;
+    std::vector<std::optional<AgentReports::Point>> point;
+    int target_agent = -1, last = -1;
+    bool closed = false, repairing = false;
+    double route_cost = 0.0;
+  };
+  State state() const;
+  // The builder as `s` left it, or false (nothing changed) if `s` does not
+  // fit a team of this size (lengths, ids out of the team).
+  bool restore(const State& s);
+
  private:
   void stop(int agent, const AgentReports& reports);
   void refresh_last(const AgentReports& reports);

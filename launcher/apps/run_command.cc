@@ -217,6 +217,7 @@ class Launch {
   void take_ended();
   void respawn(size_t k);
   int restarts_left(int first, int last);
+  int relay_restarts_left() const;
   std::string refused_why(const Child& c) const;
   int died(const char* name, const std::string& role, int status) const;
   int finish();
@@ -244,6 +245,7 @@ class Launch {
   // Restart faults: how many times the process of agents first.. was
   // started again, and the children to start again now.
   std::map<int, int> respawned_;
+  int relay_respawned_ = 0;  // relays started again (restart relay faults)
   std::vector<size_t> restart_;
 };
 
@@ -370,6 +372,10 @@ void Launch::prepare() {
              std::to_string(heartbeat_ms_), "--discovery", rs_.discovery};
   if (!secure_dir_.empty()) common_.insert(common_.end(), {"--secure", secure_dir_});
   common_.insert(common_.end(), {"--interface", rs_.interface_name});
+  // A relay started again hears of each agent process only at its next
+  // SPDP (star discovery): with a relay restart to come, every 250 ms
+  // instead of every 5 s.
+  if (relay_restarts_left() > 0) common_.insert(common_.end(), {"--spdp-ms", "250"});
   if (!rs_.peers.empty()) common_.insert(common_.end(), {"--hub-address", rs_.peers});
   // Never by accident: a run off loopback says so first, quiet or not.
   if (rs_.interface_name != "lo")
@@ -488,6 +494,14 @@ int Launch::restarts_left(int first, int last) {
   return n - respawned_[first];
 }
 
+// How many more times the relay may be started again: one per restart
+// relay fault, whatever ended it.
+int Launch::relay_restarts_left() const {
+  const auto n = std::count_if(scenario_.faults.begin(), scenario_.faults.end(),
+                               [](const FaultSpec& f) { return f.kind == FaultSpec::Kind::RestartRelay; });
+  return static_cast<int>(n) - relay_respawned_;
+}
+
 // The children that ended since the last look, each judged.
 void Launch::take_ended() {
   for (auto& c : kids_) {
@@ -499,6 +513,13 @@ void Launch::take_ended() {
     }
     if (c.name == "world") {
       world_status_ = c.status;
+    } else if (c.name == "relay" && !clean && relay_restarts_left() > 0) {
+      // A restart relay fault: a new relay takes up from the state the
+      // world kept (the world hears of it first, so that it hands it over).
+      if (!rs_.quiet) std::fprintf(stderr, "antsar run: the relay ended (%s)\n", describe(c.status).c_str());
+      std::ofstream(deaths_file_, std::ios::app) << "relay\n";
+      if (roles_.world && !kids_[0].done) kill(kids_[0].pid, SIGUSR1);
+      restart_.push_back(&c - kids_.data());
     } else if (c.name == "relay" && !clean) {
       // Nothing can close the chain without it: the run ends now, not at
       // the world's deadline.
@@ -520,6 +541,15 @@ void Launch::take_ended() {
 // is the world's to judge). Its one-off faults are not given again.
 void Launch::respawn(size_t k) {
   const Child old = kids_[k];
+  if (old.name == "relay") {
+    ++relay_respawned_;
+    std::vector<std::string> args = old.args;
+    args.insert(args.end(), {"--resume", std::to_string(relay_respawned_)});
+    spawn_child(old.name, args, old.log, old.first, old.last);
+    kids_.back().args = old.args;
+    if (!rs_.quiet) std::fprintf(stderr, "antsar run: relay started again (a relay restart is scheduled)\n");
+    return;
+  }
   ++respawned_[old.first];
   std::vector<std::string> args;
   for (size_t i = 0; i < old.args.size(); ++i) {

@@ -147,6 +147,7 @@ std::string config_xml(const ConfigOptions& o) {
   const std::string hb =
       !o.heartbeat_interval.empty() ? o.heartbeat_interval : (o.permille_loss > 0 ? "1 ms" : "");
   if (!hb.empty()) set_element(xml, "HeartbeatInterval", xml_escape(hb));
+  if (!o.spdp_interval.empty()) set_element(xml, "SPDPInterval", xml_escape(o.spdp_interval));
   if (o.permille_loss > 0) {
     // Under loss every lockstep stage waits for a repair: a sample with
     // nothing after it is seen missing only at a heartbeat, and the NACK

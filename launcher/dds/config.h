@@ -58,6 +58,10 @@ struct ConfigOptions {
   // heartbeat floors down to 1 ms (ceiling 100 ms) and NACKs at once
   // (Internal/NackDelay 0, AutoReschedNackDelay 1 ms): see config_xml().
   std::string heartbeat_interval;
+  // Overrides Discovery/SPDPInterval (e.g. "500 ms"). Empty: the
+  // template's 5 s. Under star discovery a hub that starts again (a
+  // restarted relay) hears of the non-hubs only at their next SPDP.
+  std::string spdp_interval;
   // If enabled: a <Security> section naming these files (the secure
   // participant's own checks come first: launcher/security).
   SecurityFiles security;

@@ -20,7 +20,7 @@ bool Senders::holds(const Sender& s) const {
 }
 
 void write_orders(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
-                  uint64_t reports_rejected, uint64_t reports_missing) {
+                  uint64_t reports_rejected, uint64_t reports_missing, bool with_state) {
   antsar_Orders msg{};
   msg.run = run;
   msg.tick = static_cast<int32_t>(tick);
@@ -62,6 +62,8 @@ void write_orders(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, con
     msg.point_x = static_cast<int16_t>(o.relay_point->x);
     msg.point_y = static_cast<int16_t>(o.relay_point->y);
   }
+  const std::vector<uint8_t> state = with_state ? m.checkpoint() : std::vector<uint8_t>{};
+  dds::borrow(msg.mission_state, state);
   w.write(msg);
 }
 
@@ -92,6 +94,7 @@ OrdersMsg orders_from_idl(const antsar_Orders& m) {
   o.reports_rejected = m.reports_rejected;
   o.reports_missing = m.reports_missing;
   for (const auto& r : dds::view(m.repairs)) o.repairs.push_back({r.agent, r.broke, r.repaired, ints(r.route)});
+  o.mission_state = dds::to_vector(m.mission_state);
   return o;
 }
 
@@ -131,7 +134,7 @@ bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, i
   if (!ids_ok(m.stop) || !ids_ok(m.hold) || !ids_ok(m.release) || !ids_ok(m.resume) || !ids_ok(m.route)) return false;
   for (const auto& r : dds::view(m.repairs))
     if (r.agent >= agents || r.broke < 0 || r.repaired < -1 || !ids_ok(r.route)) return false;
-  if (m.target_agent < -1 || m.target_agent >= agents) return false;
+  if (m.target_agent < -1 || m.target_agent >= agents || m.mission_state._length > max_mission_state(agents)) return false;
   return !m.has_point || (m.point_x >= 0 && m.point_y >= 0 && m.point_x < width && m.point_y < height);
 }
 

@@ -83,13 +83,18 @@ struct OrdersMsg {
   MissionEnd end = MissionEnd::Running;
   uint64_t reports_rejected = 0, reports_missing = 0;
   std::vector<RouteRepair> repairs;
+  std::vector<uint8_t> mission_state;  // Mission::checkpoint() after the orders, or empty
 };
 OrdersMsg orders_from_idl(const antsar_Orders& m);
 // The relay's side: writes tick `tick`'s Orders of mission `m` for run
 // `run` (what orders_from_idl reads back), with the relay's counts of
-// dropped and missing HomeReports so far.
+// dropped and missing HomeReports so far; with_state: the mission's
+// checkpoint goes with them (the run may restart the relay).
 void write_orders(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
-                  uint64_t reports_rejected, uint64_t reports_missing);
+                  uint64_t reports_rejected, uint64_t reports_missing, bool with_state = false);
+// The most bytes a mission's checkpoint of a team of `agents` may take on
+// the wire (a longer one is refused as hostile).
+inline size_t max_mission_state(int agents) { return 65536 + 4096 * static_cast<size_t>(agents); }
 
 // Whether a world tick can be applied by the process of agents first ..
 // first + count - 1 (the relay: 0 .. agents - 1): one entry per such agent

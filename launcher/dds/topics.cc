@@ -24,18 +24,20 @@ Qos run_result() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_loc
 
 Qos setup() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
 
-Qos tick() { return Qos().reliable(DDS_SECS(1)).keep_last(8).volatile_durability(); }
+Qos tick() { return Qos().reliable(DDS_SECS(1)).keep_last(8).transient_local(); }
 
 Qos orders() { return Qos().reliable(DDS_SECS(1)).keep_last(8).volatile_durability(); }
 
 Qos delivery() { return Qos().reliable(DDS_SECS(1)).keep_last(8).volatile_durability(); }
 
-Qos home_reports() { return Qos().reliable(DDS_SECS(1)).keep_last(4).volatile_durability(); }
+Qos home_reports() { return Qos().reliable(DDS_SECS(1)).keep_last(4).transient_local(); }
 
 Qos lockstep_reader(Qos writers) { return writers.keep_all(); }
 
 Qos agent_report() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
 
 Qos rejoin() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
+
+Qos relay_checkpoint() { return Qos().reliable(DDS_SECS(1)).keep_last(1).transient_local(); }
 
 }  // namespace antsar::dds::topic_qos

@@ -48,12 +48,13 @@ Qos agent_status(dds_duration_t lease = kAgentStatusLease);
 Qos run_result();
 // The emulation protocol (launcher/dds/protocol.h).
 Qos setup();         // reliable, keep_last 1, transient_local
-Qos tick();          // reliable, keep_last 8
+Qos tick();          // reliable, keep_last 8, transient_local (a restarted relay gets the tick it must answer)
 Qos orders();        // reliable, keep_last 8
 Qos agent_report();  // reliable, keep_last 1 per id, transient_local
 Qos delivery();      // reliable, keep_last 8 (give it a partition per process)
-Qos home_reports();  // reliable, keep_last 4 per process
+Qos home_reports();  // reliable, keep_last 4 per process, transient_local (as tick())
 Qos rejoin();        // reliable, keep_last 1 per id, transient_local
+Qos relay_checkpoint();  // reliable, keep_last 1 per run, transient_local
 // The reader of a lockstep stream (ticks, deliveries, moves, orders, home
 // reports): the writers' QoS, keeping every sample until it is taken. With
 // their keep_last a burst of other writers' samples (a flood) would push a
@@ -81,6 +82,7 @@ ANTSAR_DDS_TOPIC_TRAITS(AgentReport, agent_report)
 ANTSAR_DDS_TOPIC_TRAITS(Delivery, delivery)
 ANTSAR_DDS_TOPIC_TRAITS(HomeReports, home_reports)
 ANTSAR_DDS_TOPIC_TRAITS(Rejoin, rejoin)
+ANTSAR_DDS_TOPIC_TRAITS(RelayCheckpoint, relay_checkpoint)
 #undef ANTSAR_DDS_TOPIC_TRAITS
 
 // ---- IDL sequences ------------------------------------------------------

@@ -303,11 +303,13 @@ bool AgentNode::await_orders(int64_t tick) {
         return;
       }
       if (m.tick <= standby_until_) return;  // before this process's agents came back
+      if (m.tick <= orders_applied_) return;  // applied already (sent again by a relay that restarted)
       orders_in_.emplace(m.tick, orders_from_idl(m));
     });
     // Apply every order up to this tick, oldest first, each once.
     while (!orders_in_.empty() && orders_in_.begin()->first <= tick) {
       apply(orders_in_.begin()->second);
+      orders_applied_ = orders_in_.begin()->first;
       const bool got = orders_in_.begin()->first == tick;
       orders_in_.erase(orders_in_.begin());
       if (got) return true;

@@ -202,6 +202,7 @@ class AgentNode {
   std::optional<dds::Reader<antsar_Rejoin>> rejoin_in_;
   std::map<int, antsar_Rejoin> rejoins_;  // taken, not yet acted on (by id)
   int64_t standby_until_ = -1;            // the tick a restarted process's agents came back at
+  int64_t orders_applied_ = 0;            // the last tick whose orders were applied (a restarted relay may repeat it)
 };
 
 }  // namespace antsar::emu

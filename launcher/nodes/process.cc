@@ -38,6 +38,10 @@ void ProcessOptions::add_to(CLI::App& app) {
   app.add_option("--processes", processes, "number of agent processes in the run")->check(CLI::Range(1, 100000));
   app.add_option("--heartbeat-ms", heartbeat_ms, "Cyclone heartbeat interval, ms (0: the shipped config's)")
       ->check(CLI::Range(0, 60000));
+  app.add_option("--spdp-ms", spdp_ms,
+                 "Cyclone SPDP interval, ms (0: the shipped config's 5 s; a restarted relay hears of each agent "
+                 "process at its next one)")
+      ->check(CLI::Range(0, 60000));
   app.add_option("--discovery", discovery,
                  "star: agent processes discover only the world and the relay (started first); multicast: "
                  "every process every other")
@@ -93,6 +97,7 @@ dds::Participant make_participant(const ProcessOptions& o, Role role, int first_
   dds::ConfigOptions c;
   c.permille_loss = o.dds_loss;
   if (o.heartbeat_ms > 0) c.heartbeat_interval = std::to_string(o.heartbeat_ms) + " ms";
+  if (o.spdp_ms > 0) c.spdp_interval = std::to_string(o.spdp_ms) + " ms";
   c.discovery = o.discovery;
   c.hubs = 2;
   c.hub_index = role == Role::World ? 0 : role == Role::Relay ? 1 : -1;

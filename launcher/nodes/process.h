@@ -29,6 +29,7 @@ struct ProcessOptions {
   int parent_pid = 0;          // exit when this process is gone (0: not watched)
   int processes = 1;           // agent processes in the run (to wait for their endpoints)
   int heartbeat_ms = 0;        // Cyclone heartbeat interval (0: the shipped config's)
+  int spdp_ms = 0;             // Cyclone SPDP interval (0: the shipped config's 5 s)
   // Star: the world and the relay are discovery hubs, agent processes
   // discover only them (dds::Discovery::Star); multicast: everyone everyone.
   dds::Discovery discovery = dds::Discovery::Star;

@@ -9,7 +9,7 @@
 
 namespace antsar::emu {
 
-RelayNode::RelayNode(const ProcessOptions& opt, int per_process)
+RelayNode::RelayNode(const ProcessOptions& opt, int per_process, int resume)
     : opt_(opt),
       s_(opt.scenario()),
       grid_(scenario_grid(s_)),
@@ -22,12 +22,40 @@ RelayNode::RelayNode(const ProcessOptions& opt, int per_process)
       orders_topic_(p_),
       status_topic_(p_),
       reports_topic_(p_),
+      checkpoint_topic_(p_),
       ticks_(p_, tick_topic_, dds::topic_qos::lockstep_reader(dds::topic_qos::tick())),
       home_in_(p_, reports_topic_, dds::topic_qos::lockstep_reader(dds::topic_qos::home_reports()).partition(kAnySender)),
       orders_(p_, orders_topic_),
       status_(p_, status_topic_, dds::topic_qos::agent_status().partition(kRelayPartition)),
       pos_(s_.agents),
-      alive_(s_.agents, true) {}
+      alive_(s_.agents, true),
+      resume_(resume) {
+  for (const FaultSpec& f : s_.faults) with_state_ = with_state_ || f.kind == FaultSpec::Kind::RestartRelay;
+}
+
+void RelayNode::take_up() {
+  dds::Reader<antsar_RelayCheckpoint> in(p_, checkpoint_topic_);
+  const auto deadline = after_ms(opt_.startup_ms);
+  while (true) {
+    bool done = false;
+    in.take([&](const antsar_RelayCheckpoint& c, const dds::SampleInfo&) {
+      if (done || c.run != opt_.run || c.restart != static_cast<uint32_t>(resume_)) return;
+      const std::span<const uint8_t> state(c.mission_state._buffer, c.mission_state._length);
+      if (!state.empty() && !mission_.restore(state))
+        throw std::runtime_error("the world's checkpoint of the relay (tick " + std::to_string(c.tick) +
+                                 ") is not a state of this run's mission");
+      last_ = c.tick;
+      counters_.bad_reports = c.reports_rejected;
+      counters_.missing_reports = c.reports_missing;
+      done = true;
+    });
+    if (done) break;
+    if (Clk::now() > deadline) throw std::runtime_error("no checkpoint of the relay from the world within --startup-ms");
+    in.wait_until(std::min(deadline, after_ms(100)));
+    watch_parent(opt_.parent_pid);
+  }
+  spdlog::info("antsar-relay: restarted; taking up after tick {} (phase {})", last_, phase_name(mission_.phase()));
+}
 
 void RelayNode::say_ready() {
   // A writer delivers only to readers it has matched itself: wait until the
@@ -102,12 +130,18 @@ bool RelayNode::on_tick(const antsar_WorldTick& t) {
   }
   if (cuts_.any()) mission_.relink(cuts_.at(t.tick));
   const Orders o = mission_.after_tick(t.tick, pos_, alive_, reports_);
-  write_orders(orders_, opt_.run, t.tick, mission_, o, counters_.bad_reports, counters_.missing_reports);
+  write_orders(orders_, opt_.run, t.tick, mission_, o, counters_.bad_reports, counters_.missing_reports, with_state_);
+  // A fault that ends this relay acts once the world has its orders (and
+  // with them the state a new relay takes up from).
+  for (const FaultSpec& f : s_.faults)
+    if (f.process == FaultSpec::Process::Relay && f.kind != FaultSpec::Kind::Pause && f.due(t.tick, o.discovered, o.closed))
+      orders_.wait_for_acks(std::chrono::seconds(2));
   emu::act_on_faults(s_, Role::Relay, 0, 0, t.tick, o.discovered, o.closed, "antsar-relay");
   return true;
 }
 
 int RelayNode::run() {
+  if (resume_ > 0) take_up();
   say_ready();
   auto deadline = after_ms(opt_.startup_ms);
   bool done = false;

@@ -23,8 +23,10 @@ class RelayNode {
  public:
   // Loads the scenario of `opt` (throws ScenarioError) and joins the run's
   // domain (throws Refused / dds::Error). per_process: the agents each agent
-  // process hosts (ids in blocks of this size).
-  RelayNode(const ProcessOptions& opt, int per_process);
+  // process hosts (ids in blocks of this size). resume > 0: this relay is
+  // the run's resume-th restart (a restart relay fault) and takes up from
+  // the state the world kept.
+  RelayNode(const ProcessOptions& opt, int per_process, int resume = 0);
   // Says ready once the world and every agent process are matched, then
   // answers every world tick with Orders until the world says Done.
   // Returns the process's exit code (0, or 1 when the world went silent).
@@ -36,6 +38,9 @@ class RelayNode {
     uint64_t bad_reports = 0, missing_reports = 0, bad_ticks = 0;  // bad_ticks: logged only
   };
   void say_ready();
+  // A restarted relay: waits for the world's RelayCheckpoint and takes up
+  // from it (throws if none comes within --startup-ms or it does not fit).
+  void take_up();
   // Acts on one world tick sample; false once the world said Done.
   bool on_tick(const antsar_WorldTick& t);
   // Takes the HomeReports that have come in; in lockstep, waits until every
@@ -56,6 +61,7 @@ class RelayNode {
   dds::Topic<antsar_Orders> orders_topic_;
   dds::Topic<antsar_AgentStatus> status_topic_;
   dds::Topic<antsar_HomeReports> reports_topic_;
+  dds::Topic<antsar_RelayCheckpoint> checkpoint_topic_;
   dds::Reader<antsar_WorldTick> ticks_;
   dds::Reader<antsar_HomeReports> home_in_;
   dds::Writer<antsar_Orders> orders_;
@@ -64,6 +70,8 @@ class RelayNode {
   std::vector<Cell> pos_;
   std::vector<bool> alive_;
   int64_t last_ = 0;
+  int resume_;
+  bool with_state_ = false;  // the run may restart the relay: every Orders carries the mission's state
 };
 
 }  // namespace antsar::emu

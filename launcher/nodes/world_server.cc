@@ -48,6 +48,11 @@ WorldServer::WorldServer(const ProcessOptions& opt, const Scenario& s, const Wor
   restarted_.resize(s.faults.size());
   for (const FaultSpec& f : s.faults) restarts_ = restarts_ || f.kind == FaultSpec::Kind::Restart;
   if (restarts_) rejoin_t_.emplace(p_);
+  for (const FaultSpec& f : s.faults) relay_restarts_ = relay_restarts_ || f.kind == FaultSpec::Kind::RestartRelay;
+  if (relay_restarts_) {
+    checkpoint_t_.emplace(p_);
+    checkpoint_.emplace(p_, *checkpoint_t_);
+  }
 }
 
 void WorldServer::note_foreign(int lo, int hi) {
@@ -95,9 +100,15 @@ void WorldServer::take_launcher_deaths() {
   }
   std::istringstream in(f.text);
   size_t line = 0;
-  for (int first = 0, last = 0; in >> first >> last;) {
+  for (std::string text; std::getline(in, text);) {
     if (line++ < deaths_taken_) continue;  // told before (a restarted process's earlier end)
     ++deaths_taken_;
+    if (text == "relay") {
+      relay_lost();
+      continue;
+    }
+    int first = 0, last = -1;
+    std::istringstream(text) >> first >> last;
     for (int i = std::max(0, first); i <= std::min(last, n() - 1); ++i) {
       if (gone_[i]) continue;
       gone_[i] = true;
@@ -115,6 +126,13 @@ void WorldServer::poll_status() {
     }
     if (st.id == kRelayStatusId) {
       relay_ready_ = info.instance_state == dds::InstanceState::kAlive;
+      if (info.valid) relay_pid_ = st.pid;
+      if (relay_waiting_ && relay_ready_ && info.valid && st.pid != dead_relay_pid_) {
+        relay_waiting_ = false;
+        relay_back_.back().back_ms = std::chrono::duration<double, std::milli>(Clk::now() - relay_lost_at_).count();
+        spdlog::info("antsar-world: the new relay (pid {}) is ready, {:.0f} ms after the old one ended", st.pid,
+                     relay_back_.back().back_ms);
+      }
       return;
     }
     if (st.id >= n()) return;
@@ -344,15 +362,46 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
   }
 }
 
+// The launcher says the relay ended and starts a new one: the new relay
+// takes up from the state of the last orders (empty before the first).
+void WorldServer::relay_lost() {
+  if (!checkpoint_) return;  // no restart scheduled: the launcher ends the run
+  antsar_RelayCheckpoint c{};
+  c.run = opt_.run;
+  c.tick = static_cast<int32_t>(last_orders_.tick);
+  c.reports_rejected = last_orders_.reports_rejected;
+  c.reports_missing = last_orders_.reports_missing;
+  dds::borrow(c.mission_state, last_orders_.mission_state);
+  c.restart = static_cast<uint32_t>(relay_back_.size() + 1);
+  checkpoint_->write(c);
+  relay_waiting_ = true;
+  relay_ready_ = false;
+  dead_relay_pid_ = relay_pid_;
+  relay_lost_at_ = Clk::now();
+  relay_back_.push_back({last_orders_.tick, -1});
+  spdlog::warn("antsar-world: the relay ended after tick {}; a new one takes up from there", last_orders_.tick);
+}
+
 // Takes the relay's orders up to this tick (keeping the last); true once
-// those of this tick are in.
+// those of this tick are in. While a new relay is coming (relay_lost), the
+// deadline counts from its ready, within --startup-ms.
 bool WorldServer::await_orders(int64_t tick) {
   const bool lockstep = opt_.clock == Clock::Lockstep;
-  const auto deadline = after_ms(lockstep ? opt_.orders_wait_ms() : 0);
-  bool got = false;
+  auto deadline = after_ms(lockstep ? opt_.orders_wait_ms() : 0);
+  bool got = false, waited = false;
   while (true) {
+    if (relay_waiting_) {
+      waited = true;
+      deadline = std::max(deadline, relay_lost_at_ + std::chrono::milliseconds(opt_.startup_ms));
+    } else if (waited) {
+      waited = false;
+      deadline = after_ms(lockstep ? opt_.orders_wait_ms() : 0);
+    }
     orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
-      if (m.tick > tick || !emu::valid_orders(m, opt_.run, n(), grid_.width(), grid_.height())) {
+      // Orders of a tick not yet run, or of one answered before (only a
+      // confused relay sends them), or malformed: dropped and counted.
+      if (m.tick > tick || (last_orders_.tick > 0 && m.tick <= last_orders_.tick) ||
+          !emu::valid_orders(m, opt_.run, n(), grid_.width(), grid_.height())) {
         ++bad_orders_;
         return;
       }
@@ -364,8 +413,8 @@ bool WorldServer::await_orders(int64_t tick) {
       if (o.tick == tick) got = true;
       last_orders_ = std::move(o);
     });
-    if (got || !lockstep || Clk::now() > deadline) return got;
-    orders_.wait_until(std::min(deadline, after_ms(100)));
+    if (got || (!lockstep && !relay_waiting_) || Clk::now() > deadline) return got;
+    orders_.wait_until(std::min(deadline, after_ms(relay_waiting_ ? 20 : 100)));
     poll_status();
     watch_parent(opt_.parent_pid);
   }
@@ -568,10 +617,16 @@ RunResult WorldServer::assemble(int64_t ticks) {
       rec.restarted = static_cast<int>(restarted_[k].size());
       continue;
     }
-    if (f.kind == FaultSpec::Kind::KillAgents && f.when == FaultSpec::When::Discovery) rec.tick = o.discovery_tick;
-    else if (f.kind == FaultSpec::Kind::KillAgents && f.when == FaultSpec::When::Closure) rec.tick = o.closed_tick;
+    if (f.when == FaultSpec::When::Discovery) rec.tick = o.discovery_tick;
+    else if (f.when == FaultSpec::When::Closure) rec.tick = o.closed_tick;
     else if (std::max<int64_t>(f.tick, 1) <= ticks) rec.tick = std::max<int64_t>(f.tick, 1);  // ticks count from 1
     for (int a : rec.agents) rec.killed += std::count(deaths_.begin(), deaths_.end(), a) > 0;
+    // A relay restart fault acted if a new relay took up after its tick
+    // (faults due at one tick share one restart, as they do in antsar sim).
+    if (f.kind == FaultSpec::Kind::RestartRelay)
+      rec.relay_restarted = rec.tick >= 0 && std::any_of(relay_back_.begin(), relay_back_.end(), [&](const RelayRestart& x) {
+                              return x.tick == rec.tick && x.back_ms >= 0;
+                            });
   }
   r.extra_json = emulation_figures(ticks).dump();
   return r;
@@ -616,6 +671,9 @@ nlohmann::json WorldServer::emulation_figures(int64_t ticks) {
   nlohmann::json back = nlohmann::json::array();
   for (const auto& [a, t] : comebacks_) back.push_back({{"agent", a}, {"tick", t}});
   e["restarted_agents"] = back;
+  nlohmann::json relay = nlohmann::json::array();
+  for (const RelayRestart& r : relay_back_) relay.push_back({{"after_tick", r.tick}, {"back_after_ms", r.back_ms}});
+  e["relay_restarts"] = relay;
   int missing = 0;
   for (int i = 0; i < n(); ++i) missing += !reports_in_[i].have;
   e["missing_reports"] = missing;
@@ -640,6 +698,7 @@ nlohmann::json WorldServer::emulation_figures(int64_t ticks) {
                               {"pheromone_samples_late", samples_late},
                               {"relay_reports_missing", last_orders_.reports_missing},
                               {"agents_dead", deaths_.size()},
+                              {"relay_restarts", relay_back_.size()},
                               {"final_reports_missing", missing},
                               {"faults_acted", faults_acted}};
   bool deterministic = opt_.clock == Clock::Lockstep;

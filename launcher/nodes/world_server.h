@@ -38,7 +38,9 @@ void listen_for_deaths_signal();
 // What the world writes at the end, and what it is told by the launcher.
 struct WorldOutputs {
   std::string json, svg, summary;
-  std::string deaths_file;  // where the launcher writes agent processes that ended ("first last" lines)
+  // Where the launcher writes the processes that ended: "first last" lines
+  // for agent processes, "relay" for a relay it starts again.
+  std::string deaths_file;
   bool progress = false;
   int per_process = 1;
 };
@@ -135,6 +137,22 @@ class WorldServer {
   std::vector<std::pair<int, int64_t>> comebacks_;  // (agent, tick) in order
   void readmit(int64_t tick);
   static constexpr double kSilenceMs = 1000;
+  // Relay restarts (restart relay faults): the last orders carry the
+  // relay's state; when the launcher says the relay ended, the world hands
+  // that state to the new relay (RelayCheckpoint) and waits for it to say
+  // ready before it counts the orders' deadline again.
+  struct RelayRestart {
+    int64_t tick;       // the last tick the dead relay answered
+    double back_ms;     // from the launcher's word to the new relay's ready (-1: never came)
+  };
+  void relay_lost();
+  bool relay_restarts_ = false;  // the schedule has a restart relay
+  std::optional<dds::Topic<antsar_RelayCheckpoint>> checkpoint_t_;
+  std::optional<dds::Writer<antsar_RelayCheckpoint>> checkpoint_;
+  bool relay_waiting_ = false;  // a new relay is coming
+  uint32_t relay_pid_ = 0, dead_relay_pid_ = 0;
+  Clk::time_point relay_lost_at_{};
+  std::vector<RelayRestart> relay_back_;
   // The medium: pheromone messages in, one Delivery per agent process out.
   dds::Reader<antsar_Delivery> pher_in_;  // the agent processes' batches of messages, in the medium partition
   // Per agent process, in its partition: each tick's view of its agents

@@ -36,13 +36,13 @@ std::string rules_of(const std::string& identity) {
   using emu::kAnySender;
   using emu::kRelayPartition;
   if (identity == "world")
-    return rule("publish", {"Setup", "WorldTick", "RunResult"}, {}) + rule("publish", {"Delivery", "Rejoin"}, {kAnyDelivery}) +
+    return rule("publish", {"Setup", "WorldTick", "RunResult", "RelayCheckpoint"}, {}) + rule("publish", {"Delivery", "Rejoin"}, {kAnyDelivery}) +
            rule("subscribe", {"Orders"}, {}) +
            rule("subscribe", {"Move", "AgentReport", "Delivery"}, {kAnySender}) +
            rule("subscribe", {"AgentStatus"}, {kAnySender, kRelayPartition});
   if (identity == "relay")
     return rule("publish", {"Orders"}, {}) + rule("publish", {"AgentStatus"}, {kRelayPartition}) +
-           rule("subscribe", {"WorldTick"}, {}) + rule("subscribe", {"HomeReports"}, {kAnySender});
+           rule("subscribe", {"WorldTick", "RelayCheckpoint"}, {}) + rule("subscribe", {"HomeReports"}, {kAnySender});
   // An agent process: its own partitions, or every agent's (shared).
   std::string from = kAnySender, to = kAnyDelivery;
   if (identity != "agent") {

@@ -12,6 +12,7 @@ add_library(antsar_sim
   medium.cc
   in_process_radio.cc
   mission.cc
+  mission_checkpoint.cc
   team.cc
   engine.cc
   recorder.cc

@@ -51,6 +51,7 @@ class Engine {
   void check_mirror(const Orders& orders) const;
   bool act_on_faults(const Orders& orders, int64_t tick);
   void restart(const FaultSpec& f, RunResult::FaultRecord& rec);
+  void restart_relay();
   void use_links(const LinkTable& links) {
     medium_.relink(links);
     mission_.relink(links);
@@ -114,6 +115,11 @@ bool Engine::act_on_faults(const Orders& orders, int64_t tick) {
       restart(f, rec);
       continue;
     }
+    if (f.kind == FaultSpec::Kind::RestartRelay) {
+      restart_relay();
+      rec.relay_restarted = 1;
+      continue;
+    }
     for (int a : rec.agents) {
       rec.killed += alive_[a];
       alive_[a] = false;
@@ -140,6 +146,18 @@ void Engine::restart(const FaultSpec& f, RunResult::FaultRecord& rec) {
   }
   if (f.agents.empty()) rec.agents = back;
   rec.restarted = static_cast<int>(back.size());
+}
+
+// A relay restart: a new mission takes up from the old one's checkpoint,
+// as a new relay process does from the state the world kept (what the
+// checkpoint leaves out would show here as a different run, what restore
+// leaves out as a different checkpoint).
+void Engine::restart_relay() {
+  Mission fresh(links_, grid_.base(), grid_.target(), n(), mission_limits(scenario_), scenario_.relay);
+  const std::vector<uint8_t> state = mission_.checkpoint();
+  if (!fresh.restore(state) || fresh.checkpoint() != state)
+    throw std::logic_error("a mission's own checkpoint did not restore to itself");
+  mission_ = std::move(fresh);
 }
 
 // The medium's step (who is in range among the sharing agents), then the

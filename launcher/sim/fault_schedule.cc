@@ -166,8 +166,11 @@ FaultSpec parse_one(std::string_view text, int index) {
   const std::string kind = r.next("a kind (kill, restart, pause, loss or cut)");
   if (kind == "restart") {
     f.kind = FaultSpec::Kind::Restart;
-    const std::string& who = r.next("whom to restart (ids like 3,7, or dead)");
-    if (who != "dead") read_ids(r, who, "agents must be ids 0..65534 separated by commas, or dead", f);
+    const std::string& who = r.next("whom to restart (ids like 3,7, dead, or relay)");
+    if (who == "relay") {
+      f.kind = FaultSpec::Kind::RestartRelay;
+      f.process = FaultSpec::Process::Relay;
+    } else if (who != "dead") read_ids(r, who, "agents must be ids 0..65534 separated by commas, dead, or relay", f);
     read_when(r, f);
   } else if (kind == "kill") {
     const std::string& who = r.next("whom to kill (ids like 3,7, a share like 30%, relay or world)");
@@ -273,7 +276,7 @@ bool FaultSpec::cuts(int ax, int ay, int bx, int by) const {
 
 bool FaultSpec::due(int64_t at_tick, bool discovered_now, bool closed_now) const {
   if (kind == Kind::Loss || kind == Kind::Cut) return false;
-  if (!about_agents() || when == When::Tick) return at_tick == tick;
+  if (when == When::Tick) return at_tick == tick;
   return when == When::Discovery ? discovered_now : closed_now;
 }
 
@@ -309,6 +312,9 @@ std::string format_fault(const FaultSpec& f) {
     }
     case FaultSpec::Kind::KillProcess:
       s = "kill " + process_text(f) + " at " + std::to_string(f.tick);
+      break;
+    case FaultSpec::Kind::RestartRelay:
+      s = std::string("restart relay at ") + (f.when == FaultSpec::When::Tick ? std::to_string(f.tick) : when_text(f));
       break;
     case FaultSpec::Kind::Pause:
       s = "pause " + process_text(f) + " at " + std::to_string(f.tick) + " for " + std::to_string(f.ms) + "ms";

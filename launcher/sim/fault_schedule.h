@@ -17,6 +17,14 @@
 //                               with the energy it had spent; it learns the
 //                               map again through catch-ups
 //   kill relay at 200           (also: kill world at 200)
+//   restart relay at 200        the relay dies at the end of tick 200 (also
+//                               at discovery, at closure) and a new relay
+//                               process takes up from the state the old one
+//                               last sent (the world keeps it): the run goes
+//                               on as if nothing happened (antsar sim
+//                               restores its mission from that state too).
+//                               One restart per such fault, whatever killed
+//                               the relay
 //   pause world at 200 for 1500ms   (also: pause relay ..., pause agent 4 ...)
 //   loss 0.3 from 100 to 400    pheromone loss raised to 0.3 for ticks 100..399;
 //                               also: delay 50ms, jitter 10ms, duplicate 0.1;
@@ -46,7 +54,7 @@ class FaultError : public std::runtime_error {
 };
 
 struct FaultSpec {
-  enum class Kind { KillAgents, KillProcess, Pause, Loss, Cut, Restart };
+  enum class Kind { KillAgents, KillProcess, Pause, Loss, Cut, Restart, RestartRelay };
   enum class When { Tick, Discovery, Closure };
   enum class Process { World, Relay, Agent };
   Kind kind = Kind::KillAgents;
@@ -78,7 +86,9 @@ struct FaultSpec {
   // not) announce discovery / closure. Loss windows are never "due".
   bool due(int64_t at_tick, bool discovered_now, bool closed_now) const;
   // Faults only antsar run can act on (processes, DDS messages).
-  bool needs_processes() const { return kind != Kind::KillAgents && kind != Kind::Cut && kind != Kind::Restart; }
+  bool needs_processes() const {
+    return kind != Kind::KillAgents && kind != Kind::Cut && kind != Kind::Restart && kind != Kind::RestartRelay;
+  }
   // KillAgents and Restart: about agents, at a tick, discovery or closure.
   bool about_agents() const { return kind == Kind::KillAgents || kind == Kind::Restart; }
   // Restart: whether it names `agent` (every agent, for "restart dead").

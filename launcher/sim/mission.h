@@ -118,6 +118,15 @@ class Mission {
   const std::vector<int>& closed_route() const { return closed_route_; }
   double closed_route_cost() const { return closed_route_cost_; }
 
+  // The mission's whole state between two ticks, as bytes (CBOR): what a
+  // relay process that restarts takes up from (the world keeps the last
+  // one). A mission of the same scenario that restores it gives the same
+  // orders from the next tick on as this one would.
+  std::vector<uint8_t> checkpoint() const;
+  // Takes up from checkpoint() bytes; false, with nothing changed, if they
+  // are malformed or are not of a team and maze of this mission's size.
+  bool restore(std::span<const uint8_t> bytes);
+
  private:
   void note_deaths(int64_t tick, const std::vector<bool>& alive, Orders& orders);
   void break_route(int agent, int64_t tick, Orders& orders);

@@ -43,7 +43,8 @@ std::vector<RunResult::FaultRecord> fault_records(const Scenario& s) {
   for (size_t k = 0; k < s.faults.size(); ++k) {
     const FaultSpec& f = s.faults[k];
     records.push_back({format_fault(f), -1, fault_agents(f, s.agents, s.seed, static_cast<int>(k) + 1), 0,
-                       f.kind == FaultSpec::Kind::Restart ? 0 : -1});
+                       f.kind == FaultSpec::Kind::Restart ? 0 : -1,
+                       f.kind == FaultSpec::Kind::RestartRelay ? 0 : -1});
   }
   return records;
 }
@@ -156,6 +157,7 @@ std::string result_json(const RunResult& r, int indent) {
       nlohmann::json one = {{"fault", x.fault}, {"tick", x.tick}};
       if (x.restarted >= 0) one["agents"] = x.agents, one["restarted"] = x.restarted;
       else if (!x.agents.empty()) one["agents"] = x.agents, one["killed"] = x.killed;
+      if (x.relay_restarted >= 0) one["relay_restarted"] = x.relay_restarted;
       f.push_back(one);
     }
     j["faults"] = f;
@@ -223,6 +225,7 @@ std::string result_summary(const RunResult& r) {
     else o << "at tick " << f.tick;
     if (f.restarted >= 0) o << ", " << f.restarted << " agent(s) restarted";
     else if (!f.agents.empty()) o << ", " << f.killed << " of its " << f.agents.size() << " agents killed";
+    if (f.relay_restarted > 0) o << ", the relay restarted from its last state";
     o << "\n";
   }
   char buf[160];

@@ -87,6 +87,9 @@ struct RunResult {
     std::vector<int> agents;
     int killed = 0;
     int restarted = -1;  // -1: not a restart
+    // RestartRelay: how many times a relay took up from the last state (the
+    // engine: its mission restored from its own checkpoint); -1 otherwise.
+    int relay_restarted = -1;
   };
   std::vector<FaultRecord> faults;
 

@@ -384,6 +384,7 @@ namespace {
 //   kind = "kill", agents = [3, 7] | share = 0.3, at = 120 | "discovery" | "closure"
 //   kind = "kill", process = "relay" | "world", at = 200
 //   kind = "restart", agents = [3, 7] | "dead", at = 300 | "discovery" | "closure"
+//   kind = "restart", process = "relay", at = 200 | "discovery" | "closure"
 //   kind = "pause", process = "world" | "relay" | 4 (an agent), at = 200, ms = 1500
 //   kind = "loss", loss = 0.3, delay_ms, jitter_ms, duplicate, from = 100, to = 400
 std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::string& source) {
@@ -444,7 +445,8 @@ std::vector<FaultSpec> faults_of_tables(const toml::array& tables, const std::st
       const std::string who = !get("process").empty() ? get("process") : !get("agents").empty() ? get("agents") : get("share");
       text = "kill " + who + " at " + get("at");
     } else if (kind == "restart") {
-      text = "restart " + (get("agents").empty() ? std::string("dead") : get("agents")) + " at " + get("at");
+      const std::string who = !get("process").empty() ? get("process") : get("agents").empty() ? "dead" : get("agents");
+      text = "restart " + who + " at " + get("at");
     } else if (kind == "pause") {
       const std::string p = get("process");
       const bool agent = !p.empty() && p != "world" && p != "relay";

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <fstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -230,6 +232,70 @@ TEST(Faults, ARestartedAgentRejoinsAsInAntsarSim) {
     EXPECT_EQ(r.result["phase1"][k], sim["phase1"][k]) << k;
   EXPECT_EQ(r.result["emulation"]["restarted_agents"], json::parse(R"([{"agent": 2, "tick": 40}])"));
   EXPECT_FALSE(r.result["emulation"]["deterministic"].get<bool>()) << "agents died";
+}
+
+// A relay restart (restart relay): the relay SIGKILLs itself after its
+// orders of the fault's tick, the launcher starts a new one, the world hands
+// it the state the old one last sent, and the run goes on as if nothing had
+// happened: the result is antsar sim's (whose mission restores itself from
+// its own checkpoint at the same ticks), field for field.
+TEST(Faults, ARestartedRelayTakesUpWhereTheOldOneStoppedAsInAntsarSim) {
+  const int domain = 78;
+  const std::string faults = "restart relay at 20; restart relay at discovery; restart relay at closure";
+  const FaultRun r = run_with(faults, domain);
+  ASSERT_EQ(r.code, 0) << r.log;
+  std::vector<std::string> flags = umaze_flags(10, domain);
+  flags.insert(flags.end(), {"--faults", faults});
+  const json sim = test::sim_result(flags, "relay-restart-sim-78");
+  ASSERT_EQ(sim["reason"], "ok") << "the chain closes: all three faults act";
+  json run = r.result;
+  const json restarts = run["emulation"]["relay_restarts"];
+  run.erase("emulation");
+  EXPECT_EQ(run.dump(1), sim.dump(1));
+  // On the U maze the chain closes at discovery: one restart for both.
+  ASSERT_EQ(sim["phase2"]["ticks"], 0);
+  ASSERT_EQ(restarts.size(), 2u) << restarts;
+  EXPECT_EQ(restarts[0]["after_tick"], 20);
+  EXPECT_EQ(restarts[1]["after_tick"], sim["phase1"]["ticks"]);
+  for (const json& x : restarts) {
+    EXPECT_GE(x["back_after_ms"].get<double>(), 0.0) << "the new relay said ready";
+    EXPECT_LT(x["back_after_ms"].get<double>(), 5000.0);
+  }
+  for (const json& f : sim["faults"]) EXPECT_EQ(f["relay_restarted"], 1) << f;
+  EXPECT_FALSE(r.result["emulation"]["deterministic"].get<bool>()) << "a fault acted";
+}
+
+// A relay killed from outside, at whatever point of its tick, is restarted
+// while the schedule allows a restart (here one, for a tick the run never
+// reaches), and the run is still antsar sim's: the new relay takes up after
+// the last orders the world had, and gets the tick and the reports it must
+// answer from their writers' history.
+TEST(Faults, ARelayKilledFromOutsideIsRestartedWhileTheScheduleAllowsIt) {
+  const int domain = 79;
+  const std::vector<std::string> flags = {"--preset", "M1", "--agents", "20", "--walls", "penetrable", "--faults",
+                                          "restart relay at 99999"};
+  const std::string json_path = testing::TempDir() + "faults-79.json";
+  std::remove(json_path.c_str());
+  std::vector<std::string> args = {test::bin("antsar"), "run", "--domain", "79", "--json", json_path, "--quiet",
+                                   "--wall-timeout", "120"};
+  args.insert(args.end(), flags.begin(), flags.end());
+  test::Proc p = test::start(args, json_path + ".log");
+  const std::vector<std::string> relay = {"antsar-relay", "--domain 79 "};
+  for (int i = 0; i < 500 && test::processes_with(relay).empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // into the run (about 4 s of ticks)
+  const std::vector<pid_t> pids = test::processes_with(relay);
+  ASSERT_EQ(pids.size(), 1u);
+  kill(pids[0], SIGKILL);
+  EXPECT_EQ(test::wait_for(p, std::chrono::seconds(150)), 0) << test::slurp(json_path + ".log");
+  EXPECT_TRUE(test::none_left(domain));
+  const std::string text = test::slurp(json_path);
+  ASSERT_FALSE(text.empty()) << test::slurp(json_path + ".log");
+  json run = json::parse(text);
+  ASSERT_EQ(run["emulation"]["relay_restarts"].size(), 1u) << run["emulation"];
+  EXPECT_EQ(run["faults"][0]["relay_restarted"], 0) << "the fault's own tick never came";
+  run.erase("emulation");
+  EXPECT_EQ(run.dump(1), test::sim_result(flags, "relay-killed-sim-79").dump(1));
 }
 
 }  // namespace

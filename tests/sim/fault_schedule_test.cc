@@ -30,9 +30,10 @@ TEST(FaultSchedule, EveryKindReadsAndPrintsBackTheSame) {
       "pause world at 200 for 1500ms; pause relay at 3 for 1ms; pause agent 4 at 10 for 800ms; "
       "loss 0.3 from 100 to 400; loss 0.5 delay 50ms jitter 10ms duplicate 0.1 from 1 to 2; "
       "cut x=12 from 5 to 50; cut y=3 from 0 to 1; cut rect=2,3,10,12 from 7 to 9; "
-      "loss 1 from 3 to 4 in rect=0,0,5,5; restart 3,7 at 300; restart dead at closure";
+      "loss 1 from 3 to 4 in rect=0,0,5,5; restart 3,7 at 300; restart dead at closure; restart relay at 40; "
+      "restart relay at discovery";
   const std::vector<FaultSpec> f = parse_faults(text);
-  ASSERT_EQ(f.size(), 16u);
+  ASSERT_EQ(f.size(), 18u);
   EXPECT_EQ(format_faults(f), text);
   EXPECT_EQ(f[0].kind, FaultSpec::Kind::KillAgents);
   EXPECT_EQ(f[0].agents, (std::vector<int>{3, 7}));
@@ -63,6 +64,11 @@ TEST(FaultSchedule, EveryKindReadsAndPrintsBackTheSame) {
   EXPECT_TRUE(f[15].agents.empty()) << "restart dead: whoever is dead then";
   EXPECT_TRUE(f[15].due(80, false, true));
   EXPECT_FALSE(f[14].needs_processes()) << "antsar sim restarts agents too";
+  EXPECT_EQ(f[16].kind, FaultSpec::Kind::RestartRelay);
+  EXPECT_TRUE(f[16].due(40, false, false) && !f[16].due(41, false, false));
+  EXPECT_TRUE(f[17].due(7, true, false) && !f[17].due(7, false, true));
+  EXPECT_FALSE(f[16].restarts(0)) << "a relay restart brings back no agent";
+  EXPECT_FALSE(f[16].needs_processes()) << "antsar sim restores its mission too";
   // Spacing and empty entries do not matter.
   EXPECT_EQ(format_faults(parse_faults("  kill  2  at 5 ;; ")), "kill 2 at 5");
   EXPECT_TRUE(parse_faults("").empty());
@@ -70,7 +76,7 @@ TEST(FaultSchedule, EveryKindReadsAndPrintsBackTheSame) {
 
 TEST(FaultSchedule, BadTextIsOneLineNamingTheFault) {
   EXPECT_EQ(error_of("kill 2 at 5; explode 3"), "fault 2: unknown kind 'explode' (kill, restart, pause, loss or cut)");
-  EXPECT_EQ(error_of("restart all at 5"), "fault 1: agents must be ids 0..65534 separated by commas, or dead, got 'all'");
+  EXPECT_EQ(error_of("restart all at 5"), "fault 1: agents must be ids 0..65534 separated by commas, dead, or relay, got 'all'");
   EXPECT_EQ(error_of("restart 2"), "fault 1: ends where at should come");
   EXPECT_EQ(check_faults(parse_faults("restart 1,12 at 3"), 10), "fault 1: agent 12 is not in a team of 10");
   EXPECT_EQ(error_of("cut z=3 from 1 to 2"), "fault 1: a cut is x=N, y=N or rect=X0,Y0,X1,Y1, got 'z=3'");
@@ -128,12 +134,13 @@ TEST(FaultSchedule, ScenarioTablesGiveTheTextFormAndRoundTrip) {
       "[[faults]]\nkind = \"cut\"\nx = 9\nfrom = 1\nto = 2\n"
       "[[faults]]\nkind = \"loss\"\nloss = 1\nfrom = 1\nto = 2\nrect = [0, 0, 4, 4]\n"
       "[[faults]]\nkind = \"restart\"\nagents = [3]\nat = 150\n"
-      "[[faults]]\nkind = \"restart\"\nagents = \"dead\"\nat = \"closure\"\n",
+      "[[faults]]\nkind = \"restart\"\nagents = \"dead\"\nat = \"closure\"\n"
+      "[[faults]]\nkind = \"restart\"\nprocess = \"relay\"\nat = 30\n",
       "t.toml");
   EXPECT_EQ(get_param(s, "faults"),
             "kill 3,7 at 120; kill 30% at discovery; kill 7% at 3; pause agent 4 at 10 for 800ms; pause world at 10 for 80ms; "
             "loss 0.5 delay 50ms from 1 to 2; cut rect=1,2,3,4 from 1 to 2; cut x=9 from 1 to 2; "
-            "loss 1 from 1 to 2 in rect=0,0,4,4; restart 3 at 150; restart dead at closure");
+            "loss 1 from 1 to 2 in rect=0,0,4,4; restart 3 at 150; restart dead at closure; restart relay at 30");
   const Scenario back = parse_scenario(scenario_toml(s), "back.toml");
   EXPECT_EQ(get_param(back, "faults"), get_param(s, "faults"));
 }
