@@ -63,6 +63,7 @@ struct RunSettings {
   bool quiet = false;
   int wall_timeout_s = 0;
   int heartbeat_ms = 0;
+  int spdp_ms = 0;  // Cyclone SPDP interval (0: 250 ms with a relay restart to come, else 5 s)
   std::string discovery = "star";
   std::string secure;  // DDS Security: the folder antsar certs wrote
   std::string roles = "all";  // which of the run's processes this launcher starts
@@ -375,7 +376,8 @@ void Launch::prepare() {
   // A relay started again hears of each agent process only at its next
   // SPDP (star discovery): with a relay restart to come, every 250 ms
   // instead of every 5 s.
-  if (relay_restarts_left() > 0) common_.insert(common_.end(), {"--spdp-ms", "250"});
+  if (rs_.spdp_ms > 0) common_.insert(common_.end(), {"--spdp-ms", std::to_string(rs_.spdp_ms)});
+  else if (relay_restarts_left() > 0) common_.insert(common_.end(), {"--spdp-ms", "250"});
   if (!rs_.peers.empty()) common_.insert(common_.end(), {"--hub-address", rs_.peers});
   // Never by accident: a run off loopback says so first, quiet or not.
   if (rs_.interface_name != "lo")
@@ -914,6 +916,9 @@ void add_run_command(CLI::App& app, int* exit_code) {
       ->check(CLI::IsMember({"star", "multicast"}))->capture_default_str();
   cmd->add_option("--heartbeat-ms", rs->heartbeat_ms,
                   "Cyclone heartbeat interval, ms (0: 500 ms with one agent per process, else 50 ms)")
+      ->check(CLI::Range(0, 60000));
+  cmd->add_option("--spdp-ms", rs->spdp_ms,
+                  "Cyclone SPDP interval, ms (0: 250 ms with a relay restart to come, else 5 s)")
       ->check(CLI::Range(0, 60000));
   cmd->add_option("--roles", rs->roles,
                   "the parts of the run this launcher starts: all, or a comma list of world, relay, agents, "

@@ -147,6 +147,9 @@ std::string config_xml(const ConfigOptions& o) {
   const std::string hb =
       !o.heartbeat_interval.empty() ? o.heartbeat_interval : (o.permille_loss > 0 ? "1 ms" : "");
   if (!hb.empty()) set_element(xml, "HeartbeatInterval", xml_escape(hb));
+  // Not shortened under loss: at 300 per mille an SPDP every 250 ms matched
+  // 10 processes in 0.5-1.1 s instead of 6-15 s, but 20 processes in 7 s,
+  // 86 s or never (both cores busy), against 6-10 s with the 5 s interval.
   if (!o.spdp_interval.empty()) set_element(xml, "SPDPInterval", xml_escape(o.spdp_interval));
   if (o.permille_loss > 0) {
     // Under loss every lockstep stage waits for a repair: a sample with
@@ -159,7 +162,12 @@ std::string config_xml(const ConfigOptions& o) {
     // agents (250 us: about 140) but stalled discovery of 20 processes in
     // every trial (500 us: 1 in 4), as did a 2 or 10 ms ceiling (every
     // discovery writer heartbeating to every lossy peer: both cores busy).
-    // Larger fragments were slower (one loss takes more).
+    // Larger fragments were slower (one loss takes more). Re-measured with
+    // star discovery (2026-12-17): a 250 us heartbeat (and NACKs re-sent
+    // after 250 us) ran 10 agents at 211 ticks/s (22% of lossless) but
+    // still stalled the discovery of 20 processes, both cores busy and the
+    // hubs' memory growing; NACKs re-sent after 100-250 us alone: 110-113
+    // ticks/s for 10, 20 stalled likewise.
     const std::string open = "<HeartbeatInterval>";
     if (o.heartbeat_interval.empty())  // a given interval keeps Cyclone's floors
       xml.replace(xml.find(open), open.size(), R"(<HeartbeatInterval min="1 ms" minsched="1 ms" max="100 ms">)");

@@ -66,6 +66,14 @@ TEST(DdsConfig, LossElement) {
   EXPECT_NO_THROW({ Domain d(kDomainBase + 36, config_xml(o)); });
   EXPECT_THROW(config_xml(-1), std::invalid_argument);
   EXPECT_THROW(config_xml(1001), std::invalid_argument);
+  // The template's SPDP interval, lossy or not, unless one is given (a
+  // relay restart to come).
+  EXPECT_NE(xml.find("<SPDPInterval>5 s</SPDPInterval>"), std::string::npos);
+  EXPECT_NE(config_xml().find("<SPDPInterval>5 s</SPDPInterval>"), std::string::npos);
+  ConfigOptions fast;
+  fast.spdp_interval = "100 ms";
+  EXPECT_NE(config_xml(fast).find("<SPDPInterval>100 ms</SPDPInterval>"), std::string::npos);
+  EXPECT_NO_THROW({ Domain d(kDomainBase + 36, config_xml(fast)); });
   // Cyclone accepts it.
   EXPECT_NO_THROW({ Domain d(kDomainBase + 30, xml); });
 }
