@@ -542,6 +542,7 @@ void Launch::take_ended() {
 // and waits in standby until the world admits its agents (the fault's tick
 // is the world's to judge). Its one-off faults are not given again.
 void Launch::respawn(size_t k) {
+  kids_[k].replaced = true;
   const Child old = kids_[k];
   if (old.name == "relay") {
     ++relay_respawned_;
@@ -629,10 +630,15 @@ int Launch::finish() {
                  interrupted_ ? "interrupted" : "wall-clock timeout (--wall-timeout)");
     code = interrupted_ ? 130 : 1;
   } else if (!roles_.world) {
-    int failed = 0;
-    for (const Child& c : kids_) failed += !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0);
-    std::fprintf(stderr, "antsar run: --roles %s: %zu process(es) ended, %d of them not cleanly%s\n", rs_.roles.c_str(),
-                 kids_.size(), failed, failed ? "; see their logs" : "");
+    int failed = 0, replaced = 0;
+    for (const Child& c : kids_) {
+      replaced += c.replaced;
+      failed += !c.replaced && !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0);
+    }
+    std::fprintf(stderr, "antsar run: --roles %s: %zu process(es) ended, %d of them not cleanly%s%s\n",
+                 rs_.roles.c_str(), kids_.size() - static_cast<size_t>(replaced), failed,
+                 replaced ? (" (and " + std::to_string(replaced) + " ended by a fault and started again)").c_str() : "",
+                 failed ? "; see their logs" : "");
     code = failed ? 1 : 0;
   } else if (WIFSIGNALED(world_status_) && WTERMSIG(world_status_) == SIGKILL) {
     // Killed (a fault of the schedule, or from outside), as for the relay.

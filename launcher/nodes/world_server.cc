@@ -127,6 +127,9 @@ void WorldServer::poll_status() {
     if (st.id == kRelayStatusId) {
       relay_ready_ = info.instance_state == dds::InstanceState::kAlive;
       if (info.valid) relay_pid_ = st.pid;
+      // The relay's liveliness is gone mid-run: where its launcher is
+      // another host's, this is how the world hears that a new relay comes.
+      if (!relay_ready_ && running_ && relay_pid_ != 0 && relay_pid_ != dead_relay_pid_) relay_lost();
       if (relay_waiting_ && relay_ready_ && info.valid && st.pid != dead_relay_pid_) {
         relay_waiting_ = false;
         relay_back_.back().back_ms = std::chrono::duration<double, std::milli>(Clk::now() - relay_lost_at_).count();
@@ -365,7 +368,9 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
 // The launcher says the relay ended and starts a new one: the new relay
 // takes up from the state of the last orders (empty before the first).
 void WorldServer::relay_lost() {
-  if (!checkpoint_) return;  // no restart scheduled: the launcher ends the run
+  // No restart scheduled (the launcher ends the run), or this relay's end
+  // already taken (from the launcher and from its liveliness both).
+  if (!checkpoint_ || relay_pid_ == dead_relay_pid_) return;
   antsar_RelayCheckpoint c{};
   c.run = opt_.run;
   c.tick = static_cast<int32_t>(last_orders_.tick);
@@ -724,6 +729,7 @@ int WorldServer::run() {
   publish_tick(0, Phase::Search, done);
   Phase phase = Phase::Search;
   int64_t tick = 0;
+  running_ = true;
   while (phase != Phase::Done) {
     tick_ = ++tick;
     if (cuts_.any()) medium_.relink(cuts_.at(tick));
@@ -766,6 +772,7 @@ int WorldServer::run() {
       break;
     }
   }
+  running_ = false;  // the relay ends now
   if (out_.progress) progress(tick, phase, true);
   publish_tick(tick + 1, Phase::Done, done);
   collect_reports();

@@ -150,6 +150,7 @@ class WorldServer {
   std::optional<dds::Topic<antsar_RelayCheckpoint>> checkpoint_t_;
   std::optional<dds::Writer<antsar_RelayCheckpoint>> checkpoint_;
   bool relay_waiting_ = false;  // a new relay is coming
+  bool running_ = false;        // between tick 1 and the last tick (a relay may end only then)
   uint32_t relay_pid_ = 0, dead_relay_pid_ = 0;
   Clk::time_point relay_lost_at_{};
   std::vector<RelayRestart> relay_back_;

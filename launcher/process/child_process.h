@@ -35,6 +35,7 @@ struct Child {
   rusage usage{};
   std::string log;  // where its output goes ("": our stderr)
   std::vector<std::string> args;  // an agent process's command line (a restart starts it again)
+  bool replaced = false;          // a restart fault started it again: its end is the fault's, not a failure
   // Reaps it if it has ended (flags: WNOHANG, or 0 to wait); whether it has.
   bool reap(int flags) {
     if (!done && wait4(pid, &status, flags, &usage) == pid) done = true;

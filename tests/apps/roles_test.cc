@@ -15,22 +15,24 @@ using nlohmann::json;
 
 const std::vector<std::string> kScenario = {"--preset", "M1", "--agents", "6", "--seed", "3", "--walls", "penetrable"};
 
-std::vector<std::string> launcher(int domain, const std::vector<std::string>& extra) {
+std::vector<std::string> launcher(int domain, const std::vector<std::string>& extra,
+                                  const std::vector<std::string>& scenario = kScenario) {
   std::vector<std::string> a = {test::bin("antsar"), "run", "--domain", std::to_string(domain), "--quiet",
                                 "--wall-timeout", "120"};
-  a.insert(a.end(), kScenario.begin(), kScenario.end());
+  a.insert(a.end(), scenario.begin(), scenario.end());
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
 
 // Runs the scenario as two launchers on `domain` (with `extra` flags in
-// both) and checks the result is antsar sim's.
-void two_launchers(int domain, const std::vector<std::string>& extra, const std::string& tag) {
+// both) and checks the result is antsar sim's; returns its emulation block.
+json two_launchers(int domain, const std::vector<std::string>& extra, const std::string& tag,
+                   const std::vector<std::string>& scenario = kScenario) {
   const std::string json_path = testing::TempDir() + tag + ".json";
   std::filesystem::remove(json_path);
   auto with = [&](std::vector<std::string> f) {
     f.insert(f.end(), extra.begin(), extra.end());
-    return launcher(domain, f);
+    return launcher(domain, f, scenario);
   };
   // The agents first: the world's launcher must not need them up already.
   test::Proc agents = test::start(with({"--roles", "agents=0-2,relay", "--run-id", "4242"}),
@@ -45,11 +47,25 @@ void two_launchers(int domain, const std::vector<std::string>& extra, const std:
       << test::slurp(testing::TempDir() + tag + "_agents.log");
   EXPECT_TRUE(test::none_left(domain));
   json run = json::parse(test::slurp(json_path));
+  const json emulation = run["emulation"];
   run.erase("emulation");
-  EXPECT_EQ(test::sim_result(kScenario, tag + "_sim").dump(1), run.dump(1));
+  EXPECT_EQ(test::sim_result(scenario, tag + "_sim").dump(1), run.dump(1));
+  return emulation;
 }
 
 TEST(Roles, TwoLaunchersOnOneHostGiveTheRunOfOne) { two_launchers(148, {}, "roles"); }
+
+// A relay restart when the relay's launcher is not the world's: that
+// launcher starts the new relay, the world hears of the end by the relay's
+// liveliness, and the run is still antsar sim's.
+TEST(Roles, ARelayRestartedByAnotherLauncherTakesUpAsInAntsarSim) {
+  std::vector<std::string> scenario = kScenario;
+  scenario.insert(scenario.end(), {"--faults", "restart relay at 30"});
+  const json e = two_launchers(89, {}, "roles_relay_restart", scenario);
+  ASSERT_EQ(e["relay_restarts"].size(), 1u) << e;
+  EXPECT_EQ(e["relay_restarts"][0]["after_tick"], 30);
+  EXPECT_GE(e["relay_restarts"][0]["back_after_ms"].get<double>(), 0.0);
+}
 
 // Each launcher secures what it starts, from the same certs folder.
 TEST(Roles, TwoSecuredLaunchersGiveTheRunOfOne) {
