@@ -86,7 +86,7 @@ if(antsar_fuzz_ok)
     BUILD_COMMAND ${CMAKE_COMMAND} --build <BINARY_DIR> --target fuzz_all
     INSTALL_COMMAND ""
     BUILD_ALWAYS ON)
-  foreach(name maze scenario experiment samples)
+  foreach(name maze scenario experiment samples checkpoint)
     set(dict ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}.dict)
     if(NOT EXISTS ${dict})
       set(dict "")

@@ -167,7 +167,9 @@ std::string config_xml(const ConfigOptions& o) {
     // after 250 us) ran 10 agents at 211 ticks/s (22% of lossless) but
     // still stalled the discovery of 20 processes, both cores busy and the
     // hubs' memory growing; NACKs re-sent after 100-250 us alone: 110-113
-    // ticks/s for 10, 20 stalled likewise.
+    // ticks/s for 10, 20 stalled likewise; a 250 us heartbeat and 250 us
+    // NACK re-sends in the agent processes only (the hubs at 1 ms): 75
+    // ticks/s for 10 (no gain), 20 once 53 and once stalled.
     const std::string open = "<HeartbeatInterval>";
     if (o.heartbeat_interval.empty())  // a given interval keeps Cyclone's floors
       xml.replace(xml.find(open), open.size(), R"(<HeartbeatInterval min="1 ms" minsched="1 ms" max="100 ms">)");

@@ -6,7 +6,8 @@ set(antsar_fuzz_targets
   maze antsar_world
   scenario antsar_sim
   experiment antsar_sweep
-  samples antsar_dds)
+  samples antsar_dds
+  checkpoint antsar_sim)
 set(all)
 while(antsar_fuzz_targets)
   list(POP_FRONT antsar_fuzz_targets name lib)
