@@ -262,7 +262,7 @@ const std::vector<Key>& keys() {
     {
       Key k;
       k.info = {"faults", "fault schedule, faults separated by ';': kill 3,7 at 120 | kill 30% at discovery|closure | "
-                          "kill relay|world at T | restart 3,7|dead at T|discovery|closure | pause world|relay|agent N at T for MSms | "
+                          "kill relay|world at T | restart 3,7|dead|relay at T|discovery|closure | pause world|relay|agent N at T for MSms | "
                           "loss P [delay MSms] [jitter MSms] [duplicate P] from T1 to T2 | "
                           "cut x=N|y=N|rect=X0,Y0,X1,Y1 from T1 to T2 (default none)"};
       k.set = [](Scenario& s, std::string_view v) -> std::string {
