@@ -499,9 +499,7 @@ int Launch::restarts_left(int first, int last) {
 // How many more times the relay may be started again: one per restart
 // relay fault, whatever ended it.
 int Launch::relay_restarts_left() const {
-  const auto n = std::count_if(scenario_.faults.begin(), scenario_.faults.end(),
-                               [](const FaultSpec& f) { return f.kind == FaultSpec::Kind::RestartRelay; });
-  return static_cast<int>(n) - relay_respawned_;
+  return count_of(scenario_.faults, FaultSpec::Kind::RestartRelay) - relay_respawned_;
 }
 
 // The children that ended since the last look, each judged.

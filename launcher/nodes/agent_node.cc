@@ -31,9 +31,7 @@ AgentNode::AgentNode(const ProcessOptions& opt, const Scenario& s, int first, in
       reports_(p_, report_t_, mine(dds::topic_qos::agent_report())),
       home_out_(p_, home_t_, mine(dds::topic_qos::home_reports())),
       rejoining_(rejoin) {
-  bool restarts = false;
-  for (const FaultSpec& fault : s.faults) restarts = restarts || fault.kind == FaultSpec::Kind::Restart;
-  if (restarts) {
+  if (count_of(s.faults, FaultSpec::Kind::Restart) > 0) {
     rejoin_t_.emplace(p_);
     rejoin_in_.emplace(p_, *rejoin_t_, dds::topic_qos::rejoin().partition(delivery_partition(first)));
   }

@@ -29,9 +29,8 @@ RelayNode::RelayNode(const ProcessOptions& opt, int per_process, int resume)
       status_(p_, status_topic_, dds::topic_qos::agent_status().partition(kRelayPartition)),
       pos_(s_.agents),
       alive_(s_.agents, true),
-      resume_(resume) {
-  for (const FaultSpec& f : s_.faults) with_state_ = with_state_ || f.kind == FaultSpec::Kind::RestartRelay;
-}
+      resume_(resume),
+      with_state_(count_of(s_.faults, FaultSpec::Kind::RestartRelay) > 0) {}
 
 void RelayNode::take_up() {
   dds::Reader<antsar_RelayCheckpoint> in(p_, checkpoint_topic_);

@@ -71,7 +71,7 @@ class RelayNode {
   std::vector<bool> alive_;
   int64_t last_ = 0;
   int resume_;
-  bool with_state_ = false;  // the run may restart the relay: every Orders carries the mission's state
+  bool with_state_;  // the run may restart the relay: every Orders carries the mission's state
 };
 
 }  // namespace antsar::emu

@@ -46,10 +46,9 @@ WorldServer::WorldServer(const ProcessOptions& opt, const Scenario& s, const Wor
     deliver_.emplace_back(p_, delivery_t_, dds::topic_qos::delivery().partition(delivery_partition(first)));
   restart_ticks_.assign(s.faults.size(), -1);
   restarted_.resize(s.faults.size());
-  for (const FaultSpec& f : s.faults) restarts_ = restarts_ || f.kind == FaultSpec::Kind::Restart;
+  restarts_ = count_of(s.faults, FaultSpec::Kind::Restart) > 0;
   if (restarts_) rejoin_t_.emplace(p_);
-  for (const FaultSpec& f : s.faults) relay_restarts_ = relay_restarts_ || f.kind == FaultSpec::Kind::RestartRelay;
-  if (relay_restarts_) {
+  if (count_of(s.faults, FaultSpec::Kind::RestartRelay) > 0) {  // the relay's checkpoints go through the world
     checkpoint_t_.emplace(p_);
     checkpoint_.emplace(p_, *checkpoint_t_);
   }

@@ -146,7 +146,7 @@ class WorldServer {
     double back_ms;     // from the launcher's word to the new relay's ready (-1: never came)
   };
   void relay_lost();
-  bool relay_restarts_ = false;  // the schedule has a restart relay
+  // Made only when the schedule has a restart relay.
   std::optional<dds::Topic<antsar_RelayCheckpoint>> checkpoint_t_;
   std::optional<dds::Writer<antsar_RelayCheckpoint>> checkpoint_;
   bool relay_waiting_ = false;  // a new relay is coming

@@ -97,6 +97,11 @@ struct FaultSpec {
   }
 };
 
+// How many faults of the schedule are of this kind.
+inline int count_of(const std::vector<FaultSpec>& faults, FaultSpec::Kind kind) {
+  return static_cast<int>(std::count_if(faults.begin(), faults.end(), [kind](const FaultSpec& f) { return f.kind == kind; }));
+}
+
 // Parses the text form; throws FaultError. Empty text: no faults.
 std::vector<FaultSpec> parse_faults(std::string_view text);
 // The canonical text form (parse_faults of it gives the same schedule).

@@ -3,10 +3,33 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <string>
+
 #include "launcher/sim/engine.h"
+#include "tests/test_mazes.h"
 #include "world/link_table.h"
 
 namespace antsar::engine_test {
+
+// The U maze (tests/test_mazes.h) written to the test folder as `name`.
+inline std::string umaze_file(const std::string& name) {
+  const std::string path = testing::TempDir() + name;
+  FILE* f = std::fopen(path.c_str(), "wb");
+  std::fputs(test::kUMaze, f);
+  std::fclose(f);
+  return path;
+}
+
+// The U maze with impenetrable walls and 24 agents, seed 1: the chain runs
+// the U in 9 or more hops and about 15 agents are released behind it.
+inline Scenario umaze_scenario(const std::string& name) {
+  Scenario s;
+  s.maze_file = umaze_file(name);
+  s.agents = 24;
+  s.seed = 1;
+  return s;
+}
 
 // The route must be real: the first agent stands on T, consecutive route
 // cells link, and the last one links to S; the cost is the sum of links.

@@ -4,7 +4,6 @@
 // that are not a checkpoint of this mission change nothing.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <random>
 #include <string>
 
@@ -15,24 +14,13 @@
 #include "launcher/sim/mission.h"
 #include "launcher/sim/result.h"
 #include "tests/sim/engine_test_util.h"
-#include "tests/test_mazes.h"
 #include "world/link_table.h"
 
 namespace antsar {
 namespace {
 
-// The U maze with impenetrable walls and 24 agents (as the route repair
-// tests): a long chain, and a repair when a route agent dies.
-Scenario umaze() {
-  Scenario s;
-  s.maze_file = testing::TempDir() + "checkpoint_umaze.txt";
-  FILE* f = std::fopen(s.maze_file.c_str(), "wb");
-  std::fputs(test::kUMaze, f);
-  std::fclose(f);
-  s.agents = 24;
-  s.seed = 1;
-  return s;
-}
+// A long chain, and a repair when a route agent dies.
+Scenario umaze() { return engine_test::umaze_scenario("checkpoint_umaze.txt"); }
 
 // The result without its fault list (which names the restarts).
 nlohmann::json without_faults(const RunResult& r) {

@@ -7,19 +7,12 @@
 
 #include "launcher/sim/engine.h"
 #include "tests/sim/engine_test_util.h"
-#include "tests/test_mazes.h"
 #include "world/link_table.h"
 
 namespace antsar {
 namespace {
 
-std::string u_maze_file() {
-  const std::string path = testing::TempDir() + "relay-readings-umaze.txt";
-  FILE* f = std::fopen(path.c_str(), "wb");
-  std::fputs(test::kUMaze, f);
-  std::fclose(f);
-  return path;
-}
+std::string u_maze_file() { return engine_test::umaze_file("relay-readings-umaze.txt"); }
 
 // The U maze needs about nine relays with impenetrable walls: three agents
 // cannot close it. Every rule that may stop them uses them up and the run

@@ -5,31 +5,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 
 #include "launcher/sim/engine.h"
 #include "launcher/sim/fault_schedule.h"
 #include "launcher/sim/result.h"
 #include "tests/sim/engine_test_util.h"
-#include "tests/test_mazes.h"
 #include "world/link_table.h"
 
 namespace antsar {
 namespace {
 
-// The U maze with impenetrable walls and 24 agents: the chain runs the U in
-// 9 or more hops and about 15 agents are released behind it.
-Scenario umaze() {
-  Scenario s;
-  s.maze_file = testing::TempDir() + "repair_umaze.txt";
-  FILE* f = std::fopen(s.maze_file.c_str(), "wb");
-  std::fputs(test::kUMaze, f);
-  std::fclose(f);
-  s.agents = 24;
-  s.seed = 1;
-  return s;
-}
+Scenario umaze() { return engine_test::umaze_scenario("repair_umaze.txt"); }
 
 // The same run with route agent `agent` killed the tick after the chain
 // closed.
