@@ -77,9 +77,23 @@ std::vector<uint8_t> Mission::checkpoint() const {
   return json::to_cbor(j);
 }
 
+namespace {
+// A checkpoint holds no floating-point numbers (costs travel as their
+// bits): a float where an integer is read would be cast, which for NaN or
+// an out-of-range value is undefined behaviour (found by fuzz_checkpoint).
+bool no_floats(const json& j) {
+  if (j.is_number_float()) return false;
+  if (j.is_structured())
+    for (const auto& e : j)
+      if (!no_floats(e)) return false;
+  return true;
+}
+}  // namespace
+
 bool Mission::restore(std::span<const uint8_t> bytes) {
   try {
     const json j = json::from_cbor(bytes.begin(), bytes.end());
+    if (!no_floats(j)) return false;
     if (j.at("agents").get<int>() != agents_ || j.at("open").get<int64_t>() != links_->grid().open_count()) return false;
     const auto n = static_cast<size_t>(agents_);
     const int phase = j.at("phase").get<int>(), end = j.at("end").get<int>();

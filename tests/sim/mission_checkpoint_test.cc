@@ -4,6 +4,8 @@
 // that are not a checkpoint of this mission change nothing.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <random>
 #include <string>
 
@@ -117,6 +119,10 @@ TEST_F(MissionCheckpointBytes, MalformedOrForeignBytesAreRefusedAndChangeNothing
   EXPECT_FALSE(m.restore(edited([](nlohmann::json& j) { j["chain"]["order"] = {3, 99}; })));
   EXPECT_FALSE(m.restore(edited([](nlohmann::json& j) { j["chain"]["point"][0] = {100000, 1, 3}; })));
   EXPECT_FALSE(m.restore(edited([](nlohmann::json& j) { j["dead"] = "no"; })));
+  // A float where an integer is read (casting NaN to int is undefined:
+  // found by fuzz_checkpoint, whose corpus keeps that input).
+  EXPECT_FALSE(m.restore(edited([](nlohmann::json& j) { j["chain"]["last"] = std::nan(""); })));
+  EXPECT_FALSE(m.restore(edited([](nlohmann::json& j) { j["agents"] = 24.0; })));
   EXPECT_EQ(m.checkpoint(), before);
 }
 
