@@ -56,6 +56,7 @@ struct RunSettings {
   int delay_ms = 0, jitter_ms = 0;
   uint64_t fault_seed = 1;
   int dds_loss = 0;
+  int dds_copies = 0;  // copies of each lockstep sample (0: 3 with --dds-loss 200 or more, else 1)
   std::vector<std::string> crashes;  // "AGENT@TICK"
   std::vector<std::string> stalls;   // "AGENT@TICK"
   std::vector<std::string> late;     // "AGENT@MS": its process starts MS ms after the others
@@ -378,6 +379,7 @@ void Launch::prepare() {
   // instead of every 5 s.
   if (rs_.spdp_ms > 0) common_.insert(common_.end(), {"--spdp-ms", std::to_string(rs_.spdp_ms)});
   else if (relay_restarts_left() > 0) common_.insert(common_.end(), {"--spdp-ms", "250"});
+  if (rs_.dds_copies > 0) common_.insert(common_.end(), {"--dds-copies", std::to_string(rs_.dds_copies)});
   if (!rs_.peers.empty()) common_.insert(common_.end(), {"--hub-address", rs_.peers});
   // Never by accident: a run off loopback says so first, quiet or not.
   if (rs_.interface_name != "lo")
@@ -894,6 +896,11 @@ void add_run_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--fault-seed", rs->fault_seed, "seed of the fault decisions")->capture_default_str();
   cmd->add_option("--dds-loss", rs->dds_loss, "Cyclone Internal/Test/XmitLossiness: per mille of all packets")
       ->check(CLI::Range(0, 1000));
+  cmd->add_option("--dds-copies", rs->dds_copies,
+                  "copies of each lockstep sample (moves, views, pheromone batches, deliveries, orders): the "
+                  "reliable one and best-effort ones beside it, the first to arrive taken (0: 3 with --dds-loss "
+                  "200 or more, else 1)")
+      ->check(CLI::Range(0, 8));
   const auto agent_at_tick = [](const std::string& v) -> std::string {
     return parse_agent_at_tick(v) ? "" : "expected AGENT@TICK (whole numbers, AGENT < 65536, TICK >= 1), got '" + v + "'";
   };

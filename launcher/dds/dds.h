@@ -6,6 +6,8 @@
 //   config_xml()     the project's loopback-only configuration   (config.h)
 //   Domain, Participant                                          (participant.h)
 //   Topic<T>, Writer<T>, Reader<T>, SampleInfo, InstanceState    (endpoint.h)
+//   CopiedWriter<T>, CopiedReader<T>: best-effort copies beside  (copies.h)
+//                    a reliable stream, for lockstep under loss
 //   WaitSet, ReadCondition, GuardCondition                       (waitset.h)
 //   TopicTraits / QoS / sequence helpers for the antsar topics   (topics.h,
 //                                                    includes the generated header)
@@ -15,6 +17,7 @@
 #pragma once
 
 #include "launcher/dds/config.h"
+#include "launcher/dds/copies.h"
 #include "launcher/dds/endpoint.h"
 #include "launcher/dds/entity.h"
 #include "launcher/dds/error.h"

@@ -19,7 +19,7 @@ bool Senders::holds(const Sender& s) const {
   return it != owner_.end() && it->second == s.participant;
 }
 
-void write_orders(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
+void write_orders(dds::CopiedWriter<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
                   uint64_t reports_rejected, uint64_t reports_missing, bool with_state) {
   antsar_Orders msg{};
   msg.run = run;

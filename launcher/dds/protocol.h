@@ -39,8 +39,8 @@ class Senders {
     int first = -1;
     std::array<uint8_t, 16> participant{};
   };
-  template <class T>
-  std::optional<Sender> of(const dds::Reader<T>& reader, dds_instance_handle_t writer) {
+  template <class R>
+  std::optional<Sender> of(const R& reader, dds_instance_handle_t writer) {
     if (auto it = known_.find(writer); it != known_.end()) return it->second;
     const std::optional<dds::Publication> p = reader.publication(writer);
     if (!p) return std::nullopt;  // not matched (yet): ask again next time
@@ -49,8 +49,8 @@ class Senders {
   // Judges every writer `reader` matches now that it has not seen: a
   // sample may be taken after its writer is gone (an agent's last report),
   // when it can no longer be asked about. Call it each tick.
-  template <class T>
-  void learn(const dds::Reader<T>& reader) {
+  template <class R>
+  void learn(const R& reader) {
     for (dds_instance_handle_t h : reader.publications())
       if (!known_.count(h)) (void)of(reader, h);
   }
@@ -90,7 +90,7 @@ OrdersMsg orders_from_idl(const antsar_Orders& m);
 // `run` (what orders_from_idl reads back), with the relay's counts of
 // dropped and missing HomeReports so far; with_state: the mission's
 // checkpoint goes with them (the run may restart the relay).
-void write_orders(dds::Writer<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
+void write_orders(dds::CopiedWriter<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
                   uint64_t reports_rejected, uint64_t reports_missing, bool with_state = false);
 // The most bytes a mission's checkpoint of a team of `agents` may take on
 // the wire (a longer one is refused as hostile).

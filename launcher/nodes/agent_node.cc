@@ -24,9 +24,10 @@ AgentNode::AgentNode(const ProcessOptions& opt, const Scenario& s, int first, in
     : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
       p_(make_participant(opt, Role::Agent, first)), setup_t_(p_), orders_t_(p_), move_t_(p_),
       status_t_(p_), report_t_(p_), home_t_(p_), setup_(p_, setup_t_),
-      orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders())),
-      delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first)),
-      pher_out_(p_, delivery_t_, mine(dds::topic_qos::pheromone())), moves_(p_, move_t_, mine(dds::topic_qos::move())),
+      orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders()), opt.copies()),
+      delivery_t_(p_), deliveries_(p_, delivery_t_, delivery_qos(first), opt.copies()),
+      pher_out_(p_, delivery_t_, mine(dds::topic_qos::pheromone()), opt.copies()),
+      moves_(p_, move_t_, mine(dds::topic_qos::move()), opt.copies()),
       status_(p_, status_t_, mine(dds::topic_qos::agent_status())),
       reports_(p_, report_t_, mine(dds::topic_qos::agent_report())),
       home_out_(p_, home_t_, mine(dds::topic_qos::home_reports())),
@@ -68,6 +69,12 @@ void AgentNode::await_peers() {
       !moves_.wait_for_readers(1, timeout) ||
       !orders_.wait_for_writers(1, timeout) || !home_out_.wait_for_readers(1, timeout))
     throw std::runtime_error("peers not matched within --startup-ms");
+  // Copies' twin endpoints only now: their discovery does not slow the
+  // reliable endpoints' (under loss it could stall it).
+  orders_.start_copies(p_);
+  deliveries_.start_copies(p_);
+  pher_out_.start_copies(p_);
+  moves_.start_copies(p_);
 }
 
 void AgentNode::write_status(bool force) {

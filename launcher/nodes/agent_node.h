@@ -172,11 +172,11 @@ class AgentNode {
   dds::Topic<antsar_AgentReport> report_t_;
   dds::Topic<antsar_HomeReports> home_t_;
   dds::Reader<antsar_Setup> setup_;
-  dds::Reader<antsar_Orders> orders_;
+  dds::CopiedReader<antsar_Orders> orders_;
   dds::Topic<antsar_Delivery> delivery_t_;
-  dds::Reader<antsar_Delivery> deliveries_;
-  dds::Writer<antsar_Delivery> pher_out_;  // one batch a tick: every message its agents send
-  dds::Writer<antsar_Move> moves_;
+  dds::CopiedReader<antsar_Delivery> deliveries_;
+  dds::CopiedWriter<antsar_Delivery> pher_out_;  // one batch a tick: every message its agents send
+  dds::CopiedWriter<antsar_Move> moves_;
   dds::Writer<antsar_AgentStatus> status_;
   dds::Writer<antsar_AgentReport> reports_;
   dds::Writer<antsar_HomeReports> home_out_;

@@ -42,6 +42,10 @@ void ProcessOptions::add_to(CLI::App& app) {
                  "Cyclone SPDP interval, ms (0: the shipped config's 5 s; a restarted relay hears of each agent "
                  "process at its next one)")
       ->check(CLI::Range(0, 60000));
+  app.add_option("--dds-copies", dds_copies,
+                 "copies of each lockstep sample: the reliable one and best-effort ones beside it (0: 3 with "
+                 "--dds-loss 200 or more, else 1)")
+      ->check(CLI::Range(0, 8));
   app.add_option("--discovery", discovery,
                  "star: agent processes discover only the world and the relay (started first); multicast: "
                  "every process every other")

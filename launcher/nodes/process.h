@@ -30,6 +30,7 @@ struct ProcessOptions {
   int processes = 1;           // agent processes in the run (to wait for their endpoints)
   int heartbeat_ms = 0;        // Cyclone heartbeat interval (0: the shipped config's)
   int spdp_ms = 0;             // Cyclone SPDP interval (0: the shipped config's 5 s)
+  int dds_copies = 0;          // copies of each lockstep sample (0: 3 under --dds-loss >= 200, else 1)
   // Star: the world and the relay are discovery hubs, agent processes
   // discover only them (dds::Discovery::Star); multicast: everyone everyone.
   dds::Discovery discovery = dds::Discovery::Star;
@@ -48,6 +49,13 @@ struct ProcessOptions {
   // them (the agents' reports), when a message is missing: the exchange
   // before them may itself wait timeout_ms.
   int orders_wait_ms() const { return std::max(timeout_ms * 4, 20000); }
+  // How many times each lockstep sample goes out (dds::CopiedWriter): the
+  // reliable one and copies - 1 best-effort copies. Measured: at 300 per
+  // mille three went 1.2-1.7x faster than one (10 and 20 agents); at 100,
+  // 1.2x with 10 agents but 0.8x with 20 (the copies' CPU then costs more
+  // than the repairs they save).
+  static constexpr int kAutoCopiesFromLoss = 200;  // per mille
+  int copies() const { return dds_copies > 0 ? dds_copies : dds_loss >= kAutoCopiesFromLoss ? 3 : 1; }
   Scenario scenario() const;   // loads scenario_file (throws ScenarioError)
 };
 

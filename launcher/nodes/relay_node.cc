@@ -23,9 +23,9 @@ RelayNode::RelayNode(const ProcessOptions& opt, int per_process, int resume)
       status_topic_(p_),
       reports_topic_(p_),
       checkpoint_topic_(p_),
-      ticks_(p_, tick_topic_, dds::topic_qos::lockstep_reader(dds::topic_qos::tick())),
+      ticks_(p_, tick_topic_, dds::topic_qos::lockstep_reader(dds::topic_qos::tick()), opt_.copies()),
       home_in_(p_, reports_topic_, dds::topic_qos::lockstep_reader(dds::topic_qos::home_reports()).partition(kAnySender)),
-      orders_(p_, orders_topic_),
+      orders_(p_, orders_topic_, dds::topic_qos::orders(), opt_.copies()),
       status_(p_, status_topic_, dds::topic_qos::agent_status().partition(kRelayPartition)),
       pos_(s_.agents),
       alive_(s_.agents, true),
@@ -65,6 +65,10 @@ void RelayNode::say_ready() {
   if (!orders_.wait_for_readers(static_cast<uint32_t>(opt_.processes) + 1, startup) ||
       !ticks_.wait_for_writers(1, startup) || !home_in_.wait_for_writers(static_cast<uint32_t>(opt_.processes), startup))
     throw std::runtime_error("the world and the agents were not all matched within --startup-ms");
+  // Copies' twin endpoints only now: their discovery does not slow the
+  // reliable endpoints' (under loss it could stall it).
+  ticks_.start_copies(p_);
+  orders_.start_copies(p_);
   antsar_AgentStatus ready{};
   ready.id = kRelayStatusId;
   ready.pid = static_cast<uint32_t>(getpid());

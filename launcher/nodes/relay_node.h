@@ -62,9 +62,9 @@ class RelayNode {
   dds::Topic<antsar_AgentStatus> status_topic_;
   dds::Topic<antsar_HomeReports> reports_topic_;
   dds::Topic<antsar_RelayCheckpoint> checkpoint_topic_;
-  dds::Reader<antsar_WorldTick> ticks_;
+  dds::CopiedReader<antsar_WorldTick> ticks_;
   dds::Reader<antsar_HomeReports> home_in_;
-  dds::Writer<antsar_Orders> orders_;
+  dds::CopiedWriter<antsar_Orders> orders_;
   dds::Writer<antsar_AgentStatus> status_;
   Senders senders_;  // whose HomeReports are whose
   std::vector<Cell> pos_;

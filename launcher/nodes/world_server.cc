@@ -32,18 +32,19 @@ WorldServer::WorldServer(const ProcessOptions& opt, const Scenario& s, const Wor
       beacon_(beacon_field(grid_, s.radio)), world_(grid_, beacon_, s.agents), medium_(links_, s.agents),
       recorder_(s, grid_), p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_),
       status_t_(p_), orders_t_(p_),
-      report_t_(p_), result_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_),
-      moves_(p_, move_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::move()).partition(kAnySender)),
+      report_t_(p_), result_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_, dds::topic_qos::tick(), opt.copies()),
+      moves_(p_, move_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::move()).partition(kAnySender), opt.copies()),
       status_(p_, status_t_, dds::topic_qos::agent_status().partitions({kAnySender, kRelayPartition})),
-      orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders())),
+      orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders()), opt.copies()),
       reports_(p_, report_t_, dds::topic_qos::agent_report().partition(kAnySender)),
       results_(p_, result_t_),
       alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
       move_(s.agents, Dir::Stay), have_move_(s.agents, false), last_energy_(s.agents, 0.0),
       reports_in_(s.agents), last_heard_(s.agents, Clk::now()), suspect_(s.agents, false), gone_(s.agents, false),
-      pher_in_(p_, delivery_t_, dds::topic_qos::pheromone().partition(kAnySender)) {
+      pher_in_(p_, delivery_t_, dds::topic_qos::pheromone().partition(kAnySender), opt.copies()) {
   for (int first = 0; first < n(); first += out_.per_process)
-    deliver_.emplace_back(p_, delivery_t_, dds::topic_qos::delivery().partition(delivery_partition(first)));
+    deliver_.push_back(std::make_unique<dds::CopiedWriter<antsar_Delivery>>(
+        p_, delivery_t_, dds::topic_qos::delivery().partition(delivery_partition(first)), opt.copies()));
   restart_ticks_.assign(s.faults.size(), -1);
   restarted_.resize(s.faults.size());
   restarts_ = count_of(s.faults, FaultSpec::Kind::Restart) > 0;
@@ -268,7 +269,7 @@ void WorldServer::await_ready() {
   const auto procs = static_cast<uint32_t>(opt_.processes);
   bool matched = ticks_.wait_for_readers(1, left()) && moves_.wait_for_writers(procs, left()) &&
                  pher_in_.wait_for_writers(procs, left());
-  for (auto& w : deliver_) matched = matched && w.wait_for_readers(1, left());
+  for (auto& w : deliver_) matched = matched && w->wait_for_readers(1, left());
   if (!matched) throw std::runtime_error("agent endpoints not all matched within --startup-ms");
   const double secs = std::chrono::duration<double>(Clk::now() - start_).count();
   spdlog::info("antsar-world: {} agents in {} processes and the relay matched in {:.2f} s", n(), deliver_.size(), secs);
@@ -360,7 +361,7 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
     d.view._buffer = &slice;
     d.view._length = d.view._maximum = 1;
     d.view._release = false;
-    deliver_[p].write(d);
+    deliver_[p]->write(d);
   }
 }
 
@@ -527,7 +528,7 @@ void WorldServer::forward_pheromones(int64_t tick) {
     d.tick = static_cast<int32_t>(tick);
     d.first = static_cast<uint16_t>(first);
     dds::borrow(d.messages, msgs);
-    deliver_[p].write(d);
+    deliver_[p]->write(d);
     medium_out_ += msgs.size();
     ++deliveries_;
   }
@@ -652,6 +653,7 @@ nlohmann::json WorldServer::emulation_figures(int64_t ticks) {
   e["clock"] = opt_.clock == Clock::Lockstep ? "lockstep" : "free";
   e["processes"] = static_cast<int>(deliver_.size());
   e["agents_per_process"] = out_.per_process;
+  e["dds_copies"] = opt_.copies();  // each lockstep sample sent this many times (dds::CopiedWriter)
   e["medium_samples_in"] = medium_in_;
   e["medium_samples_out"] = medium_out_;
   e["medium_samples_rejected"] = medium_bad_;
@@ -721,6 +723,13 @@ nlohmann::json WorldServer::emulation_figures(int64_t ticks) {
 int WorldServer::run() {
   publish_setup();
   await_ready();
+  // Copies' twin endpoints only now, once the reliable ones have matched:
+  // under loss their discovery, beside the rest, could stall it.
+  ticks_.start_copies(p_);
+  moves_.start_copies(p_);
+  orders_.start_copies(p_);
+  pher_in_.start_copies(p_);
+  for (auto& w : deliver_) w->start_copies(p_);
   run_start_ = Clk::now();
   std::vector<bool> sharing(n(), true);
   medium_.update(world_.positions(), sharing);  // tick 0: everyone at S

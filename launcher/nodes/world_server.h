@@ -105,10 +105,10 @@ class WorldServer {
   dds::Topic<antsar_RunResult> result_t_;
   dds::Topic<antsar_Delivery> delivery_t_;
   dds::Writer<antsar_Setup> setup_;
-  dds::Writer<antsar_WorldTick> ticks_;
-  dds::Reader<antsar_Move> moves_;
+  dds::CopiedWriter<antsar_WorldTick> ticks_;
+  dds::CopiedReader<antsar_Move> moves_;
   dds::Reader<antsar_AgentStatus> status_;
-  dds::Reader<antsar_Orders> orders_;
+  dds::CopiedReader<antsar_Orders> orders_;
   dds::Reader<antsar_AgentReport> reports_;
   dds::Writer<antsar_RunResult> results_;
 
@@ -155,10 +155,10 @@ class WorldServer {
   Clk::time_point relay_lost_at_{};
   std::vector<RelayRestart> relay_back_;
   // The medium: pheromone messages in, one Delivery per agent process out.
-  dds::Reader<antsar_Delivery> pher_in_;  // the agent processes' batches of messages, in the medium partition
+  dds::CopiedReader<antsar_Delivery> pher_in_;  // the agent processes' batches of messages, in the medium partition
   // Per agent process, in its partition: each tick's view of its agents
   // (ticks_ carries every agent, to the relay) and each tick's delivery.
-  std::vector<dds::Writer<antsar_Delivery>> deliver_;
+  std::vector<std::unique_ptr<dds::CopiedWriter<antsar_Delivery>>> deliver_;
   uint64_t medium_in_ = 0, medium_out_ = 0, medium_bad_ = 0, deliveries_ = 0;
   uint64_t medium_missing_ = 0, medium_unexpected_ = 0;  // expected but not there in time / not expected
   double neighbour_sum_ = 0, sharing_sum_ = 0;
@@ -175,8 +175,8 @@ class WorldServer {
   // process that hosts them; counts it in foreign_ if not. `claim`: the
   // sample may claim the partition for its participant (AgentStatus, the
   // first word of every agent process).
-  template <class T>
-  bool from_owner(const dds::Reader<T>& reader, const dds::SampleInfo& info, int lo, int hi, bool claim = false) {
+  template <class R>
+  bool from_owner(const R& reader, const dds::SampleInfo& info, int lo, int hi, bool claim = false) {
     const std::optional<Senders::Sender> s = senders_.of(reader, info.publication);
     const int per = out_.per_process;
     if (s && s->first % per == 0 && lo >= s->first && hi < s->first + per &&

@@ -15,12 +15,21 @@ namespace {
 
 constexpr const char* kDomains = "<domains><id_range><min>0</min><max>230</max></id_range></domains>";
 
+// The lockstep topics whose samples may have best-effort copies on a twin
+// topic (launcher/dds/copies.h: the name + "_copy"), allowed with them.
+bool copied(const std::string& topic) {
+  return topic == "Move" || topic == "Delivery" || topic == "Orders" || topic == "WorldTick";
+}
+
 // One <publish> or <subscribe> rule: topics in partitions (none: the
 // default partition only).
 std::string rule(const char* verb, const std::vector<std::string>& topics, const std::vector<std::string>& partitions) {
   std::ostringstream o;
   o << "        <" << verb << ">\n          <topics>";
-  for (const auto& t : topics) o << "<topic>antsar_" << t << "</topic>";
+  for (const auto& t : topics) {
+    o << "<topic>antsar_" << t << "</topic>";
+    if (copied(t)) o << "<topic>antsar_" << t << "_copy</topic>";
+  }
   o << "</topics>\n";
   if (!partitions.empty()) {
     o << "          <partitions>";

@@ -269,6 +269,22 @@ TEST(Emulation, DdsLevelLossIsSurvivedByReliableTopics) {
     EXPECT_TRUE(fs::exists(temp("logs-194") + "/" + f)) << f;
   // Reliable topics retransmit: the result is still the fault-free one.
   expect_same(run_sim({"--maze", temp("umaze_x.txt"), "--agents", "6", "--walls", "penetrable"}), run);
+  EXPECT_EQ(run["emulation"]["dds_copies"], 1) << "below 200 per mille no copies unless asked for";
+}
+
+// At 300 per mille most lockstep samples come by a best-effort copy
+// (dds::CopiedReader), which must hand each on once and in its writer's
+// order: a view overtaken by the next one, or a copy taken twice, would
+// make the run differ from antsar sim's (and say so).
+TEST(Emulation, HeavyDdsLossWithCopiesIsStillTheSimsRun) {
+  json run;
+  const int code = run_emulation({"--maze", write_file("umaze_c.txt", kUMaze), "--agents", "8", "--walls",
+                                  "penetrable", "--dds-loss", "300"},
+                                 80, run);
+  ASSERT_FALSE(run.is_null());
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(run["emulation"]["dds_copies"], 3) << "from 200 per mille on, three copies by default";
+  expect_same(run_sim({"--maze", temp("umaze_c.txt"), "--agents", "8", "--walls", "penetrable"}), run);
 }
 
 TEST(Emulation, FreeRunClockFinishes) {

@@ -1,0 +1,61 @@
+#include "launcher/dds/copies.h"
+
+#include <atomic>
+#include <stdexcept>
+
+namespace antsar::dds {
+
+uint32_t next_writer_serial() {
+  static std::atomic<uint32_t> last{0};
+  const uint32_t s = ++last;
+  if (s > kMaxWriterSerial) throw std::length_error("more than 2^20 copied writers in one process");
+  return s;
+}
+
+size_t CopyOrder::Hash::operator()(const Key& k) const noexcept {
+  uint64_t a = 0, b = 0;
+  std::memcpy(&a, k.participant.data(), 8);
+  std::memcpy(&b, k.participant.data() + 8, 8);
+  uint64_t h = (a ^ (b * 0x9E3779B97F4A7C15ull)) + k.serial * 0xBF58476D1CE4E5B9ull;
+  return static_cast<size_t>(h ^ (h >> 29));
+}
+
+namespace {
+uint32_t serial_of(dds_time_t ts) { return static_cast<uint32_t>(static_cast<uint64_t>(ts) >> kCopyNumberBits); }
+uint32_t number_of(dds_time_t ts) { return static_cast<uint32_t>(static_cast<uint64_t>(ts)); }
+// A writer without copies stamps the time (serial about 4e8): not a stream.
+bool stamped(dds_time_t ts) { return ts > 0 && serial_of(ts) >= 1 && serial_of(ts) <= kMaxWriterSerial && number_of(ts) >= 1; }
+}  // namespace
+
+bool CopyOrder::reliable(const std::array<uint8_t, 16>& participant, dds_time_t ts) {
+  if (!stamped(ts)) return true;
+  const Key key{participant, serial_of(ts)};
+  if (next_.size() >= kMaxStreams && !next_.count(key)) return true;  // untracked, as without copies
+  auto [it, fresh] = next_.try_emplace(key, 0);
+  const uint32_t k = number_of(ts);
+  if (!fresh && k < it->second) {  // a copy of it went on
+    ++dropped_;
+    return false;
+  }
+  it->second = k + 1;
+  return true;
+}
+
+bool CopyOrder::copy(const std::array<uint8_t, 16>& participant, dds_time_t ts) {
+  if (!stamped(ts)) {
+    ++dropped_;
+    return false;
+  }
+  const Key key{participant, serial_of(ts)};
+  const uint32_t k = number_of(ts);
+  auto it = next_.find(key);
+  const bool next = it == next_.end() ? k == 1 && next_.size() < kMaxStreams : k == it->second;
+  if (!next) {  // a second copy, or ahead of one not here yet: its reliable sample comes in order
+    ++dropped_;
+    return false;
+  }
+  next_[key] = k + 1;
+  return true;
+}
+
+}  // namespace antsar::dds
