@@ -30,10 +30,13 @@ bool stamped(dds_time_t ts) { return ts > 0 && serial_of(ts) >= 1 && serial_of(t
 bool CopyOrder::reliable(const std::array<uint8_t, 16>& participant, dds_time_t ts) {
   if (!stamped(ts)) return true;
   const Key key{participant, serial_of(ts)};
-  if (next_.size() >= kMaxStreams && !next_.count(key)) return true;  // untracked, as without copies
-  auto [it, fresh] = next_.try_emplace(key, 0);
   const uint32_t k = number_of(ts);
-  if (!fresh && k < it->second) {  // a copy of it went on
+  const auto it = next_.find(key);
+  if (it == next_.end()) {
+    if (next_.size() < kMaxStreams) next_.emplace(key, k + 1);  // else untracked, as without copies
+    return true;
+  }
+  if (k < it->second) {  // a copy of it went on
     ++dropped_;
     return false;
   }
@@ -48,13 +51,14 @@ bool CopyOrder::copy(const std::array<uint8_t, 16>& participant, dds_time_t ts) 
   }
   const Key key{participant, serial_of(ts)};
   const uint32_t k = number_of(ts);
-  auto it = next_.find(key);
+  const auto it = next_.find(key);
   const bool next = it == next_.end() ? k == 1 && next_.size() < kMaxStreams : k == it->second;
   if (!next) {  // a second copy, or ahead of one not here yet: its reliable sample comes in order
     ++dropped_;
     return false;
   }
-  next_[key] = k + 1;
+  if (it == next_.end()) next_.emplace(key, k + 1);
+  else it->second = k + 1;
   return true;
 }
 

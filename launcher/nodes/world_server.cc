@@ -129,7 +129,7 @@ void WorldServer::poll_status() {
       if (info.valid) relay_pid_ = st.pid;
       // The relay's liveliness is gone mid-run: where its launcher is
       // another host's, this is how the world hears that a new relay comes.
-      if (!relay_ready_ && running_ && relay_pid_ != 0 && relay_pid_ != dead_relay_pid_) relay_lost();
+      if (!relay_ready_ && running_) relay_lost();
       if (relay_waiting_ && relay_ready_ && info.valid && st.pid != dead_relay_pid_) {
         relay_waiting_ = false;
         relay_back_.back().back_ms = std::chrono::duration<double, std::milli>(Clk::now() - relay_lost_at_).count();
@@ -369,7 +369,8 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
 // takes up from the state of the last orders (empty before the first).
 void WorldServer::relay_lost() {
   // No restart scheduled (the launcher ends the run), or this relay's end
-  // already taken (from the launcher and from its liveliness both).
+  // already taken (from the launcher and from its liveliness both; before
+  // the first relay says who it is, both pids are 0).
   if (!checkpoint_ || relay_pid_ == dead_relay_pid_) return;
   antsar_RelayCheckpoint c{};
   c.run = opt_.run;

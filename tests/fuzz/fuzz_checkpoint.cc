@@ -37,7 +37,7 @@ struct NoReports : AgentReports {
 void mission_state(FuzzedDataProvider& in) {
   const int team = in.ConsumeIntegralInRange(1, 40);
   const int w = in.ConsumeIntegralInRange(1, 30), h = in.ConsumeIntegralInRange(1, 30);
-  // A link table and a mission per input: kept small, so the other kinds keep their share of the budget.
+  // A small team on a small grid: each input stays cheap.
   const int agents = std::min(team, 8), width = std::min(w, 6), height = std::min(h, 6);
   // One open grid and its link table per size, made once (a link table
   // judges every pair of cells: the cost of the whole input otherwise).
