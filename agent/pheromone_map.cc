@@ -4,6 +4,7 @@
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "world/cell.h"
@@ -22,17 +23,33 @@ namespace {
 
 // Masked maximum over one tile: only cells changed since `since` are
 // offered. Returns how many were. S: stamps, V: values, B: the inbox.
+// Integer inboxes mask by AND and count in S, the one form GCC vectorises
+// for AVX2 and the baseline (no unsigned 16-bit compares there; a select
+// of a conditionally read value is control flow to it): written as the
+// float form, offer16 ran scalar, with a branch a cell, on AVX2.
 template <class S, class V, class B>
 inline int offer_kernel(const S* __restrict st, const V* __restrict mine, B* __restrict best, S since) {
-  int k = 0;
-  for (int i = 0; i < PheromoneMap::kTile; ++i) {
-    const bool changed = st[i] > since;
-    k += changed;
-    const B v = changed ? static_cast<B>(mine[i]) : B{0};
-    const B b = best[i];
-    best[i] = v > b ? v : b;
+  if constexpr (std::is_integral_v<B>) {
+    S k = 0;  // at most kTile: fits any stamp width
+    for (int i = 0; i < PheromoneMap::kTile; ++i) {
+      const S changed = static_cast<S>(st[i] > since);
+      k = static_cast<S>(k + changed);
+      const B v = static_cast<B>(static_cast<B>(mine[i]) & static_cast<B>(-changed));
+      const B b = best[i];
+      best[i] = v > b ? v : b;
+    }
+    return static_cast<int>(k);
+  } else {
+    int k = 0;
+    for (int i = 0; i < PheromoneMap::kTile; ++i) {
+      const bool changed = st[i] > since;
+      k += changed;
+      const B v = changed ? static_cast<B>(mine[i]) : B{0};
+      const B b = best[i];
+      best[i] = v > b ? v : b;
+    }
+    return k;
   }
-  return k;
 }
 
 template <class S>
