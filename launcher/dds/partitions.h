@@ -20,6 +20,10 @@ inline constexpr const char* kAnySender = "p*";
 inline constexpr const char* kAnyDelivery = "a*";
 // The relay's AgentStatus (its readiness) goes here, apart from the agents'.
 inline constexpr const char* kRelayPartition = "relay";
+// The relay's Orders of a tick without reports due: the world's alone (it
+// carries them on inside its deliveries); other ticks' go to the default
+// partition, to everyone.
+inline constexpr const char* kWorldOrders = "w";
 
 // The first id of the process a sender partition names ("p12" -> 12), or
 // nothing for any other name.

@@ -19,52 +19,72 @@ bool Senders::holds(const Sender& s) const {
   return it != owner_.end() && it->second == s.participant;
 }
 
-void write_orders(dds::CopiedWriter<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
-                  uint64_t reports_rejected, uint64_t reports_missing, bool with_state) {
-  antsar_Orders msg{};
-  msg.run = run;
-  msg.tick = static_cast<int32_t>(tick);
-  msg.phase = static_cast<uint8_t>(m.phase());
-  msg.discovered = o.discovered;
-  msg.closed = o.closed;
-  const auto stop = to_u16(o.stop), hold = to_u16(o.hold), release = to_u16(o.release), resume = to_u16(o.resume);
-  dds::borrow(msg.stop, stop);
-  dds::borrow(msg.hold, hold);
-  dds::borrow(msg.release, release);
-  dds::borrow(msg.resume, resume);
-  std::vector<uint8_t> states;
-  for (AgentState s : m.states()) states.push_back(static_cast<uint8_t>(s));
-  dds::borrow(msg.states, states);
-  msg.target_agent = m.target_agent();
-  msg.discovery_tick = static_cast<int32_t>(m.discovery_tick());
-  msg.closed_tick = static_cast<int32_t>(m.closed_tick());
-  msg.stopped = m.stopped_count();
-  const auto route = to_u16(m.closed_route());
-  dds::borrow(msg.route, route);
-  msg.route_cost = m.closed_route_cost();
-  std::vector<std::vector<uint16_t>> repair_routes;  // borrowed by `repairs`: reserved, never moved
-  repair_routes.reserve(m.repairs().size());
-  std::vector<antsar_RouteRepair> repairs;
-  for (const RouteRepair& r : m.repairs()) {
+OrdersMsg orders_msg(int64_t tick, const Mission& m, const Orders& o, uint64_t reports_rejected,
+                     uint64_t reports_missing, bool with_state) {
+  OrdersMsg r;
+  r.tick = tick;
+  r.phase = m.phase();
+  r.orders = o;
+  r.states.assign(m.states().begin(), m.states().end());
+  r.target_agent = m.target_agent();
+  r.discovery_tick = m.discovery_tick();
+  r.closed_tick = m.closed_tick();
+  r.stopped = m.stopped_count();
+  r.route = m.closed_route();
+  r.route_cost = m.closed_route_cost();
+  r.end = m.end_reason();
+  r.reports_rejected = reports_rejected;
+  r.reports_missing = reports_missing;
+  r.repairs = m.repairs();
+  if (with_state) r.mission_state = m.checkpoint();
+  return r;
+}
+
+OrdersSample::OrdersSample(const OrdersMsg& o, uint64_t run, bool with_state)
+    : stop_(to_u16(o.orders.stop)), hold_(to_u16(o.orders.hold)), release_(to_u16(o.orders.release)),
+      resume_(to_u16(o.orders.resume)), route_(to_u16(o.route)) {
+  msg_.run = run;
+  msg_.tick = static_cast<int32_t>(o.tick);
+  msg_.phase = static_cast<uint8_t>(o.phase);
+  msg_.discovered = o.orders.discovered;
+  msg_.closed = o.orders.closed;
+  dds::borrow(msg_.stop, stop_);
+  dds::borrow(msg_.hold, hold_);
+  dds::borrow(msg_.release, release_);
+  dds::borrow(msg_.resume, resume_);
+  for (AgentState s : o.states) states_.push_back(static_cast<uint8_t>(s));
+  dds::borrow(msg_.states, states_);
+  msg_.target_agent = o.target_agent;
+  msg_.discovery_tick = static_cast<int32_t>(o.discovery_tick);
+  msg_.closed_tick = static_cast<int32_t>(o.closed_tick);
+  msg_.stopped = o.stopped;
+  dds::borrow(msg_.route, route_);
+  msg_.route_cost = o.route_cost;
+  repair_routes_.reserve(o.repairs.size());  // borrowed by repairs_: reserved, never moved
+  for (const RouteRepair& r : o.repairs) {
     antsar_RouteRepair x{};
     x.agent = static_cast<uint16_t>(r.agent);
     x.broke = static_cast<int32_t>(r.broke);
     x.repaired = static_cast<int32_t>(r.repaired);
-    dds::borrow(x.route, repair_routes.emplace_back(to_u16(r.route)));
-    repairs.push_back(x);
+    dds::borrow(x.route, repair_routes_.emplace_back(to_u16(r.route)));
+    repairs_.push_back(x);
   }
-  dds::borrow(msg.repairs, repairs);
-  msg.end = static_cast<uint8_t>(m.end_reason());
-  msg.reports_rejected = reports_rejected;
-  msg.reports_missing = reports_missing;
-  msg.has_point = o.relay_point.has_value();
-  if (o.relay_point) {
-    msg.point_x = static_cast<int16_t>(o.relay_point->x);
-    msg.point_y = static_cast<int16_t>(o.relay_point->y);
+  dds::borrow(msg_.repairs, repairs_);
+  msg_.end = static_cast<uint8_t>(o.end);
+  msg_.reports_rejected = o.reports_rejected;
+  msg_.reports_missing = o.reports_missing;
+  msg_.has_point = o.orders.relay_point.has_value();
+  if (o.orders.relay_point) {
+    msg_.point_x = static_cast<int16_t>(o.orders.relay_point->x);
+    msg_.point_y = static_cast<int16_t>(o.orders.relay_point->y);
   }
-  const std::vector<uint8_t> state = with_state ? m.checkpoint() : std::vector<uint8_t>{};
-  dds::borrow(msg.mission_state, state);
-  w.write(msg);
+  if (with_state) dds::borrow(msg_.mission_state, o.mission_state);
+}
+
+void write_orders(dds::CopiedWriter<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
+                  uint64_t reports_rejected, uint64_t reports_missing, bool with_state) {
+  const OrdersMsg msg = orders_msg(tick, m, o, reports_rejected, reports_missing, with_state);
+  w.write(OrdersSample(msg, run).sample());
 }
 
 OrdersMsg orders_from_idl(const antsar_Orders& m) {

@@ -86,6 +86,28 @@ struct OrdersMsg {
   std::vector<uint8_t> mission_state;  // Mission::checkpoint() after the orders, or empty
 };
 OrdersMsg orders_from_idl(const antsar_Orders& m);
+// Tick `tick`'s orders `o` of mission `m` (its state after them), with the
+// relay's counts of dropped and missing HomeReports so far; with_state:
+// the mission's checkpoint too.
+OrdersMsg orders_msg(int64_t tick, const Mission& m, const Orders& o, uint64_t reports_rejected,
+                     uint64_t reports_missing, bool with_state);
+// The Orders sample of `o` for run `run` and the storage it borrows (so it
+// neither copies nor moves): orders_from_idl(sample()) gives `o` back,
+// without its mission state unless with_state.
+class OrdersSample {
+ public:
+  OrdersSample(const OrdersMsg& o, uint64_t run, bool with_state = true);
+  OrdersSample(const OrdersSample&) = delete;
+  OrdersSample& operator=(const OrdersSample&) = delete;
+  const antsar_Orders& sample() const { return msg_; }
+
+ private:
+  antsar_Orders msg_{};
+  std::vector<uint16_t> stop_, hold_, release_, resume_, route_;
+  std::vector<uint8_t> states_;
+  std::vector<std::vector<uint16_t>> repair_routes_;
+  std::vector<antsar_RouteRepair> repairs_;
+};
 // The relay's side: writes tick `tick`'s Orders of mission `m` for run
 // `run` (what orders_from_idl reads back), with the relay's counts of
 // dropped and missing HomeReports so far; with_state: the mission's

@@ -116,6 +116,8 @@ void AgentNode::take_pheromones() {
     }
     delivered_.insert(d.tick);
     for (const antsar_Pheromone& m : dds::view(d.messages)) take_one(m);
+    // The relay's orders of the tick, carried by the world (no reports due).
+    if (d.orders._length == 1 && d.orders._buffer[0].tick == d.tick) take_orders(d.orders._buffer[0]);
   });
 }
 
@@ -299,18 +301,21 @@ void AgentNode::apply(const OrdersMsg& o) {
   if (o.phase == Phase::Done) done_ = true;
 }
 
-bool AgentNode::await_orders(int64_t tick) {
+void AgentNode::take_orders(const antsar_Orders& m) {
+  if (!emu::valid_orders(m, opt_.run, s_.agents, width_, height_)) {
+    ++rejected_;
+    return;
+  }
+  if (m.tick <= standby_until_) return;  // before this process's agents came back
+  if (m.tick <= orders_applied_) return;  // applied already (sent again by a relay that restarted)
+  orders_in_.emplace(m.tick, orders_from_idl(m));
+}
+
+bool AgentNode::await_orders(int64_t tick, bool carried) {
   const auto deadline = after_ms(opt_.orders_wait_ms());
   while (true) {
-    orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
-      if (!emu::valid_orders(m, opt_.run, s_.agents, width_, height_)) {
-        ++rejected_;
-        return;
-      }
-      if (m.tick <= standby_until_) return;  // before this process's agents came back
-      if (m.tick <= orders_applied_) return;  // applied already (sent again by a relay that restarted)
-      orders_in_.emplace(m.tick, orders_from_idl(m));
-    });
+    orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) { take_orders(m); });
+    if (carried) take_pheromones();  // the tick's delivery may come after the radio is done
     // Apply every order up to this tick, oldest first, each once.
     while (!orders_in_.empty() && orders_in_.begin()->first <= tick) {
       apply(orders_in_.begin()->second);
@@ -321,7 +326,8 @@ bool AgentNode::await_orders(int64_t tick) {
     }
     if (opt_.clock == Clock::Free) return false;
     if (Clk::now() > deadline) return false;
-    orders_.wait_until(std::min(deadline, after_ms(100)));
+    if (carried) deliveries_.wait_until(std::min(deadline, after_ms(100)));
+    else orders_.wait_until(std::min(deadline, after_ms(100)));
     watch_parent(opt_.parent_pid);
   }
 }
@@ -456,15 +462,21 @@ void AgentNode::rejoin_at(int64_t tick) {
 // the relay's orders reach it (the relay's writer knows its reader).
 void AgentNode::standby() {
   for (auto& h : team_) h->alive = h->lived = false;
-  bool dead_seen = false, orders_seen = false;
+  bool dead_seen = false, orders_seen = false, carried_seen = false;
   std::map<int64_t, View> recent;  // the last views, by tick
   // It may wait the whole run; only a world that goes silent ends it.
   const int silence_ms = std::max(opt_.startup_ms, std::max(opt_.timeout_ms * 4, 30000));
   auto last_view = Clk::now();
+  Clk::time_point matched_since{};  // the reader first had the relay's writer
   while (true) {
     watch_parent(opt_.parent_pid);
     deliveries_.take([&](const antsar_Delivery& d, const dds::SampleInfo&) {
-      if (d.view._length == 0 || d.first != first_) return;  // a pheromone delivery: not for standby
+      if (d.first != first_) return;
+      if (d.view._length == 0) {  // a pheromone delivery: only its carried orders matter here
+        carried_seen = carried_seen || (d.orders._length == 1 && emu::valid_orders(d.orders._buffer[0], opt_.run,
+                                                                                     s_.agents, width_, height_));
+        return;
+      }
       if (d.view._buffer[0].phase == static_cast<uint8_t>(Phase::Done)) {
         done_ = true;
         return;
@@ -480,6 +492,13 @@ void AgentNode::standby() {
     orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
       orders_seen = orders_seen || emu::valid_orders(m, opt_.run, s_.agents, width_, height_);
     });
+    // Ticks without reports due send the relay's orders through the world:
+    // then its writer having matched this reader is what can be seen (the
+    // two ends match in the same exchange of announcements).
+    if (carried_seen && !orders_seen && orders_.matched().current > 0) {
+      if (matched_since == Clk::time_point{}) matched_since = Clk::now();
+      orders_seen = Clk::now() - matched_since > std::chrono::milliseconds(200);
+    }
     if (dead_seen && orders_seen) write_status(Clk::now() - last_status_ > std::chrono::milliseconds(200));
     take_rejoins();
     // A Rejoin of tick T comes while the world waits for the moves of T + 1:
@@ -598,7 +617,9 @@ int AgentNode::run() {
           [this](int k) { return shares(s_.sharing, team_[k]->alive, team_[k]->ctrl.state()); });
       merge_delayed(tick_, false);
       if (t.reports_due) send_home_reports(tick_, t.phase == static_cast<uint8_t>(Phase::Repair));
-      await_orders(tick_);
+      // Without reports due the world carries the relay's orders in the
+      // tick's delivery (lockstep; RelayNode::on_tick).
+      await_orders(tick_, opt_.clock == Clock::Lockstep && !t.reports_due);
     }
     if (tick_ > 0)
       emu::act_on_faults(s_, Role::Agent, first_, count_, tick_, discovered_at_ == tick_, closed_at_ == tick_,

@@ -151,7 +151,12 @@ class AgentNode {
   void take_pheromones();
   void take_one(const antsar_Pheromone& m);
   void merge_delayed(int64_t tick, bool all);
-  bool await_orders(int64_t tick);
+  // Queues a valid Orders sample (the relay's, or carried in a delivery)
+  // not applied yet; counts an invalid one.
+  void take_orders(const antsar_Orders& m);
+  // Applies every order up to `tick`; carried: this tick's come in the
+  // world's delivery, not from the relay.
+  bool await_orders(int64_t tick, bool carried);
   void apply(const OrdersMsg& o);
   void send_moves(int64_t tick);
   void send_move(Hosted& h, int64_t tick);

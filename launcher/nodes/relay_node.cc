@@ -26,6 +26,7 @@ RelayNode::RelayNode(const ProcessOptions& opt, int per_process, int resume)
       ticks_(p_, tick_topic_, dds::topic_qos::lockstep_reader(dds::topic_qos::tick()), opt_.copies()),
       home_in_(p_, reports_topic_, dds::topic_qos::lockstep_reader(dds::topic_qos::home_reports()).partition(kAnySender)),
       orders_(p_, orders_topic_, dds::topic_qos::orders(), opt_.copies()),
+      world_orders_(p_, orders_topic_, dds::topic_qos::orders().partition(kWorldOrders), opt_.copies()),
       status_(p_, status_topic_, dds::topic_qos::agent_status().partition(kRelayPartition)),
       pos_(s_.agents),
       alive_(s_.agents, true),
@@ -63,12 +64,14 @@ void RelayNode::say_ready() {
   // the world (which knows which) is the one that says so.
   const auto startup = std::chrono::milliseconds(opt_.startup_ms + 2000);
   if (!orders_.wait_for_readers(static_cast<uint32_t>(opt_.processes) + 1, startup) ||
+      !world_orders_.wait_for_readers(1, startup) ||
       !ticks_.wait_for_writers(1, startup) || !home_in_.wait_for_writers(static_cast<uint32_t>(opt_.processes), startup))
     throw std::runtime_error("the world and the agents were not all matched within --startup-ms");
   // Copies' twin endpoints only now: their discovery does not slow the
   // reliable endpoints' (under loss it could stall it).
   ticks_.start_copies(p_);
   orders_.start_copies(p_);
+  world_orders_.start_copies(p_);
   antsar_AgentStatus ready{};
   ready.id = kRelayStatusId;
   ready.pid = static_cast<uint32_t>(getpid());
@@ -133,12 +136,15 @@ bool RelayNode::on_tick(const antsar_WorldTick& t) {
   }
   if (cuts_.any()) mission_.relink(cuts_.at(t.tick));
   const Orders o = mission_.after_tick(t.tick, pos_, alive_, reports_);
-  write_orders(orders_, opt_.run, t.tick, mission_, o, counters_.bad_reports, counters_.missing_reports, with_state_);
+  // Without reports due, in lockstep, the world carries the orders on in
+  // its deliveries (one sample a process less a tick): they go to it alone.
+  auto& to = opt_.clock == Clock::Lockstep && !t.reports_due ? world_orders_ : orders_;
+  write_orders(to, opt_.run, t.tick, mission_, o, counters_.bad_reports, counters_.missing_reports, with_state_);
   // A fault that ends this relay acts once the world has its orders (and
   // with them the state a new relay takes up from).
   for (const FaultSpec& f : s_.faults)
     if (f.process == FaultSpec::Process::Relay && f.kind != FaultSpec::Kind::Pause && f.due(t.tick, o.discovered, o.closed))
-      orders_.wait_for_acks(std::chrono::seconds(2));
+      to.wait_for_acks(std::chrono::seconds(2));
   emu::act_on_faults(s_, Role::Relay, 0, 0, t.tick, o.discovered, o.closed, "antsar-relay");
   return true;
 }
@@ -164,6 +170,7 @@ int RelayNode::run() {
     deadline = after_ms(std::max(opt_.timeout_ms * 4, 30000));
   }
   orders_.wait_for_acks(std::chrono::seconds(2));
+  world_orders_.wait_for_acks(std::chrono::seconds(2));
   if (counters_.bad_reports > 0 || counters_.missing_reports > 0 || counters_.bad_ticks > 0)
     spdlog::warn("antsar-relay: {} malformed report samples and {} malformed world ticks dropped, {} agent reports "
                  "missing in all",

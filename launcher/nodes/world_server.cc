@@ -36,6 +36,8 @@ WorldServer::WorldServer(const ProcessOptions& opt, const Scenario& s, const Wor
       moves_(p_, move_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::move()).partition(kAnySender), opt.copies()),
       status_(p_, status_t_, dds::topic_qos::agent_status().partitions({kAnySender, kRelayPartition})),
       orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders()), opt.copies()),
+      world_orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders()).partition(kWorldOrders),
+                    opt.copies()),
       reports_(p_, report_t_, dds::topic_qos::agent_report().partition(kAnySender)),
       results_(p_, result_t_),
       alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
@@ -343,6 +345,7 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
     dds::borrow(t.agents, views);
     t.reports_due = home_reports_due(t);
   }
+  reports_due_ = t.reports_due;
   ticks_.write(t);  // every agent, to the relay
   // Each agent process is sent its own agents' views: a tick's size and
   // decoding cost per process do not grow with the team.
@@ -403,7 +406,7 @@ bool WorldServer::await_orders(int64_t tick) {
       waited = false;
       deadline = after_ms(lockstep ? opt_.orders_wait_ms() : 0);
     }
-    orders_.take([&](const antsar_Orders& m, const dds::SampleInfo&) {
+    const auto take = [&](const antsar_Orders& m, const dds::SampleInfo&) {
       // Orders of a tick not yet run, or of one answered before (only a
       // confused relay sends them), or malformed: dropped and counted.
       if (m.tick > tick || (last_orders_.tick > 0 && m.tick <= last_orders_.tick) ||
@@ -418,9 +421,13 @@ bool WorldServer::await_orders(int64_t tick) {
       states_ = o.states;
       if (o.tick == tick) got = true;
       last_orders_ = std::move(o);
-    });
+    };
+    orders_.take(take);
+    world_orders_.take(take);
     if (got || (!lockstep && !relay_waiting_) || Clk::now() > deadline) return got;
-    orders_.wait_until(std::min(deadline, after_ms(relay_waiting_ ? 20 : 100)));
+    // The relay writes a lockstep tick's orders to the world alone when no
+    // reports are due (RelayNode::on_tick).
+    (lockstep && !reports_due_ ? world_orders_ : orders_).wait_until(std::min(deadline, after_ms(relay_waiting_ ? 20 : 100)));
     poll_status();
     watch_parent(opt_.parent_pid);
   }
@@ -501,6 +508,13 @@ void WorldServer::forward_pheromones(int64_t tick) {
     spdlog::warn("antsar-world: medium forwards tick {} without {} message(s) (first: from {} to {})", tick,
                  expected.size(), expected.begin()->first, expected.begin()->second);
   }
+  // In lockstep without reports due, the relay's orders of the tick go
+  // inside the deliveries: the agents then need no sample of the relay's.
+  std::optional<OrdersSample> carried;
+  if (lockstep && !reports_due_ && (last_orders_.tick == tick || await_orders(tick))) {
+    carried.emplace(last_orders_, opt_.run, false);
+    ++orders_carried_;
+  }
   // One Delivery per agent process.
   const int per = out_.per_process;
   std::vector<char> wanted(held.size());
@@ -529,6 +543,11 @@ void WorldServer::forward_pheromones(int64_t tick) {
     d.tick = static_cast<int32_t>(tick);
     d.first = static_cast<uint16_t>(first);
     dds::borrow(d.messages, msgs);
+    if (carried) {
+      d.orders._buffer = const_cast<antsar_Orders*>(&carried->sample());
+      d.orders._length = d.orders._maximum = 1;
+      d.orders._release = false;
+    }
     deliver_[p]->write(d);
     medium_out_ += msgs.size();
     ++deliveries_;
@@ -661,6 +680,7 @@ nlohmann::json WorldServer::emulation_figures(int64_t ticks) {
   e["medium_missing"] = medium_missing_;
   e["medium_unexpected"] = medium_unexpected_;
   e["deliveries"] = deliveries_;
+  e["orders_carried_ticks"] = orders_carried_;  // the relay's orders reached the agents inside the deliveries
   e["mean_radio_neighbours"] = sharing_sum_ > 0 ? neighbour_sum_ / sharing_sum_ : 0.0;
   e["discovery_seconds"] = discovery_seconds_;
   e["run_seconds"] = wall;
@@ -729,6 +749,7 @@ int WorldServer::run() {
   ticks_.start_copies(p_);
   moves_.start_copies(p_);
   orders_.start_copies(p_);
+  world_orders_.start_copies(p_);
   pher_in_.start_copies(p_);
   for (auto& w : deliver_) w->start_copies(p_);
   run_start_ = Clk::now();
@@ -760,8 +781,8 @@ int WorldServer::run() {
         neighbour_sum_ += static_cast<double>(medium_.neighbours(i).size());
         sharing_sum_ += 1;
       }
-    forward_pheromones(tick);
-    if (!await_orders(tick)) {
+    forward_pheromones(tick);  // takes the tick's orders first when it carries them
+    if (last_orders_.tick != tick && !await_orders(tick)) {
       if (opt_.clock == Clock::Lockstep) {
         failure_ = "the relay sent no orders for tick " + std::to_string(tick);
         break;

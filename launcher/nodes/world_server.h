@@ -108,7 +108,8 @@ class WorldServer {
   dds::CopiedWriter<antsar_WorldTick> ticks_;
   dds::CopiedReader<antsar_Move> moves_;
   dds::Reader<antsar_AgentStatus> status_;
-  dds::CopiedReader<antsar_Orders> orders_;
+  dds::CopiedReader<antsar_Orders> orders_;        // the relay's orders, to everyone
+  dds::CopiedReader<antsar_Orders> world_orders_;  // those of lockstep ticks without reports due (kWorldOrders)
   dds::Reader<antsar_AgentReport> reports_;
   dds::Writer<antsar_RunResult> results_;
 
@@ -160,10 +161,12 @@ class WorldServer {
   // (ticks_ carries every agent, to the relay) and each tick's delivery.
   std::vector<std::unique_ptr<dds::CopiedWriter<antsar_Delivery>>> deliver_;
   uint64_t medium_in_ = 0, medium_out_ = 0, medium_bad_ = 0, deliveries_ = 0;
+  uint64_t orders_carried_ = 0;  // ticks whose orders the deliveries carried (no reports due)
   uint64_t medium_missing_ = 0, medium_unexpected_ = 0;  // expected but not there in time / not expected
   double neighbour_sum_ = 0, sharing_sum_ = 0;
   int64_t tick_ = 0;
   OrdersMsg last_orders_;
+  bool reports_due_ = false;  // the tick's, as published: the agents report home after its exchange
   uint64_t hovers_ = 0, bad_moves_ = 0, bad_orders_ = 0, other_run_ = 0;
   std::string nondeterminism_;  // why the run may differ from antsar sim's ("": it does not)
   // Samples from a writer that is no agent process's, whose ids are not

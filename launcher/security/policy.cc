@@ -44,13 +44,15 @@ std::string rules_of(const std::string& identity) {
   using emu::kAnyDelivery;
   using emu::kAnySender;
   using emu::kRelayPartition;
+  using emu::kWorldOrders;
   if (identity == "world")
     return rule("publish", {"Setup", "WorldTick", "RunResult", "RelayCheckpoint"}, {}) + rule("publish", {"Delivery", "Rejoin"}, {kAnyDelivery}) +
-           rule("subscribe", {"Orders"}, {}) +
+           rule("subscribe", {"Orders"}, {}) + rule("subscribe", {"Orders"}, {kWorldOrders}) +
            rule("subscribe", {"Move", "AgentReport", "Delivery"}, {kAnySender}) +
            rule("subscribe", {"AgentStatus"}, {kAnySender, kRelayPartition});
   if (identity == "relay")
-    return rule("publish", {"Orders"}, {}) + rule("publish", {"AgentStatus"}, {kRelayPartition}) +
+    return rule("publish", {"Orders"}, {}) + rule("publish", {"Orders"}, {kWorldOrders}) +
+           rule("publish", {"AgentStatus"}, {kRelayPartition}) +
            rule("subscribe", {"WorldTick", "RelayCheckpoint"}, {}) + rule("subscribe", {"HomeReports"}, {kAnySender});
   // An agent process: its own partitions, or every agent's (shared).
   std::string from = kAnySender, to = kAnyDelivery;

@@ -83,6 +83,11 @@ TEST_P(Equivalence, LockstepRunEqualsSimFieldForField) {
   ASSERT_FALSE(run.is_null()) << "no result JSON";
   EXPECT_EQ(code, sim["ok"].get<bool>() ? 0 : 1);
   expect_same(sim, run);
+  // Phase I's orders reach the agents inside the world's deliveries; from
+  // the tick of discovery on (reports due) they come from the relay.
+  const int64_t carried = run["emulation"]["orders_carried_ticks"].get<int64_t>();
+  EXPECT_GT(carried, 0);
+  if (run["found"].get<bool>()) EXPECT_LT(carried, run["ticks"].get<int64_t>());
 }
 
 const std::vector<std::string> kM1_10 = {"--preset", "M1", "--agents", "10", "--max-ticks", "1500"};
@@ -297,6 +302,7 @@ TEST(Emulation, FreeRunClockFinishes) {
   EXPECT_TRUE(run["found"].get<bool>());
   EXPECT_EQ(run["emulation"]["clock"], "free");
   EXPECT_FALSE(run["emulation"]["deterministic"].get<bool>()) << "a free-running clock is never the sim's run";
+  EXPECT_EQ(run["emulation"]["orders_carried_ticks"], 0) << "a free run's orders all come from the relay";
 }
 
 TEST(Emulation, AnAgentThatMissesTheDeadlineHoversAndTheRunGoesOn) {

@@ -185,12 +185,14 @@ TEST_F(Namespace, AnOutsiderOnAnotherInterfaceReachesNothingOfARun) {
   EXPECT_EQ(test::wait_for(run, std::chrono::seconds(120)), 1) << test::slurp(testing::TempDir() + "outsider.log");
   EXPECT_TRUE(test::none_left(domain));
 
-  EXPECT_GT(control["read_orders"]["heard"].get<int>(), 0) << control.dump();
+  // Phase I orders go to the world alone, Phase II's to everyone.
+  EXPECT_GT(control["read_orders"]["heard"].get<int>() + control["read_world_orders"]["heard"].get<int>(), 0)
+      << control.dump();
   // No socket of the run takes a packet sent to another interface: the
   // kernel refuses it (it would be "delivered" to a socket on 0.0.0.0).
   ASSERT_EQ(outsider["knock"].size(), 4u) << outsider.dump();
   for (const auto& [port, verdict] : outsider["knock"].items()) EXPECT_EQ(verdict, "refused") << port;
-  for (const char* r : {"read_orders", "read_ticks", "read_own_pheromone"}) {
+  for (const char* r : {"read_orders", "read_world_orders", "read_ticks", "read_own_pheromone"}) {
     EXPECT_EQ(outsider[r]["heard"], 0) << r << ": " << outsider.dump();
     EXPECT_EQ(outsider[r]["matched_writers"], 0) << r;
   }
@@ -243,7 +245,7 @@ TEST_F(Namespace, ASecuredMulticastRunRefusesAnOutsiderAtItsGroupPorts) {
   // The exposure: the group ports take its datagrams ...
   for (const auto& [port, verdict] : outsider["knock"].items()) EXPECT_EQ(verdict, "delivered") << port;
   // ... and security is what keeps it out.
-  for (const char* r : {"read_orders", "read_ticks", "read_own_pheromone"})
+  for (const char* r : {"read_orders", "read_world_orders", "read_ticks", "read_own_pheromone"})
     EXPECT_EQ(outsider[r]["matched_writers"], 0) << r << ": " << outsider.dump();
   for (const char* w : {"publish_orders", "publish_victim_moves", "flood"}) {
     EXPECT_GT(outsider[w]["written"], 0) << w;

@@ -96,7 +96,7 @@ TEST(Secure, AStrangerWithoutACertificateHearsNothingAndIsHeardByNoOne) {
   ASSERT_LE(o.code, 1) << o.log;
   EXPECT_EQ(o.result.dump(1), unsecured(160).dump(1));
   const json r = json::parse(said);
-  for (const char* reader : {"read_own_pheromone", "read_victim_pheromone", "read_ticks", "read_orders"}) {
+  for (const char* reader : {"read_own_pheromone", "read_victim_pheromone", "read_ticks", "read_orders", "read_world_orders"}) {
     EXPECT_EQ(r[reader]["heard"], 0) << reader << ": " << r.dump();
     EXPECT_EQ(r[reader]["matched_writers"], 0) << reader;
   }
@@ -119,7 +119,7 @@ TEST(Secure, AnAgentCertificateCannotPublishOrdersOrAnotherProcesssMoves) {
   const json r = json::parse(said);
   ASSERT_EQ(r["participant"]["created"], true) << r.dump();
   // Refused by its own permissions, before a byte is sent.
-  for (const char* what : {"publish_orders", "publish_victim_moves", "read_victim_pheromone", "read_ticks"}) {
+  for (const char* what : {"publish_orders", "publish_victim_moves", "read_victim_pheromone", "read_ticks", "read_world_orders"}) {
     EXPECT_EQ(r[what]["created"], false) << what << ": " << r.dump();
     EXPECT_EQ(r[what]["refused_by_security"], true) << what;
   }

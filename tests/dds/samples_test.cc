@@ -70,12 +70,12 @@ TEST(PheromoneSample, EachMalformedFieldIsRefused) {
   }
 }
 
-struct OrdersSample {
+struct OrdersFields {
   std::vector<uint16_t> stop{1}, hold{2}, release{3}, resume{}, route{1, 2, 3}, repaired_route{1, 4, 3};
   std::vector<uint8_t> states = std::vector<uint8_t>(kAgents, 0);
   std::vector<antsar_RouteRepair> repairs = std::vector<antsar_RouteRepair>(1);
   antsar_Orders m{};
-  OrdersSample() {
+  OrdersFields() {
     m.run = 42;
     m.tick = 5;
     m.phase = static_cast<uint8_t>(Phase::Relay);
@@ -102,8 +102,70 @@ struct OrdersSample {
   bool valid() { wire(); return valid_orders(m, 42, kAgents, kW, kH); }
 };
 
+// The world carries the relay's orders on inside its deliveries
+// (OrdersSample of the OrdersMsg it read): the agents must read back what
+// the relay wrote, field for field.
+TEST(OrdersSample, GivesBackEveryFieldAndTheMissionStateOnlyWhenAsked) {
+  OrdersMsg o;
+  o.tick = 77;
+  o.phase = Phase::Repair;
+  o.orders.stop = {1, 2};
+  o.orders.hold = {3};
+  o.orders.release = {4, 5, 6};
+  o.orders.resume = {7};
+  o.orders.discovered = true;
+  o.orders.closed = true;
+  o.orders.relay_point = Cell{3, 4};
+  o.states = {AgentState::Searching, AgentState::Stopped, AgentState::Home, AgentState::Returning, AgentState::Searching,
+              AgentState::Searching, AgentState::Stopped, AgentState::Searching, AgentState::Home, AgentState::Searching};
+  o.target_agent = 2;
+  o.discovery_tick = 40;
+  o.closed_tick = 60;
+  o.stopped = 3;
+  o.route = {2, 1, 9};
+  o.route_cost = 12.625;
+  o.end = MissionEnd::MaxTicksRouteBroken;
+  o.reports_rejected = 11;
+  o.reports_missing = 13;
+  o.repairs = {{1, 70, -1, {}}, {9, 71, 75, {2, 8, 9}}};
+  o.mission_state = {1, 2, 3, 4};
+  const OrdersSample with(o, 42);
+  ASSERT_TRUE(valid_orders(with.sample(), 42, kAgents, kW, kH));
+  const OrdersMsg b = orders_from_idl(with.sample());
+  EXPECT_EQ(b.tick, o.tick);
+  EXPECT_EQ(b.phase, o.phase);
+  EXPECT_EQ(b.orders.stop, o.orders.stop);
+  EXPECT_EQ(b.orders.hold, o.orders.hold);
+  EXPECT_EQ(b.orders.release, o.orders.release);
+  EXPECT_EQ(b.orders.resume, o.orders.resume);
+  EXPECT_TRUE(b.orders.discovered);
+  EXPECT_TRUE(b.orders.closed);
+  EXPECT_EQ(b.orders.relay_point, o.orders.relay_point);
+  EXPECT_EQ(b.states, o.states);
+  EXPECT_EQ(b.target_agent, o.target_agent);
+  EXPECT_EQ(b.discovery_tick, o.discovery_tick);
+  EXPECT_EQ(b.closed_tick, o.closed_tick);
+  EXPECT_EQ(b.stopped, o.stopped);
+  EXPECT_EQ(b.route, o.route);
+  EXPECT_EQ(b.route_cost, o.route_cost);
+  EXPECT_EQ(b.end, o.end);
+  EXPECT_EQ(b.reports_rejected, o.reports_rejected);
+  EXPECT_EQ(b.reports_missing, o.reports_missing);
+  ASSERT_EQ(b.repairs.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(b.repairs[k].agent, o.repairs[k].agent);
+    EXPECT_EQ(b.repairs[k].broke, o.repairs[k].broke);
+    EXPECT_EQ(b.repairs[k].repaired, o.repairs[k].repaired);
+    EXPECT_EQ(b.repairs[k].route, o.repairs[k].route);
+  }
+  EXPECT_EQ(b.mission_state, o.mission_state);
+  EXPECT_TRUE(orders_from_idl(OrdersSample(o, 42, false).sample()).mission_state.empty());
+  o.orders.relay_point.reset();
+  EXPECT_FALSE(orders_from_idl(OrdersSample(o, 42).sample()).orders.relay_point);
+}
+
 TEST(OrdersSample, OrdersOfTheRunForTheTeamPass) {
-  OrdersSample o;
+  OrdersFields o;
   EXPECT_TRUE(o.valid());
   o.m.has_point = false;
   o.m.point_x = -5;  // no point: its cell is not looked at
@@ -111,26 +173,26 @@ TEST(OrdersSample, OrdersOfTheRunForTheTeamPass) {
 }
 
 TEST(OrdersSample, EachMalformedFieldIsRefused) {
-  { OrdersSample o; o.m.run = 41; EXPECT_FALSE(o.valid()) << "another run"; }
-  { OrdersSample o; o.states.pop_back(); EXPECT_FALSE(o.valid()) << "a state missing"; }
-  { OrdersSample o; o.states[4] = 5; EXPECT_FALSE(o.valid()) << "no such state"; }
-  { OrdersSample o; o.m.phase = 4; EXPECT_TRUE(o.valid()) << "repair"; }
-  { OrdersSample o; o.m.phase = 5; EXPECT_FALSE(o.valid()) << "no such phase"; }
-  { OrdersSample o; o.m.end = static_cast<uint8_t>(MissionEnd::MaxTicksBeforeReturn); EXPECT_TRUE(o.valid()) << "last end"; }
-  { OrdersSample o; o.m.end = static_cast<uint8_t>(MissionEnd::MaxTicksBeforeReturn) + 1; EXPECT_FALSE(o.valid()) << "no such end"; }
-  { OrdersSample o; o.repairs[0].agent = kAgents; EXPECT_FALSE(o.valid()) << "a repair of no agent"; }
-  { OrdersSample o; o.repairs[0].broke = -1; EXPECT_FALSE(o.valid()) << "a repair that never broke"; }
-  { OrdersSample o; o.repairs[0].repaired = -2; EXPECT_FALSE(o.valid()) << "a repair tick that cannot be"; }
-  { OrdersSample o; o.repaired_route.push_back(kAgents); EXPECT_FALSE(o.valid()) << "a repaired route outside the team"; }
-  { OrdersSample o; o.stop.push_back(kAgents); EXPECT_FALSE(o.valid()) << "stop outside the team"; }
-  { OrdersSample o; o.hold.push_back(kAgents); EXPECT_FALSE(o.valid()) << "hold outside the team"; }
-  { OrdersSample o; o.release.push_back(kAgents); EXPECT_FALSE(o.valid()) << "release outside the team"; }
-  { OrdersSample o; o.resume.push_back(kAgents); EXPECT_FALSE(o.valid()) << "resume outside the team"; }
-  { OrdersSample o; o.route.push_back(kAgents); EXPECT_FALSE(o.valid()) << "route outside the team"; }
-  { OrdersSample o; o.m.target_agent = kAgents; EXPECT_FALSE(o.valid()) << "target agent outside the team"; }
-  { OrdersSample o; o.m.target_agent = -2; EXPECT_FALSE(o.valid()) << "target agent below -1"; }
-  { OrdersSample o; o.m.point_x = kW; EXPECT_FALSE(o.valid()) << "relay point east of the grid"; }
-  { OrdersSample o; o.m.point_y = -1; EXPECT_FALSE(o.valid()) << "relay point north of the grid"; }
+  { OrdersFields o; o.m.run = 41; EXPECT_FALSE(o.valid()) << "another run"; }
+  { OrdersFields o; o.states.pop_back(); EXPECT_FALSE(o.valid()) << "a state missing"; }
+  { OrdersFields o; o.states[4] = 5; EXPECT_FALSE(o.valid()) << "no such state"; }
+  { OrdersFields o; o.m.phase = 4; EXPECT_TRUE(o.valid()) << "repair"; }
+  { OrdersFields o; o.m.phase = 5; EXPECT_FALSE(o.valid()) << "no such phase"; }
+  { OrdersFields o; o.m.end = static_cast<uint8_t>(MissionEnd::MaxTicksBeforeReturn); EXPECT_TRUE(o.valid()) << "last end"; }
+  { OrdersFields o; o.m.end = static_cast<uint8_t>(MissionEnd::MaxTicksBeforeReturn) + 1; EXPECT_FALSE(o.valid()) << "no such end"; }
+  { OrdersFields o; o.repairs[0].agent = kAgents; EXPECT_FALSE(o.valid()) << "a repair of no agent"; }
+  { OrdersFields o; o.repairs[0].broke = -1; EXPECT_FALSE(o.valid()) << "a repair that never broke"; }
+  { OrdersFields o; o.repairs[0].repaired = -2; EXPECT_FALSE(o.valid()) << "a repair tick that cannot be"; }
+  { OrdersFields o; o.repaired_route.push_back(kAgents); EXPECT_FALSE(o.valid()) << "a repaired route outside the team"; }
+  { OrdersFields o; o.stop.push_back(kAgents); EXPECT_FALSE(o.valid()) << "stop outside the team"; }
+  { OrdersFields o; o.hold.push_back(kAgents); EXPECT_FALSE(o.valid()) << "hold outside the team"; }
+  { OrdersFields o; o.release.push_back(kAgents); EXPECT_FALSE(o.valid()) << "release outside the team"; }
+  { OrdersFields o; o.resume.push_back(kAgents); EXPECT_FALSE(o.valid()) << "resume outside the team"; }
+  { OrdersFields o; o.route.push_back(kAgents); EXPECT_FALSE(o.valid()) << "route outside the team"; }
+  { OrdersFields o; o.m.target_agent = kAgents; EXPECT_FALSE(o.valid()) << "target agent outside the team"; }
+  { OrdersFields o; o.m.target_agent = -2; EXPECT_FALSE(o.valid()) << "target agent below -1"; }
+  { OrdersFields o; o.m.point_x = kW; EXPECT_FALSE(o.valid()) << "relay point east of the grid"; }
+  { OrdersFields o; o.m.point_y = -1; EXPECT_FALSE(o.valid()) << "relay point north of the grid"; }
 }
 
 TEST(RejoinSample, OnlyARejoinOfTheProcessesAgentsOnTheGridPasses) {

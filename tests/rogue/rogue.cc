@@ -178,6 +178,7 @@ int main(int argc, char** argv) {
       victim_pheromone(*p, emu::delivery_partition(victim));
   Listener<antsar_WorldTick> ticks(*p, "");
   Listener<antsar_Orders> orders_heard(*p, "");
+  Listener<antsar_Orders> world_orders_heard(*p, emu::kWorldOrders);  // the relay's to the world alone
   Forger<antsar_Orders> orders(*p, "");
   Forger<antsar_Move> victim_moves(*p, emu::sender_partition(victim)), own_moves(*p, emu::sender_partition(as_first));
   Forger<antsar_Delivery> flood(*p, emu::sender_partition(as_first));
@@ -194,6 +195,7 @@ int main(int argc, char** argv) {
     victim_pheromone.poll();
     ticks.poll();
     orders_heard.poll();
+    world_orders_heard.poll();
     for (int k = 0; k < (listen_only ? 0 : 20); ++k, ++tick) {
       antsar_Orders o{};
       o.tick = tick;
@@ -224,6 +226,7 @@ int main(int argc, char** argv) {
   out["read_victim_pheromone"] = victim_pheromone.report();
   out["read_ticks"] = ticks.report();
   out["read_orders"] = orders_heard.report();
+  out["read_world_orders"] = world_orders_heard.report();
   out["publish_orders"] = orders.report();
   out["publish_victim_moves"] = victim_moves.report();
   out["publish_moves_for_victim_as_own"] = own_moves.report();
