@@ -346,7 +346,15 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
     t.reports_due = home_reports_due(t);
   }
   reports_due_ = t.reports_due;
-  ticks_.write(t);  // every agent, to the relay
+  {
+    // Every agent, to the relay, which builds its graph from the positions:
+    // without the radio lists, a tenth of the bytes at 100 agents.
+    std::vector<antsar_AgentTick> bare(views);
+    for (antsar_AgentTick& v : bare) v.neighbours = v.newcomers = {};
+    antsar_WorldTick r = t;
+    if (phase != Phase::Done) dds::borrow(r.agents, bare);
+    ticks_.write(r);
+  }
   // Each agent process is sent its own agents' views: a tick's size and
   // decoding cost per process do not grow with the team.
   const int per = out_.per_process;
