@@ -117,7 +117,10 @@ void AgentNode::take_pheromones() {
     delivered_.insert(d.tick);
     for (const antsar_Pheromone& m : dds::view(d.messages)) take_one(m);
     // The relay's orders of the tick, carried by the world (no reports due).
-    if (d.orders._length == 1 && d.orders._buffer[0].tick == d.tick) take_orders(d.orders._buffer[0]);
+    if (d.orders._length == 1) {
+      if (d.orders._buffer[0].tick == d.tick) take_orders(d.orders._buffer[0]);
+      else ++rejected_;  // another tick's orders: only a confused or hostile writer sends them
+    }
   });
 }
 

@@ -192,6 +192,19 @@ void check_files(const IdentityFiles& f, int64_t now) {
   if (tag("subject_name") != subject)
     throw PkiError(f.permissions + ": permissions are for '" + tag("subject_name") + "', the certificate " + f.cert +
                    " is '" + subject + "'");
+  // A folder made by another antsar may grant other topics or partitions
+  // than this one's processes ask for (Cyclone would refuse an endpoint
+  // without saying which rule is missing): its grant must hold this
+  // build's rules for the identity, word for word.
+  const std::string open = "<grant name=\"";
+  const auto g = perms.find(open);
+  const auto g_end = g == std::string::npos ? g : perms.find('"', g + open.size());
+  std::string text = perms;
+  std::erase(text, '\r');  // S/MIME's canonical line ends
+  if (g_end == std::string::npos ||
+      text.find(rules_of(perms.substr(g + open.size(), g_end - g - open.size()))) == std::string::npos)
+    throw PkiError(f.permissions + ": its rules are not this antsar's (made by another version?): run antsar certs "
+                   "again");
   const std::string after = tag("not_after");
   if (!after.empty() && after < iso_time(now))
     throw PkiError(f.permissions + ": permissions expired on " + after);

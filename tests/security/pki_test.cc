@@ -137,6 +137,25 @@ TEST(Certs, PermissionsOfAnotherIdentityOrTamperedAreRefused) {
   EXPECT_EQ(refusal(f), f.governance + ": missing (make the folder with antsar certs)");
 }
 
+// A folder from another antsar: validly signed, for the right subject,
+// but its grant lacks a rule this build's processes need (here the
+// relay's Orders to the world alone, partition w). Refused by name, not
+// left to Cyclone's silent refusal of the endpoint.
+TEST(Certs, PermissionsWithoutThisBuildsRulesAreRefusedByName) {
+  const std::string d = fresh_dir("stale");
+  const Credential ca = folder(d);
+  const IdentityFiles f = files_of(d, "relay");
+  std::string old = get(d + "/relay.permissions.xml");
+  const std::string rule = "<partition>w</partition>";
+  const auto at = old.find(rule);
+  ASSERT_NE(at, std::string::npos) << old;
+  old.replace(at, rule.size(), "<partition>x</partition>");
+  put(f.permissions, sign_document(old, ca));
+  EXPECT_EQ(refusal(f), f.permissions + ": its rules are not this antsar's (made by another version?): run antsar "
+                                        "certs again");
+  EXPECT_EQ(refusal(files_of(d, "world")), "") << "the other identities are untouched";
+}
+
 TEST(Policy, AnAgentProcessMayWriteOnlyInItsOwnPartition) {
   const std::string p = permissions_xml("agent-2", "O=antsar,CN=agent-2", "2027-01-01T00:00:00", "2027-02-01T00:00:00");
   EXPECT_NE(p.find("<subject_name>O=antsar,CN=agent-2</subject_name>"), std::string::npos);
