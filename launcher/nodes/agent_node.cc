@@ -127,8 +127,8 @@ void AgentNode::take_pheromones() {
 void AgentNode::take_one(const antsar_Pheromone& m) {
   ++samples_in_;
   if (m.receiver != dds::kBroadcast && !hosts(m.receiver)) return;  // someone else's catch-up
-  if (m.tick < tick_) {
-    ++filtered_;  // too late for its tick (lockstep deadline passed)
+  if (m.tick < tick_ || m.tick <= heard_until_) {
+    ++filtered_;  // too late for its tick (lockstep deadline passed, or its exchange done)
     ++late_;
     return;
   }
@@ -284,6 +284,7 @@ void AgentNode::receive_pheromones(int64_t tick) {
   missing_ += missing;
   if (missing > 0) spdlog::debug("agents {}+: {} pheromone messages missing at tick {}", first_, missing, tick);
   inbox_.erase(inbox_.begin(), inbox_.lower_bound(tick + 1));
+  heard_until_ = tick;  // what comes for this tick from now on is late
   delivered_.erase(delivered_.begin(), delivered_.lower_bound(tick + 1));
 }
 

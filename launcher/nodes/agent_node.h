@@ -191,6 +191,7 @@ class AgentNode {
   int width_ = 0, height_ = 0;
   std::vector<std::unique_ptr<Hosted>> team_;
   std::map<int64_t, std::vector<Inbound>> inbox_;
+  int64_t heard_until_ = 0;  // the last tick whose exchange is done
   std::deque<View> views_;  // ticks taken, not yet acted on
   std::deque<Delayed> delayed_;
   std::map<int64_t, OrdersMsg> orders_in_;
