@@ -159,12 +159,43 @@ bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, i
 }
 
 bool valid_pheromone(const antsar_Pheromone& m, int64_t tick, int agents, uint32_t cells) {
-  const bool shape = (m.kind == dds::kPheromoneDeposit && m.receiver == dds::kBroadcast && m.entries._length == 1) ||
-                     (m.kind == dds::kPheromoneCatchUp && m.receiver < agents && m.entries._length <= cells);
+  const uint32_t n = m.cells._length;
+  const bool shape = m.values._length == n &&
+                     ((m.kind == dds::kPheromoneDeposit && m.receiver == dds::kBroadcast && n == 1) ||
+                      (m.kind == dds::kPheromoneCatchUp && m.receiver < agents && n <= cells));
   if (m.tick != tick || m.sender >= agents || !shape) return false;
-  for (const auto& e : dds::view(m.entries))
-    if (!valid_entry(PheromoneEntry{e.cell, e.value}, cells)) return false;
+  for (uint32_t k = 0; k < n; ++k)
+    if (!valid_entry(PheromoneEntry{m.cells._buffer[k], m.values._buffer[k]}, cells)) return false;
   return true;
+}
+
+void WireEntries::append(std::span<const PheromoneEntry> e) {
+  cells.reserve(cells.size() + e.size());
+  values.reserve(values.size() + e.size());
+  for (const PheromoneEntry& x : e) {
+    cells.push_back(x.cell);
+    values.push_back(x.value);
+  }
+}
+
+void WireEntries::lend(antsar_Pheromone& m, size_t first, size_t count) const {
+  m.cells._buffer = const_cast<uint32_t*>(cells.data() + first);
+  m.values._buffer = const_cast<float*>(values.data() + first);
+  m.cells._length = m.cells._maximum = m.values._length = m.values._maximum = static_cast<uint32_t>(count);
+  m.cells._release = m.values._release = false;
+}
+
+std::vector<PheromoneEntry> entries_of(const antsar_Pheromone& m) {
+  std::vector<PheromoneEntry> v(m.cells._length);
+  for (uint32_t k = 0; k < m.cells._length; ++k) v[k] = {m.cells._buffer[k], m.values._buffer[k]};
+  return v;
+}
+
+WireEntries wire_entries_of(const antsar_Pheromone& m) {
+  WireEntries w;
+  w.cells = dds::to_vector(m.cells);
+  w.values = dds::to_vector(m.values);
+  return w;
 }
 
 bool home_reports_due(const antsar_WorldTick& t) {

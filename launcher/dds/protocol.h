@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -174,6 +175,27 @@ class ReportTable : public AgentReports {
   std::vector<int64_t> tick_;
 };
 std::vector<uint16_t> to_u16(const std::vector<int>& v);
+
+// A pheromone message's entries as the wire holds them: two arrays of one
+// length (Pheromone.cells, Pheromone.values).
+struct WireEntries {
+  std::vector<uint32_t> cells;
+  std::vector<float> values;
+  WireEntries() = default;
+  explicit WireEntries(std::span<const PheromoneEntry> e) { append(e); }
+  void append(std::span<const PheromoneEntry> e);
+  size_t size() const { return cells.size(); }
+  // Points m at entries first .. first + count - 1 (no copy: valid while
+  // this lives unchanged; write() serialises at once).
+  void lend(antsar_Pheromone& m, size_t first, size_t count) const;
+  void lend(antsar_Pheromone& m) const { lend(m, 0, size()); }
+};
+// How many entries m has: valid_pheromone() holds both arrays to one length.
+inline uint32_t entry_count(const antsar_Pheromone& m) { return m.cells._length; }
+// m's entries, copied (after valid_pheromone()).
+std::vector<PheromoneEntry> entries_of(const antsar_Pheromone& m);
+// m's entries, owned in wire form (after valid_pheromone()).
+WireEntries wire_entries_of(const antsar_Pheromone& m);
 
 using Clk = std::chrono::steady_clock;
 inline Clk::time_point after_ms(int ms) { return Clk::now() + std::chrono::milliseconds(ms); }

@@ -17,8 +17,6 @@
 
 namespace antsar::emu {
 
-static_assert(sizeof(antsar_PheromoneEntry) == sizeof(PheromoneEntry));
-
 AgentNode::AgentNode(const ProcessOptions& opt, const Scenario& s, int first, int count, const Faults& f,
                      int64_t crash_at, int64_t stall_at, bool rejoin)
     : opt_(opt), s_(s), first_(first), count_(count), faults_(f), crash_at_(crash_at), stall_at_(stall_at),
@@ -132,10 +130,7 @@ void AgentNode::take_one(const antsar_Pheromone& m) {
     ++late_;
     return;
   }
-  Inbound in{m.sender, m.receiver, m.kind, m.tick, {}};
-  in.entries.resize(m.entries._length);
-  std::memcpy(in.entries.data(), m.entries._buffer, sizeof(PheromoneEntry) * m.entries._length);
-  inbox_[m.tick].push_back(std::move(in));
+  inbox_[m.tick].push_back(Inbound{m.sender, m.receiver, m.kind, m.tick, entries_of(m)});
 }
 
 void AgentNode::DdsRadio::begin(uint32_t tick) {
@@ -169,6 +164,9 @@ void AgentNode::DdsRadio::send(AgentController& a) {
 // Every message of this tick in one sample (a packet, not one per message).
 void AgentNode::DdsRadio::write() {
   if (out_.empty()) return;
+  wire_.cells.clear();
+  wire_.values.clear();
+  wire_.append(entries_);  // the same indexes as entries_
   std::vector<antsar_Pheromone> msgs(out_.size());
   for (size_t k = 0; k < out_.size(); ++k) {
     antsar_Pheromone& m = msgs[k];
@@ -176,9 +174,7 @@ void AgentNode::DdsRadio::write() {
     m.tick = static_cast<int32_t>(tick_);
     m.receiver = out_[k].receiver;
     m.kind = out_[k].kind;
-    m.entries._buffer = reinterpret_cast<antsar_PheromoneEntry*>(entries_.data() + out_[k].first);
-    m.entries._length = m.entries._maximum = static_cast<uint32_t>(out_[k].count);
-    m.entries._release = false;
+    wire_.lend(m, out_[k].first, out_[k].count);
   }
   antsar_Delivery d{};
   d.run = node_.opt_.run;

@@ -110,6 +110,7 @@ class AgentNode {
     std::vector<PheromoneEntry> entries_;  // this tick's batch: entries first,
     std::vector<Out> out_;                 // then the messages pointing into them
     std::vector<uint32_t> starts_;
+    WireEntries wire_;  // entries_ in the wire's two arrays, while write() sends them
   };
 
   struct Delayed {

@@ -468,10 +468,10 @@ void WorldServer::forward_pheromones(int64_t tick) {
     if (!ok) {
       if (++medium_bad_ <= 10)
         spdlog::warn("antsar-world: medium dropped a malformed pheromone sample (sender {}, tick {}, {} entries)",
-                     m.sender, m.tick, m.entries._length);
+                     m.sender, m.tick, m.cells._length);
       return;
     }
-    Held h{m.sender, m.receiver, m.kind, dds::to_vector(m.entries)};
+    Held h{m.sender, m.receiver, m.kind, wire_entries_of(m)};
     const bool first = m.kind == dds::kPheromoneDeposit ? deposits[m.sender].empty()
                                                         : !catch_up.count({m.sender, m.receiver});
     if (m.kind == dds::kPheromoneDeposit) deposits[m.sender].push_back(static_cast<int>(held.size()));
@@ -543,7 +543,7 @@ void WorldServer::forward_pheromones(int64_t tick) {
       m.tick = static_cast<int32_t>(tick);
       m.receiver = h.receiver;
       m.kind = h.kind;
-      dds::borrow(m.entries, h.entries);
+      h.entries.lend(m);
       msgs.push_back(m);
     }
     antsar_Delivery d{};

@@ -62,7 +62,7 @@ class WorldServer {
   struct Held {
     uint16_t sender, receiver;
     uint8_t kind;
-    std::vector<antsar_PheromoneEntry> entries;
+    WireEntries entries;
   };
 
   struct Report {

@@ -41,10 +41,11 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
     to_medium.emplace(first, dds::Writer<antsar_Delivery>(p, del_t, dds::topic_qos::pheromone().partition(emu::sender_partition(first))));
   dds::Writer<antsar_Delivery> to_a0(p, del_t, dds::topic_qos::delivery().partition(emu::delivery_partition(0)));
   dds::Writer<antsar_Delivery> to_a1(p, del_t, dds::topic_qos::delivery().partition(emu::delivery_partition(1)));
-  std::vector<antsar_PheromoneEntry> bad_cell = {{1u << 30, 5.0f}};
-  std::vector<antsar_PheromoneEntry> nan_value = {{3, std::numeric_limits<float>::quiet_NaN()}};
-  std::vector<antsar_PheromoneEntry> huge(100000, antsar_PheromoneEntry{1, 1.0f});
-  std::vector<antsar_PheromoneEntry> fine = {{30, 1.0f}};
+  using E = std::vector<PheromoneEntry>;
+  const emu::WireEntries bad_cell(E{{1u << 30, 5.0f}});
+  const emu::WireEntries nan_value(E{{3, std::numeric_limits<float>::quiet_NaN()}});
+  const emu::WireEntries huge(E(100000, PheromoneEntry{1, 1.0f}));
+  const emu::WireEntries fine(E{{30, 1.0f}});
   while (!stop) {
     if (!ticks.wait_for(std::chrono::milliseconds(50))) continue;
     std::vector<int32_t> seen;
@@ -93,13 +94,13 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
     for (int32_t tick : seen) {
       ++ticks_seen;
       auto msg = [&](uint16_t sender, int32_t at, uint16_t receiver, uint8_t kind,
-                     const std::vector<antsar_PheromoneEntry>& e) {
+                     const emu::WireEntries& e) {
         antsar_Pheromone m{};
         m.sender = sender;
         m.tick = at;
         m.receiver = receiver;
         m.kind = kind;
-        dds::borrow(m.entries, e);
+        e.lend(m);
         return m;
       };
       // To the medium, each in a batch of its sender's process: unknown

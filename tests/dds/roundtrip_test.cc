@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "launcher/dds/protocol.h"
 #include "tests/dds/dds_test_util.h"
 
 namespace antsar::dds {
@@ -104,13 +105,13 @@ TEST(DdsRoundTrip, PheromoneBatchIgnoresOwnParticipant) {
   Reader<antsar_Delivery> other(b, tb, q);  // another participant: receives
   ASSERT_TRUE(w.wait_for_readers(1, 5s));
 
-  std::vector<antsar_PheromoneEntry> e{{17, 0.5f}, {4000000000u, -1.25f}};
+  const emu::WireEntries e(std::vector<antsar::PheromoneEntry>{{17, 0.5f}, {4000000000u, -1.25f}});
   std::vector<antsar_Pheromone> batch(1);
   batch[0].sender = 9;
   batch[0].tick = 3;
   batch[0].receiver = kBroadcast;
   batch[0].kind = kPheromoneCatchUp;
-  borrow(batch[0].entries, e);
+  e.lend(batch[0]);
   antsar_Delivery s{};
   s.tick = 3;
   s.first = 9;
@@ -126,7 +127,7 @@ TEST(DdsRoundTrip, PheromoneBatchIgnoresOwnParticipant) {
     EXPECT_EQ(x.tick, 3);
     EXPECT_EQ(x.receiver, 0xFFFF);
     EXPECT_EQ(x.kind, 1);
-    auto v = view(x.entries);
+    const std::vector<antsar::PheromoneEntry> v = emu::entries_of(x);
     EXPECT_EQ(v.size(), 2u);
     if (v.size() == 2) {
       EXPECT_EQ(v[0].cell, 17u);

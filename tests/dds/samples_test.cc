@@ -17,29 +17,29 @@ constexpr int kAgents = 10, kW = 8, kH = 6;
 constexpr uint32_t kCells = kW * kH;
 
 TEST(PheromoneSample, DepositsAndCatchUpsOfTheTeamOnTheGridPass) {
-  std::vector<antsar_PheromoneEntry> one{{5, 2.0f}}, many{{0, 1.0f}, {kCells - 1, 3.0f}};
+  const WireEntries one(std::vector<PheromoneEntry>{{5, 2.0f}}), many(std::vector<PheromoneEntry>{{0, 1.0f}, {kCells - 1, 3.0f}});
   antsar_Pheromone m{};
   m.sender = 3;
   m.tick = 7;
   m.receiver = dds::kBroadcast;
   m.kind = dds::kPheromoneDeposit;
-  dds::borrow(m.entries, one);
+  one.lend(m);
   EXPECT_TRUE(valid_pheromone(m, 7, kAgents, kCells));
   m.kind = dds::kPheromoneCatchUp;
   m.receiver = 9;
-  dds::borrow(m.entries, many);
+  many.lend(m);
   EXPECT_TRUE(valid_pheromone(m, 7, kAgents, kCells));
 }
 
 TEST(PheromoneSample, EachMalformedFieldIsRefused) {
-  std::vector<antsar_PheromoneEntry> e{{5, 2.0f}};
+  const WireEntries e(std::vector<PheromoneEntry>{{5, 2.0f}});
   const auto base = [&] {
     antsar_Pheromone m{};
     m.sender = 3;
     m.tick = 7;
     m.receiver = 4;
     m.kind = dds::kPheromoneCatchUp;
-    dds::borrow(m.entries, e);
+    e.lend(m);
     return m;
   };
   ASSERT_TRUE(valid_pheromone(base(), 7, kAgents, kCells));
@@ -54,18 +54,21 @@ TEST(PheromoneSample, EachMalformedFieldIsRefused) {
   m.kind = 2;
   EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "unknown kind";
   m = base();
+  m.values._length = 0;
+  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "a cell without its value";
+  m = base();
   m.kind = dds::kPheromoneDeposit;
   EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "a deposit to one agent";
-  std::vector<antsar_PheromoneEntry> two{{1, 1.0f}, {2, 1.0f}};
+  const WireEntries two(std::vector<PheromoneEntry>{{1, 1.0f}, {2, 1.0f}});
   m.receiver = dds::kBroadcast;
-  dds::borrow(m.entries, two);
+  two.lend(m);
   EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "a deposit of two cells";
-  for (const antsar_PheromoneEntry bad : {antsar_PheromoneEntry{kCells, 1.0f}, antsar_PheromoneEntry{1, -1.0f},
-                                          antsar_PheromoneEntry{1, std::numeric_limits<float>::infinity()},
-                                          antsar_PheromoneEntry{1, std::nanf("")}}) {
-    std::vector<antsar_PheromoneEntry> v{{0, 1.0f}, bad};
+  for (const PheromoneEntry bad : {PheromoneEntry{kCells, 1.0f}, PheromoneEntry{1, -1.0f},
+                                   PheromoneEntry{1, std::numeric_limits<float>::infinity()},
+                                   PheromoneEntry{1, std::nanf("")}}) {
+    const WireEntries v(std::vector<PheromoneEntry>{{0, 1.0f}, bad});
     m = base();
-    dds::borrow(m.entries, v);
+    v.lend(m);
     EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "entry cell " << bad.cell << " value " << bad.value;
   }
 }

@@ -33,18 +33,19 @@ void pheromone(FuzzedDataProvider& in, int agents, int cells) {
   m.receiver = in.ConsumeBool() ? dds::kBroadcast : in.ConsumeIntegral<uint16_t>();
   m.kind = in.ConsumeIntegralInRange<uint8_t>(0, 2);
   m.tick = in.ConsumeIntegralInRange<int32_t>(0, 2);
-  std::vector<antsar_PheromoneEntry> e(in.ConsumeIntegralInRange<size_t>(0, 16));
-  for (auto& x : e) {
-    x.cell = in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, cells) : in.ConsumeIntegral<uint32_t>();
-    x.value = in.ConsumeFloatingPoint<float>();
-  }
-  dds::borrow(m.entries, e);
+  // Two arrays of their own lengths: the check must refuse unequal ones.
+  std::vector<uint32_t> c(in.ConsumeIntegralInRange<size_t>(0, 16));
+  for (auto& x : c) x = in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, cells) : in.ConsumeIntegral<uint32_t>();
+  std::vector<float> v(in.ConsumeBool() ? c.size() : in.ConsumeIntegralInRange<size_t>(0, 16));
+  for (auto& x : v) x = in.ConsumeFloatingPoint<float>();
+  dds::borrow(m.cells, c);
+  dds::borrow(m.values, v);
   if (!emu::valid_pheromone(m, 1, agents, static_cast<uint32_t>(cells))) return;
   std::vector<float> map(cells, 0.0f);
   std::vector<int> heard(agents, 0);
   ++heard.at(m.sender);
   if (m.kind == dds::kPheromoneCatchUp) ++heard.at(m.receiver);
-  for (const auto& x : dds::view(m.entries)) {
+  for (const PheromoneEntry& x : emu::entries_of(m)) {
     if (!(x.value >= 0.0f) || std::isinf(x.value)) std::abort();
     map[x.cell] = std::max(map[x.cell], x.value);  // ASan: a cell off the grid
   }

@@ -29,6 +29,7 @@
 #include "launcher/dds/dds.h"
 #include "launcher/dds/topics.h"
 #include "launcher/dds/partitions.h"
+#include "launcher/dds/protocol.h"
 #include "launcher/security/policy.h"
 
 using namespace antsar;
@@ -185,7 +186,7 @@ int main(int argc, char** argv) {
 
   std::vector<uint16_t> everyone(1000);
   for (size_t i = 0; i < everyone.size(); ++i) everyone[i] = static_cast<uint16_t>(i);
-  std::vector<antsar_PheromoneEntry> entries(64, antsar_PheromoneEntry{1, 100.0f});
+  const emu::WireEntries entries(std::vector<PheromoneEntry>(64, PheromoneEntry{1, 100.0f}));
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
   int32_t tick = 0;
   uint64_t flooded_matched = 0;  // flood samples written while a reader was matched
@@ -212,7 +213,7 @@ int main(int argc, char** argv) {
       batch[0].sender = static_cast<uint16_t>(as_first);
       batch[0].tick = tick;
       batch[0].receiver = dds::kBroadcast;
-      dds::borrow(batch[0].entries, entries);
+      entries.lend(batch[0]);
       antsar_Delivery d{};
       d.tick = tick;
       d.first = static_cast<uint16_t>(as_first);
