@@ -124,11 +124,14 @@ dds::Participant make_participant(const ProcessOptions& o, Role role, int first_
 namespace {
 
 // Stops this process for `ms` milliseconds: a forked helper (which only
-// sleeps and signals) sends the SIGCONT.
+// sleeps and signals) sends the SIGCONT. The helper dies with this process
+// (a paused process killed from outside must not leave it sleeping).
 void pause_self(int ms) {
   const pid_t me = getpid();
   const pid_t helper = fork();
   if (helper == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != me) _exit(0);  // it died before the line above
     timespec t{ms / 1000, static_cast<long>(ms % 1000) * 1000000L};
     while (nanosleep(&t, &t) != 0) {
     }

@@ -519,9 +519,13 @@ void WorldServer::forward_pheromones(int64_t tick) {
   // In lockstep without reports due, the relay's orders of the tick go
   // inside the deliveries: the agents then need no sample of the relay's.
   std::optional<OrdersSample> carried;
-  if (lockstep && !reports_due_ && (last_orders_.tick == tick || await_orders(tick))) {
-    carried.emplace(last_orders_, opt_.run, false);
-    ++orders_carried_;
+  if (lockstep && !reports_due_) {
+    if (last_orders_.tick == tick || await_orders(tick)) {
+      carried.emplace(last_orders_, opt_.run, false);
+      ++orders_carried_;
+    } else {
+      orders_missed_ = tick;  // waited the whole deadline: run() does not wait again
+    }
   }
   // One Delivery per agent process.
   const int per = out_.per_process;
@@ -790,7 +794,7 @@ int WorldServer::run() {
         sharing_sum_ += 1;
       }
     forward_pheromones(tick);  // takes the tick's orders first when it carries them
-    if (last_orders_.tick != tick && !await_orders(tick)) {
+    if (last_orders_.tick != tick && (orders_missed_ == tick || !await_orders(tick))) {
       if (opt_.clock == Clock::Lockstep) {
         failure_ = "the relay sent no orders for tick " + std::to_string(tick);
         break;

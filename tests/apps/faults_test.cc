@@ -124,6 +124,19 @@ TEST(Faults, AKilledRelayEndsTheRunAtOnce) {
   EXPECT_LT(r.seconds, 30.0);
 }
 
+// A relay that stops answering (paused, not dead: no one sees it end)
+// ends the run at the orders deadline (20 s here), once: in Phase I the
+// world waits for a tick's orders before it forwards the deliveries, and
+// does not wait a second time after them.
+TEST(Faults, ASilentRelayEndsTheRunAtOneOrdersDeadline) {
+  const FaultRun r = run_with("pause relay at 20 for 120000ms", 81, 10, {"--timeout-ms", "1000"});
+  EXPECT_EQ(r.code, 1);
+  ASSERT_TRUE(r.result.is_object()) << r.log;
+  EXPECT_EQ(r.result["reason"].get<std::string>().rfind("the relay sent no orders for tick ", 0), 0u) << r.result["reason"];
+  EXPECT_GE(r.seconds, 20.0);
+  EXPECT_LT(r.seconds, 36.0) << "waited more than one deadline";
+}
+
 TEST(Faults, AKilledWorldEndsTheRunAtOnce) {
   const FaultRun r = run_with("kill world at 20", 69);
   EXPECT_EQ(r.code, 1);
