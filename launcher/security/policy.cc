@@ -201,8 +201,14 @@ void check_files(const IdentityFiles& f, int64_t now) {
   const auto g_end = g == std::string::npos ? g : perms.find('"', g + open.size());
   std::string text = perms;
   std::erase(text, '\r');  // S/MIME's canonical line ends
-  if (g_end == std::string::npos ||
-      text.find(rules_of(perms.substr(g + open.size(), g_end - g - open.size()))) == std::string::npos)
+  const auto holds_rules = [&] {
+    try {
+      return text.find(rules_of(perms.substr(g + open.size(), g_end - g - open.size()))) != std::string::npos;
+    } catch (const std::exception&) {  // a grant name that is no identity of antsar's ("agent-x")
+      return false;
+    }
+  };
+  if (g_end == std::string::npos || !holds_rules())
     throw PkiError(f.permissions + ": its rules are not this antsar's (made by another version?): run antsar certs "
                    "again");
   const std::string after = tag("not_after");

@@ -154,6 +154,12 @@ TEST(Certs, PermissionsWithoutThisBuildsRulesAreRefusedByName) {
   EXPECT_EQ(refusal(f), f.permissions + ": its rules are not this antsar's (made by another version?): run antsar "
                                         "certs again");
   EXPECT_EQ(refusal(files_of(d, "world")), "") << "the other identities are untouched";
+  // A grant named for no identity of antsar's: the same refusal, no throw of another kind.
+  std::string odd = get(d + "/relay.permissions.xml");
+  odd.replace(odd.find("<grant name=\"relay\">"), 20, "<grant name=\"agent-x\">");
+  put(f.permissions, sign_document(odd, ca));
+  EXPECT_EQ(refusal(f), f.permissions + ": its rules are not this antsar's (made by another version?): run antsar "
+                                        "certs again");
 }
 
 TEST(Policy, AnAgentProcessMayWriteOnlyInItsOwnPartition) {
