@@ -445,7 +445,7 @@ bool WorldServer::await_orders(int64_t tick) {
 // sharing agent's deposit when it has peers in range, a catch-up for every
 // newcomer) and sends each agent process one Delivery holding exactly what
 // its agents' radios hear. Lost or late messages are simply not forwarded.
-void WorldServer::forward_pheromones(int64_t tick) {
+bool WorldServer::forward_pheromones(int64_t tick) {
   std::vector<Held> held;
   // The messages this tick must carry: (sender, receiver or kBroadcast).
   std::set<std::pair<int, int>> expected;
@@ -519,12 +519,12 @@ void WorldServer::forward_pheromones(int64_t tick) {
   // In lockstep without reports due, the relay's orders of the tick go
   // inside the deliveries: the agents then need no sample of the relay's.
   std::optional<OrdersSample> carried;
+  bool orders_came = true;
   if (lockstep && !reports_due_) {
-    if (last_orders_.tick == tick || await_orders(tick)) {
+    orders_came = last_orders_.tick == tick || await_orders(tick);
+    if (orders_came) {
       carried.emplace(last_orders_, opt_.run, false);
       ++orders_carried_;
-    } else {
-      orders_missed_ = tick;  // waited the whole deadline: run() does not wait again
     }
   }
   // One Delivery per agent process.
@@ -564,6 +564,7 @@ void WorldServer::forward_pheromones(int64_t tick) {
     medium_out_ += msgs.size();
     ++deliveries_;
   }
+  return orders_came;
 }
 
 void WorldServer::collect_reports() {
@@ -793,8 +794,9 @@ int WorldServer::run() {
         neighbour_sum_ += static_cast<double>(medium_.neighbours(i).size());
         sharing_sum_ += 1;
       }
-    forward_pheromones(tick);  // takes the tick's orders first when it carries them
-    if (last_orders_.tick != tick && (orders_missed_ == tick || !await_orders(tick))) {
+    // Takes the tick's orders first when it carries them.
+    const bool orders_came = forward_pheromones(tick);
+    if (last_orders_.tick != tick && (!orders_came || !await_orders(tick))) {
       if (opt_.clock == Clock::Lockstep) {
         failure_ = "the relay sent no orders for tick " + std::to_string(tick);
         break;

@@ -80,7 +80,9 @@ class WorldServer {
   void publish_tick(int64_t tick, Phase phase, const std::vector<Dir>& done);
   bool await_orders(int64_t tick);
   void collect_reports();
-  void forward_pheromones(int64_t tick);
+  // Forwards the tick's messages; false if it waited for the tick's carried
+  // orders for the whole deadline in vain (run() then does not wait again).
+  bool forward_pheromones(int64_t tick);
   RunResult assemble(int64_t ticks);
   nlohmann::json emulation_figures(int64_t ticks);  // the result's "emulation" object
   void progress(int64_t tick, Phase phase, bool force);
@@ -162,7 +164,6 @@ class WorldServer {
   std::vector<std::unique_ptr<dds::CopiedWriter<antsar_Delivery>>> deliver_;
   uint64_t medium_in_ = 0, medium_out_ = 0, medium_bad_ = 0, deliveries_ = 0;
   uint64_t orders_carried_ = 0;  // ticks whose orders the deliveries carried (no reports due)
-  int64_t orders_missed_ = -1;   // the tick whose carried orders never came within the deadline
   uint64_t medium_missing_ = 0, medium_unexpected_ = 0;  // expected but not there in time / not expected
   double neighbour_sum_ = 0, sharing_sum_ = 0;
   int64_t tick_ = 0;
