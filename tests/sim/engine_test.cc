@@ -15,13 +15,7 @@ namespace {
 using engine_test::expect_valid_route;
 using test::kUMaze;  // S and T two cells apart through a wall: the chain runs the U
 
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + name;
-  FILE* f = std::fopen(path.c_str(), "wb");
-  std::fputs(text.c_str(), f);
-  std::fclose(f);
-  return path;
-}
+using engine_test::write_temp;
 
 TEST(Engine, SameScenarioSameJson) {
   Scenario s;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <string>
 
@@ -12,14 +14,22 @@
 
 namespace antsar::engine_test {
 
-// The U maze (tests/test_mazes.h) written to the test folder as `name`.
-inline std::string umaze_file(const std::string& name) {
+// `text` written to the test folder as `name`, beside and renamed into
+// place: ctest runs each test in a process of its own, two at a time, and
+// a test of the same suite must never read the file while another
+// truncates and rewrites it.
+inline std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = testing::TempDir() + name;
-  FILE* f = std::fopen(path.c_str(), "wb");
-  std::fputs(test::kUMaze, f);
+  const std::string part = path + "." + std::to_string(getpid()) + ".part";
+  FILE* f = std::fopen(part.c_str(), "wb");
+  std::fputs(text.c_str(), f);
   std::fclose(f);
+  std::rename(part.c_str(), path.c_str());
   return path;
 }
+
+// The U maze (tests/test_mazes.h) written to the test folder as `name`.
+inline std::string umaze_file(const std::string& name) { return write_temp(name, test::kUMaze); }
 
 // The U maze with impenetrable walls and 24 agents, seed 1: the chain runs
 // the U in 9 or more hops and about 15 agents are released behind it.
