@@ -136,6 +136,19 @@ std::string config_xml(const ConfigOptions& o) {
     if (at == std::string::npos) throw std::logic_error("antsar cyclonedds.xml lacks the lo interface");
     xml.replace(at, lo.size(), "<NetworkInterface name=\"" + o.interface_name + "\"");
   }
+  if (o.interface_name == "lo" && o.permille_loss == 0) {
+    // Large samples in few datagrams (Cyclone's defaults: 1344-byte
+    // fragments, 14720-byte datagrams). A packed process's Delivery is
+    // large (600 agents, 20 a process: about 270 KB a tick); in 16 KB
+    // fragments Cyclone reassembles a twelfth as many. Measured
+    // (bench-emulation --agents 600 --agents-per-process 20, 4 pairs):
+    // 13.9 -> 15.9 ticks/s. Only on loopback (a datagram this size over
+    // a real network is split into IP fragments, and one lost loses it)
+    // and without loss (a lost fragment is a larger retransmission).
+    const auto at = xml.find("</General>");
+    if (at == std::string::npos) throw std::logic_error("antsar cyclonedds.xml lacks </General>");
+    xml.insert(at, "<MaxMessageSize>64000B</MaxMessageSize><FragmentSize>16000B</FragmentSize>");
+  }
   std::string internal = o.extra_internal_xml;
   if (o.permille_loss > 0)
     internal += "<Test><XmitLossiness>" + std::to_string(o.permille_loss) + "</XmitLossiness></Test>";

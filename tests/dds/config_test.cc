@@ -47,6 +47,16 @@ TEST(DdsConfig, TemplatePinsLoopback) {
   EXPECT_EQ(std::string(config_template()).find("<Tracing>"), std::string::npos);
 }
 
+TEST(DdsConfig, LargeDatagramsOnlyOnLoopbackWithoutLoss) {
+  const std::string big = "<MaxMessageSize>64000B</MaxMessageSize><FragmentSize>16000B</FragmentSize>";
+  EXPECT_NE(config_xml().find(big), std::string::npos);
+  EXPECT_NO_THROW({ Domain d(kDomainBase + 38, config_xml()); });  // Cyclone takes them
+  EXPECT_EQ(config_xml(100).find("FragmentSize"), std::string::npos) << "under loss: Cyclone's defaults";
+  ConfigOptions o;
+  o.interface_name = "veth0";
+  EXPECT_EQ(config_xml(o).find("FragmentSize"), std::string::npos) << "off loopback: Cyclone's defaults";
+}
+
 TEST(DdsConfig, LossElement) {
   const std::string xml = config_xml(100);
   EXPECT_NE(xml.find("<Internal>"), std::string::npos);
