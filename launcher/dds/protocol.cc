@@ -158,14 +158,14 @@ bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, i
   return !m.has_point || (m.point_x >= 0 && m.point_y >= 0 && m.point_x < width && m.point_y < height);
 }
 
-bool valid_pheromone(const antsar_Pheromone& m, int64_t tick, int agents, uint32_t cells) {
-  const uint32_t n = m.cells._length;
-  const bool shape = m.values._length == n &&
+bool valid_pheromone(const antsar_Delivery& d, const antsar_Pheromone& m, int64_t tick, int agents, uint32_t cells) {
+  const uint32_t total = d.cells._length, n = m.count;
+  const bool shape = d.values._length == total && n <= total && m.first <= total - n &&
                      ((m.kind == dds::kPheromoneDeposit && m.receiver == dds::kBroadcast && n == 1) ||
                       (m.kind == dds::kPheromoneCatchUp && m.receiver < agents && n <= cells));
   if (m.tick != tick || m.sender >= agents || !shape) return false;
-  for (uint32_t k = 0; k < n; ++k)
-    if (!valid_entry(PheromoneEntry{m.cells._buffer[k], m.values._buffer[k]}, cells)) return false;
+  for (uint32_t k = m.first; k < m.first + n; ++k)
+    if (!valid_entry(PheromoneEntry{d.cells._buffer[k], d.values._buffer[k]}, cells)) return false;
   return true;
 }
 
@@ -178,24 +178,33 @@ void WireEntries::append(std::span<const PheromoneEntry> e) {
   }
 }
 
-void WireEntries::lend(antsar_Pheromone& m, size_t first, size_t count) const {
-  m.cells._buffer = const_cast<uint32_t*>(cells.data() + first);
-  m.values._buffer = const_cast<float*>(values.data() + first);
-  m.cells._length = m.cells._maximum = m.values._length = m.values._maximum = static_cast<uint32_t>(count);
-  m.cells._release = m.values._release = false;
+size_t WireEntries::append(const antsar_Delivery& d, const antsar_Pheromone& m) {
+  const size_t at = size();
+  cells.insert(cells.end(), d.cells._buffer + m.first, d.cells._buffer + m.first + m.count);
+  values.insert(values.end(), d.values._buffer + m.first, d.values._buffer + m.first + m.count);
+  return at;
 }
 
-std::vector<PheromoneEntry> entries_of(const antsar_Pheromone& m) {
-  std::vector<PheromoneEntry> v(m.cells._length);
-  for (uint32_t k = 0; k < m.cells._length; ++k) v[k] = {m.cells._buffer[k], m.values._buffer[k]};
+size_t WireEntries::append(const WireEntries& from, size_t first, size_t count) {
+  const size_t at = size();
+  cells.resize(at + count);  // from may be this: copy after the resize, from indexes
+  values.resize(at + count);
+  std::copy_n(from.cells.begin() + static_cast<std::ptrdiff_t>(first), count, cells.begin() + static_cast<std::ptrdiff_t>(at));
+  std::copy_n(from.values.begin() + static_cast<std::ptrdiff_t>(first), count, values.begin() + static_cast<std::ptrdiff_t>(at));
+  return at;
+}
+
+void WireEntries::lend(antsar_Delivery& d) const {
+  d.cells._buffer = const_cast<uint32_t*>(cells.data());
+  d.values._buffer = const_cast<float*>(values.data());
+  d.cells._length = d.cells._maximum = d.values._length = d.values._maximum = static_cast<uint32_t>(size());
+  d.cells._release = d.values._release = false;
+}
+
+std::vector<PheromoneEntry> entries_of(const antsar_Delivery& d, const antsar_Pheromone& m) {
+  std::vector<PheromoneEntry> v(m.count);
+  for (uint32_t k = 0; k < m.count; ++k) v[k] = {d.cells._buffer[m.first + k], d.values._buffer[m.first + k]};
   return v;
-}
-
-WireEntries wire_entries_of(const antsar_Pheromone& m) {
-  WireEntries w;
-  w.cells = dds::to_vector(m.cells);
-  w.values = dds::to_vector(m.values);
-  return w;
 }
 
 bool home_reports_due(const antsar_WorldTick& t) {

@@ -139,12 +139,13 @@ bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, i
 // any) on the grid. Anything else is dropped and counted.
 bool valid_rejoin(const antsar_Rejoin& r, uint64_t run, int first, int count, int width, int height);
 
-// Whether one pheromone message is whole and well-formed for tick `tick`
-// of a team of `agents` on a grid of `cells` cells: a deposit (one entry,
-// to everyone) or a catch-up (to one agent), from an agent of the team,
-// each entry on the grid with a finite value >= 0. The medium and the
-// agents drop, and count, every message that is not.
-bool valid_pheromone(const antsar_Pheromone& m, int64_t tick, int agents, uint32_t cells);
+// Whether one pheromone message of Delivery d is whole and well-formed for
+// tick `tick` of a team of `agents` on a grid of `cells` cells: a deposit
+// (one entry, to everyone) or a catch-up (to one agent), from an agent of
+// the team, its entries within d's two arrays (of one length), each on the
+// grid with a finite value >= 0. The medium and the agents drop, and count,
+// every message that is not.
+bool valid_pheromone(const antsar_Delivery& d, const antsar_Pheromone& m, int64_t tick, int agents, uint32_t cells);
 
 // Whether the agents send HomeReports after the exchange of tick t: when the
 // relay's mission will ask (Mission::wants_reports), as the tick shows it:
@@ -176,26 +177,39 @@ class ReportTable : public AgentReports {
 };
 std::vector<uint16_t> to_u16(const std::vector<int>& v);
 
-// A pheromone message's entries as the wire holds them: two arrays of one
-// length (Pheromone.cells, Pheromone.values).
+// Pheromone messages' entries as the wire holds them: two arrays of one
+// length (Delivery.cells, Delivery.values), each message a range of them
+// (Pheromone.first, Pheromone.count).
 struct WireEntries {
   std::vector<uint32_t> cells;
   std::vector<float> values;
   WireEntries() = default;
   explicit WireEntries(std::span<const PheromoneEntry> e) { append(e); }
   void append(std::span<const PheromoneEntry> e);
+  // Appends message m's entries of delivery d (after valid_pheromone());
+  // returns where they start here.
+  size_t append(const antsar_Delivery& d, const antsar_Pheromone& m);
+  // Appends entries first .. first + count - 1 of another (or of this);
+  // returns where they start here.
+  size_t append(const WireEntries& from, size_t first, size_t count);
+  void clear() {
+    cells.clear();
+    values.clear();
+  }
   size_t size() const { return cells.size(); }
-  // Points m at entries first .. first + count - 1 (no copy: valid while
-  // this lives unchanged; write() serialises at once).
-  void lend(antsar_Pheromone& m, size_t first, size_t count) const;
-  void lend(antsar_Pheromone& m) const { lend(m, 0, size()); }
+  // Points d's arrays at these entries (no copy: valid while this lives
+  // unchanged; write() serialises at once).
+  void lend(antsar_Delivery& d) const;
 };
-// How many entries m has: valid_pheromone() holds both arrays to one length.
-inline uint32_t entry_count(const antsar_Pheromone& m) { return m.cells._length; }
-// m's entries, copied (after valid_pheromone()).
-std::vector<PheromoneEntry> entries_of(const antsar_Pheromone& m);
-// m's entries, owned in wire form (after valid_pheromone()).
-WireEntries wire_entries_of(const antsar_Pheromone& m);
+// Makes m the range first .. first + count - 1 of its delivery's entries.
+inline void set_range(antsar_Pheromone& m, size_t first, size_t count) {
+  m.first = static_cast<uint32_t>(first);
+  m.count = static_cast<uint32_t>(count);
+}
+// How many entries m has.
+inline uint32_t entry_count(const antsar_Pheromone& m) { return m.count; }
+// m's entries in d, copied (after valid_pheromone()).
+std::vector<PheromoneEntry> entries_of(const antsar_Delivery& d, const antsar_Pheromone& m);
 
 using Clk = std::chrono::steady_clock;
 inline Clk::time_point after_ms(int ms) { return Clk::now() + std::chrono::milliseconds(ms); }

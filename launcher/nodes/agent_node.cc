@@ -104,7 +104,8 @@ void AgentNode::take_pheromones() {
     // sequence longer than the map) drops it, counted and logged.
     bool ok = d.run == opt_.run && d.first == first_ && d.tick >= 1 && d.tick <= tick_ + 1 &&
               d.messages._length <= static_cast<uint32_t>(4 * s_.agents * count_ + 16);
-    for (const antsar_Pheromone& m : dds::view(d.messages)) ok = ok && emu::valid_pheromone(m, d.tick, s_.agents, static_cast<uint32_t>(width_ * height_));
+    for (const antsar_Pheromone& m : dds::view(d.messages))
+      ok = ok && emu::valid_pheromone(d, m, d.tick, s_.agents, static_cast<uint32_t>(width_ * height_));
     if (!ok) {
       ++rejected_;
       spdlog::warn("agents {}+: dropped a malformed delivery (tick {}, {} messages)", first_, d.tick,
@@ -112,7 +113,7 @@ void AgentNode::take_pheromones() {
       return;
     }
     delivered_.insert(d.tick);
-    for (const antsar_Pheromone& m : dds::view(d.messages)) take_one(m);
+    for (const antsar_Pheromone& m : dds::view(d.messages)) take_one(d, m);
     // The relay's orders of the tick, carried by the world (no reports due).
     if (d.orders._length == 1) {
       if (d.orders._buffer[0].tick == d.tick) take_orders(d.orders._buffer[0]);
@@ -121,7 +122,7 @@ void AgentNode::take_pheromones() {
   });
 }
 
-void AgentNode::take_one(const antsar_Pheromone& m) {
+void AgentNode::take_one(const antsar_Delivery& d, const antsar_Pheromone& m) {
   ++samples_in_;
   if (m.receiver != dds::kBroadcast && !hosts(m.receiver)) return;  // someone else's catch-up
   if (m.tick < tick_ || m.tick <= heard_until_) {
@@ -129,7 +130,7 @@ void AgentNode::take_one(const antsar_Pheromone& m) {
     ++late_;
     return;
   }
-  inbox_[m.tick].push_back(Inbound{m.sender, m.receiver, m.kind, m.tick, entries_of(m)});
+  inbox_[m.tick].push_back(Inbound{m.sender, m.receiver, m.kind, m.tick, entries_of(d, m)});
 }
 
 void AgentNode::DdsRadio::begin(uint32_t tick) {
@@ -163,8 +164,7 @@ void AgentNode::DdsRadio::send(AgentController& a) {
 // Every message of this tick in one sample (a packet, not one per message).
 void AgentNode::DdsRadio::write() {
   if (out_.empty()) return;
-  wire_.cells.clear();
-  wire_.values.clear();
+  wire_.clear();
   wire_.append(entries_);  // the same indexes as entries_
   std::vector<antsar_Pheromone> msgs(out_.size());
   for (size_t k = 0; k < out_.size(); ++k) {
@@ -173,13 +173,14 @@ void AgentNode::DdsRadio::write() {
     m.tick = static_cast<int32_t>(tick_);
     m.receiver = out_[k].receiver;
     m.kind = out_[k].kind;
-    wire_.lend(m, out_[k].first, out_[k].count);
+    set_range(m, out_[k].first, out_[k].count);
   }
   antsar_Delivery d{};
   d.run = node_.opt_.run;
   d.tick = static_cast<int32_t>(tick_);
   d.first = static_cast<uint16_t>(node_.first_);
   dds::borrow(d.messages, msgs);
+  wire_.lend(d);
   node_.pher_out_.write(d);
 }
 

@@ -150,7 +150,7 @@ class AgentNode {
   void rejoin_at(int64_t tick);
   void receive_pheromones(int64_t tick);
   void take_pheromones();
-  void take_one(const antsar_Pheromone& m);
+  void take_one(const antsar_Delivery& d, const antsar_Pheromone& m);
   void merge_delayed(int64_t tick, bool all);
   // Queues a valid Orders sample (the relay's, or carried in a delivery)
   // not applied yet; counts an invalid one.

@@ -441,46 +441,94 @@ bool WorldServer::await_orders(int64_t tick) {
   }
 }
 
+void WorldServer::Expected::reset(const Medium& medium, const std::vector<char>& sharing) {
+  const size_t n = sharing.size();
+  deposit_.assign(n, kNo);
+  begin_.assign(n + 1, 0);
+  for (size_t i = 0; i < n; ++i) begin_[i + 1] = begin_[i] + medium.newcomers(static_cast<int>(i)).size();
+  catch_up_.assign(begin_[n], kNo);
+  unexpected_.clear();
+  missing_ = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!sharing[i]) continue;
+    if (!medium.neighbours(static_cast<int>(i)).empty()) {
+      deposit_[i] = kWanted;
+      ++missing_;
+    }
+    std::fill(catch_up_.begin() + static_cast<std::ptrdiff_t>(begin_[i]),
+              catch_up_.begin() + static_cast<std::ptrdiff_t>(begin_[i + 1]), kWanted);
+    missing_ += begin_[i + 1] - begin_[i];
+  }
+}
+
+bool WorldServer::Expected::arrived(int sender, int receiver, bool deposit, const Medium& medium) {
+  uint8_t* state = nullptr;
+  if (deposit) {
+    state = &deposit_[sender];
+  } else {
+    const auto from = medium.newcomers(sender);
+    const auto at = std::lower_bound(from.begin(), from.end(), receiver);
+    if (at != from.end() && *at == receiver) state = &catch_up_[begin_[sender] + static_cast<size_t>(at - from.begin())];
+  }
+  if (state && *state == kWanted) {
+    *state = kHere;
+    --missing_;
+    return true;
+  }
+  if (state && *state == kHere) return true;  // a duplicate of a message it expected
+  return !unexpected_.insert({sender, deposit ? dds::kBroadcast : receiver}).second;  // counted once
+}
+
+void WorldServer::Expected::give_up(int sender) {
+  const auto drop = [&](uint8_t& s) {
+    if (s != kWanted) return;
+    s = kNo;
+    --missing_;
+  };
+  drop(deposit_[sender]);
+  for (size_t k = begin_[sender]; k < begin_[sender + 1]; ++k) drop(catch_up_[k]);
+}
+
+std::pair<int, int> WorldServer::Expected::first_missing(const Medium& medium) const {
+  for (size_t i = 0; i < deposit_.size(); ++i) {
+    const auto to = medium.newcomers(static_cast<int>(i));
+    for (size_t k = 0; k < to.size(); ++k)
+      if (catch_up_[begin_[i] + k] == kWanted) return {static_cast<int>(i), to[k]};
+    if (deposit_[i] == kWanted) return {static_cast<int>(i), dds::kBroadcast};
+  }
+  return {-1, -1};
+}
+
 // The radio medium over DDS: gathers this tick's pheromone messages (every
 // sharing agent's deposit when it has peers in range, a catch-up for every
 // newcomer) and sends each agent process one Delivery holding exactly what
 // its agents' radios hear. Lost or late messages are simply not forwarded.
 bool WorldServer::forward_pheromones(int64_t tick) {
-  std::vector<Held> held;
-  // The messages this tick must carry: (sender, receiver or kBroadcast).
-  std::set<std::pair<int, int>> expected;
-  for (int i = 0; i < n(); ++i) {
-    if (!shares(s_.sharing, alive_[i], states_[i])) continue;
-    if (!medium_.neighbours(i).empty()) expected.insert({i, dds::kBroadcast});
-    for (int j : medium_.newcomers(i)) expected.insert({i, j});
-  }
-  std::vector<std::vector<int>> deposits(n());  // sender -> its deposits in held (copies too)
-  std::map<std::pair<int, int>, int> catch_up;  // (sender, receiver) -> index in held
+  held_.clear();
+  held_entries_.clear();
+  std::vector<char> sharing(n());
+  for (int i = 0; i < n(); ++i) sharing[i] = shares(s_.sharing, alive_[i], states_[i]);
+  expected_.reset(medium_, sharing);
   const bool lockstep = opt_.clock == Clock::Lockstep;
   const auto started = Clk::now();
   const auto deadline = after_ms(lockstep ? opt_.timeout_ms : std::max(1, opt_.tick_ms / 2));
   const uint32_t cells = static_cast<uint32_t>(grid_.size());
   // One pheromone message the medium was sent: judged, held for forwarding
   // (duplicates too) and struck off what the tick expects.
-  const auto take_pheromone = [&](const antsar_Pheromone& m) {
+  const auto take_pheromone = [&](const antsar_Delivery& d, const antsar_Pheromone& m) {
     ++medium_in_;
-    const bool ok = emu::valid_pheromone(m, tick, n(), cells);
-    if (!ok) {
+    if (!emu::valid_pheromone(d, m, tick, n(), cells)) {
       if (++medium_bad_ <= 10)
         spdlog::warn("antsar-world: medium dropped a malformed pheromone sample (sender {}, tick {}, {} entries)",
-                     m.sender, m.tick, m.cells._length);
+                     m.sender, m.tick, m.count);
       return;
     }
-    Held h{m.sender, m.receiver, m.kind, wire_entries_of(m)};
-    const bool first = m.kind == dds::kPheromoneDeposit ? deposits[m.sender].empty()
-                                                        : !catch_up.count({m.sender, m.receiver});
-    if (m.kind == dds::kPheromoneDeposit) deposits[m.sender].push_back(static_cast<int>(held.size()));
-    else if (first) catch_up[{m.sender, m.receiver}] = static_cast<int>(held.size());
-    if (expected.erase({m.sender, m.kind == dds::kPheromoneDeposit ? dds::kBroadcast : m.receiver}) == 0 && first)
-      ++medium_unexpected_;
-    held.push_back(std::move(h));  // duplicates are forwarded too
+    const bool deposit = m.kind == dds::kPheromoneDeposit;
+    if (!expected_.arrived(m.sender, m.receiver, deposit, medium_)) ++medium_unexpected_;
+    const size_t at = held_entries_.append(d, m);
+    held_.push_back({m.sender, m.receiver, m.kind, static_cast<uint32_t>(at), m.count});  // duplicates are forwarded too
   };
-  while (!expected.empty()) {
+  while (expected_.missing() > 0) {
     pher_in_.take([&](const antsar_Delivery& d, const dds::SampleInfo& info) {
       // One sample per agent process and tick, holding its agents' messages:
       // a batch from a process that may not send for those agents is
@@ -500,21 +548,22 @@ bool WorldServer::forward_pheromones(int64_t tick) {
                        "messages)", d.first, d.messages._length);
         return;
       }
-      for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(m);
+      for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(d, m);
     });
-    if (expected.empty() || Clk::now() > deadline) break;
+    if (expected_.missing() == 0 || Clk::now() > deadline) break;
     pher_in_.wait_until(std::min(deadline, after_ms(50)));
     poll_status();
     // A sender whose liveliness is gone sends nothing more: stop waiting.
     if (Clk::now() - started > std::chrono::milliseconds(static_cast<int>(kSilenceMs)))
-      std::erase_if(expected,
-                    [&](const std::pair<int, int>& k) { return suspect_[k.first] || gone_[k.first] || !alive_[k.first]; });
+      for (int i = 0; i < n(); ++i)
+        if (suspect_[i] || gone_[i] || !alive_[i]) expected_.give_up(i);
     watch_parent(opt_.parent_pid);
   }
-  if (!expected.empty()) {
-    medium_missing_ += expected.size();
+  if (expected_.missing() > 0) {
+    medium_missing_ += expected_.missing();
+    const auto [from, to] = expected_.first_missing(medium_);
     spdlog::warn("antsar-world: medium forwards tick {} without {} message(s) (first: from {} to {})", tick,
-                 expected.size(), expected.begin()->first, expected.begin()->second);
+                 expected_.missing(), from, to);
   }
   // In lockstep without reports due, the relay's orders of the tick go
   // inside the deliveries: the agents then need no sample of the relay's.
@@ -527,27 +576,27 @@ bool WorldServer::forward_pheromones(int64_t tick) {
       ++orders_carried_;
     }
   }
-  // One Delivery per agent process.
+  // One Delivery per agent process: the deposits of the senders its agents
+  // hear, and the catch-ups addressed to its agents.
   const int per = out_.per_process;
-  std::vector<char> wanted(held.size());
+  std::vector<char> heard(n());
+  std::vector<antsar_Pheromone> msgs;
   for (size_t p = 0; p < deliver_.size(); ++p) {
     const int first = static_cast<int>(p) * per, last = std::min(n(), first + per);
-    std::fill(wanted.begin(), wanted.end(), 0);
-    for (int r = first; r < last; ++r) {
-      for (int s : medium_.neighbours(r))
-        for (int k : deposits[s]) wanted[k] = 1;
-    }
-    std::vector<antsar_Pheromone> msgs;
-    for (size_t k = 0; k < held.size(); ++k) {
-      const Held& h = held[k];
-      if (h.kind == dds::kPheromoneCatchUp && h.receiver >= first && h.receiver < last) wanted[k] = 1;
-      if (!wanted[k]) continue;
+    std::fill(heard.begin(), heard.end(), 0);
+    for (int r = first; r < last; ++r)
+      for (int s : medium_.neighbours(r)) heard[s] = 1;
+    msgs.clear();
+    out_entries_.clear();
+    for (const Held& h : held_) {
+      const bool wanted = h.kind == dds::kPheromoneCatchUp ? h.receiver >= first && h.receiver < last : heard[h.sender];
+      if (!wanted) continue;
       antsar_Pheromone m{};
       m.sender = h.sender;
       m.tick = static_cast<int32_t>(tick);
       m.receiver = h.receiver;
       m.kind = h.kind;
-      h.entries.lend(m);
+      set_range(m, out_entries_.append(held_entries_, h.first, h.count), h.count);
       msgs.push_back(m);
     }
     antsar_Delivery d{};
@@ -555,6 +604,7 @@ bool WorldServer::forward_pheromones(int64_t tick) {
     d.tick = static_cast<int32_t>(tick);
     d.first = static_cast<uint16_t>(first);
     dds::borrow(d.messages, msgs);
+    out_entries_.lend(d);
     if (carried) {
       d.orders._buffer = const_cast<antsar_Orders*>(&carried->sample());
       d.orders._length = d.orders._maximum = 1;

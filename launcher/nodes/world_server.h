@@ -13,7 +13,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "launcher/dds/dds.h"
@@ -58,11 +60,38 @@ class WorldServer {
   int run();
 
  private:
-  // A pheromone message held by the medium between receipt and forwarding.
+  // A pheromone message held by the medium between receipt and forwarding:
+  // its entries are held_entries_[first .. first + count).
   struct Held {
     uint16_t sender, receiver;
     uint8_t kind;
-    WireEntries entries;
+    uint32_t first, count;
+  };
+  // What one tick's exchange must carry, in flat lists (a std::set and a
+  // std::map of pairs cost a tenth of a packed run's medium): per sender
+  // its deposit, and a catch-up for each of its newcomers in the medium's
+  // (ascending) order.
+  class Expected {
+   public:
+    enum State : uint8_t { kNo, kWanted, kHere };
+    // Every sharing agent's deposit if it has peers in range, and its
+    // catch-ups; for agents that do not share, nothing.
+    void reset(const Medium& medium, const std::vector<char>& sharing);
+    // Strikes the message off; false if the tick did not expect it (or it
+    // was given up), counted once per message.
+    bool arrived(int sender, int receiver, bool deposit, const Medium& medium);
+    // Gives up on everything still wanted from the sender.
+    void give_up(int sender);
+    size_t missing() const { return missing_; }
+    // The first message still missing, as (sender, receiver or kBroadcast).
+    std::pair<int, int> first_missing(const Medium& medium) const;
+
+   private:
+    std::vector<uint8_t> deposit_;
+    std::vector<size_t> begin_;     // sender i's catch-ups: catch_up_[begin_[i] .. begin_[i + 1])
+    std::vector<uint8_t> catch_up_;
+    std::set<std::pair<int, int>> unexpected_;  // seen, not expected: each counted once
+    size_t missing_ = 0;
   };
 
   struct Report {
@@ -165,6 +194,11 @@ class WorldServer {
   uint64_t medium_in_ = 0, medium_out_ = 0, medium_bad_ = 0, deliveries_ = 0;
   uint64_t orders_carried_ = 0;  // ticks whose orders the deliveries carried (no reports due)
   uint64_t medium_missing_ = 0, medium_unexpected_ = 0;  // expected but not there in time / not expected
+  // Reused from tick to tick: the messages the medium holds, their entries,
+  // one delivery's entries, and what the tick expects.
+  std::vector<Held> held_;
+  WireEntries held_entries_, out_entries_;
+  Expected expected_;
   double neighbour_sum_ = 0, sharing_sum_ = 0;
   int64_t tick_ = 0;
   OrdersMsg last_orders_;

@@ -93,6 +93,11 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
     }
     for (int32_t tick : seen) {
       ++ticks_seen;
+      // A message and the entries its delivery carries (all of them its own).
+      struct Msg {
+        antsar_Pheromone m;
+        const emu::WireEntries* e;
+      };
       auto msg = [&](uint16_t sender, int32_t at, uint16_t receiver, uint8_t kind,
                      const emu::WireEntries& e) {
         antsar_Pheromone m{};
@@ -100,34 +105,49 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
         m.tick = at;
         m.receiver = receiver;
         m.kind = kind;
-        e.lend(m);
-        return m;
+        emu::set_range(m, 0, e.size());
+        return Msg{m, &e};
       };
       // To the medium, each in a batch of its sender's process: unknown
       // sender, a tick from the future, an oversized sequence, a cell
       // outside the map, a NaN value, a bad kind; and a batch of agent 5's
       // message from agent 0's process.
-      for (const antsar_Pheromone& m :
+      for (const Msg& x :
            {msg(9999, tick, dds::kBroadcast, 0, fine), msg(0, tick + 1000, dds::kBroadcast, 0, fine),
             msg(1, tick, 2, 1, huge), msg(2, tick, dds::kBroadcast, 0, bad_cell),
             msg(3, tick, 0, 1, nan_value), msg(4, tick, 0, 7, fine), msg(5, tick, dds::kBroadcast, 0, fine)}) {
-        std::vector<antsar_Pheromone> one = {m};
+        std::vector<antsar_Pheromone> one = {x.m};
         antsar_Delivery d{};
         d.run = run;
         d.tick = tick;
-        d.first = m.sender == 5 ? 0 : m.sender;
+        d.first = x.m.sender == 5 ? 0 : x.m.sender;
         dds::borrow(d.messages, one);
+        x.e->lend(d);
         to_medium.at(d.first).write(d);
+      }
+      // A message whose range runs past its delivery's entries.
+      {
+        Msg x = msg(1, tick, 2, 1, fine);
+        emu::set_range(x.m, 0, 2);
+        std::vector<antsar_Pheromone> one = {x.m};
+        antsar_Delivery d{};
+        d.run = run;
+        d.tick = tick;
+        d.first = 1;
+        dds::borrow(d.messages, one);
+        fine.lend(d);
+        to_medium.at(1).write(d);
       }
       // Straight to agent processes: deliveries with the same faults inside,
       // a wrong first id, and a tick from the future.
-      for (const antsar_Pheromone& m : {msg(9999, tick, dds::kBroadcast, 0, fine), msg(1, tick, 0, 1, bad_cell)}) {
-        std::vector<antsar_Pheromone> one = {m};
+      for (const Msg& x : {msg(9999, tick, dds::kBroadcast, 0, fine), msg(1, tick, 0, 1, bad_cell)}) {
+        std::vector<antsar_Pheromone> one = {x.m};
         antsar_Delivery d{};
         d.run = run;
         d.tick = tick;
         d.first = 0;
         dds::borrow(d.messages, one);
+        x.e->lend(d);
         to_a0.write(d);
       }
       antsar_Delivery wrong_first{};

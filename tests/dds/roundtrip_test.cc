@@ -111,11 +111,12 @@ TEST(DdsRoundTrip, PheromoneBatchIgnoresOwnParticipant) {
   batch[0].tick = 3;
   batch[0].receiver = kBroadcast;
   batch[0].kind = kPheromoneCatchUp;
-  e.lend(batch[0]);
+  emu::set_range(batch[0], 0, e.size());
   antsar_Delivery s{};
   s.tick = 3;
   s.first = 9;
   borrow(s.messages, batch);
+  e.lend(s);
   w.write(s);
 
   EXPECT_TRUE(take_until<antsar_Delivery>(other, 5000ms, [](const antsar_Delivery& d, const SampleInfo&) {
@@ -127,7 +128,7 @@ TEST(DdsRoundTrip, PheromoneBatchIgnoresOwnParticipant) {
     EXPECT_EQ(x.tick, 3);
     EXPECT_EQ(x.receiver, 0xFFFF);
     EXPECT_EQ(x.kind, 1);
-    const std::vector<antsar::PheromoneEntry> v = emu::entries_of(x);
+    const std::vector<antsar::PheromoneEntry> v = emu::entries_of(d, x);
     EXPECT_EQ(v.size(), 2u);
     if (v.size() == 2) {
       EXPECT_EQ(v[0].cell, 17u);

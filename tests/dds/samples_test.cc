@@ -16,61 +16,77 @@ namespace {
 constexpr int kAgents = 10, kW = 8, kH = 6;
 constexpr uint32_t kCells = kW * kH;
 
-TEST(PheromoneSample, DepositsAndCatchUpsOfTheTeamOnTheGridPass) {
-  const WireEntries one(std::vector<PheromoneEntry>{{5, 2.0f}}), many(std::vector<PheromoneEntry>{{0, 1.0f}, {kCells - 1, 3.0f}});
+// One pheromone message and the delivery whose two arrays hold its entries
+// (after `before` other entries).
+struct OneMessage {
+  WireEntries e;
+  antsar_Delivery d{};
   antsar_Pheromone m{};
-  m.sender = 3;
-  m.tick = 7;
-  m.receiver = dds::kBroadcast;
-  m.kind = dds::kPheromoneDeposit;
-  one.lend(m);
-  EXPECT_TRUE(valid_pheromone(m, 7, kAgents, kCells));
-  m.kind = dds::kPheromoneCatchUp;
-  m.receiver = 9;
-  many.lend(m);
-  EXPECT_TRUE(valid_pheromone(m, 7, kAgents, kCells));
+  OneMessage(const std::vector<PheromoneEntry>& entries, int sender, int receiver, uint8_t kind,
+             const std::vector<PheromoneEntry>& before = {})
+      : e(before) {
+    e.append(entries);
+    e.lend(d);
+    m.sender = static_cast<uint16_t>(sender);
+    m.tick = 7;
+    m.receiver = static_cast<uint16_t>(receiver);
+    m.kind = kind;
+    set_range(m, before.size(), entries.size());
+  }
+  bool valid(int64_t tick = 7) const { return valid_pheromone(d, m, tick, kAgents, kCells); }
+};
+
+TEST(PheromoneSample, DepositsAndCatchUpsOfTheTeamOnTheGridPass) {
+  EXPECT_TRUE(OneMessage({{5, 2.0f}}, 3, dds::kBroadcast, dds::kPheromoneDeposit).valid());
+  EXPECT_TRUE(OneMessage({{0, 1.0f}, {kCells - 1, 3.0f}}, 3, 9, dds::kPheromoneCatchUp).valid());
+  // A message's entries are its range of the delivery's arrays.
+  const OneMessage later({{4, 1.5f}, {6, 2.5f}}, 3, 9, dds::kPheromoneCatchUp, {{1, 9.0f}, {2, 9.0f}, {3, 9.0f}});
+  ASSERT_TRUE(later.valid());
+  EXPECT_EQ(entries_of(later.d, later.m), (std::vector<PheromoneEntry>{{4, 1.5f}, {6, 2.5f}}));
 }
 
 TEST(PheromoneSample, EachMalformedFieldIsRefused) {
-  const WireEntries e(std::vector<PheromoneEntry>{{5, 2.0f}});
-  const auto base = [&] {
-    antsar_Pheromone m{};
-    m.sender = 3;
-    m.tick = 7;
-    m.receiver = 4;
-    m.kind = dds::kPheromoneCatchUp;
-    e.lend(m);
-    return m;
-  };
-  ASSERT_TRUE(valid_pheromone(base(), 7, kAgents, kCells));
-  EXPECT_FALSE(valid_pheromone(base(), 8, kAgents, kCells)) << "another tick";
-  auto m = base();
-  m.sender = kAgents;
-  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "sender outside the team";
-  m = base();
-  m.receiver = kAgents;
-  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "catch-up to no agent";
-  m = base();
-  m.kind = 2;
-  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "unknown kind";
-  m = base();
-  m.values._length = 0;
-  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "a cell without its value";
-  m = base();
-  m.kind = dds::kPheromoneDeposit;
-  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "a deposit to one agent";
-  const WireEntries two(std::vector<PheromoneEntry>{{1, 1.0f}, {2, 1.0f}});
-  m.receiver = dds::kBroadcast;
-  two.lend(m);
-  EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "a deposit of two cells";
+  const auto base = [] { return OneMessage({{5, 2.0f}}, 3, 4, dds::kPheromoneCatchUp); };
+  ASSERT_TRUE(base().valid());
+  EXPECT_FALSE(base().valid(8)) << "another tick";
+  auto x = base();
+  x.m.sender = kAgents;
+  EXPECT_FALSE(x.valid()) << "sender outside the team";
+  x = base();
+  x.m.receiver = kAgents;
+  EXPECT_FALSE(x.valid()) << "catch-up to no agent";
+  x = base();
+  x.m.kind = 2;
+  EXPECT_FALSE(x.valid()) << "unknown kind";
+  x = base();
+  x.d.values._length = 0;
+  EXPECT_FALSE(x.valid()) << "a cell without its value";
+  x = base();
+  x.m.kind = dds::kPheromoneDeposit;
+  EXPECT_FALSE(x.valid()) << "a deposit to one agent";
+  EXPECT_FALSE(OneMessage({{1, 1.0f}, {2, 1.0f}}, 3, dds::kBroadcast, dds::kPheromoneDeposit).valid())
+      << "a deposit of two cells";
   for (const PheromoneEntry bad : {PheromoneEntry{kCells, 1.0f}, PheromoneEntry{1, -1.0f},
                                    PheromoneEntry{1, std::numeric_limits<float>::infinity()},
-                                   PheromoneEntry{1, std::nanf("")}}) {
-    const WireEntries v(std::vector<PheromoneEntry>{{0, 1.0f}, bad});
-    m = base();
-    v.lend(m);
-    EXPECT_FALSE(valid_pheromone(m, 7, kAgents, kCells)) << "entry cell " << bad.cell << " value " << bad.value;
-  }
+                                   PheromoneEntry{1, std::nanf("")}})
+    EXPECT_FALSE(OneMessage({{0, 1.0f}, bad}, 3, 4, dds::kPheromoneCatchUp).valid())
+        << "entry cell " << bad.cell << " value " << bad.value;
+}
+
+TEST(PheromoneSample, ARangeOffTheDeliverysArraysIsRefused) {
+  const std::vector<PheromoneEntry> two{{1, 1.0f}, {2, 1.0f}};
+  auto x = OneMessage(two, 3, 4, dds::kPheromoneCatchUp);
+  ASSERT_TRUE(x.valid());
+  set_range(x.m, 1, 2);
+  EXPECT_FALSE(x.valid()) << "one past the end";
+  set_range(x.m, 3, 0);
+  EXPECT_FALSE(x.valid()) << "an empty range past the end";
+  set_range(x.m, 0xFFFFFFFFu, 2);
+  EXPECT_FALSE(x.valid()) << "a start that wraps around";
+  set_range(x.m, 1, 0xFFFFFFFFu);
+  EXPECT_FALSE(x.valid()) << "a count that wraps around";
+  set_range(x.m, 2, 0);
+  EXPECT_TRUE(x.valid()) << "an empty catch-up at the end";
 }
 
 struct OrdersFields {

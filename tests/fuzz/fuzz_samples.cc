@@ -33,19 +33,25 @@ void pheromone(FuzzedDataProvider& in, int agents, int cells) {
   m.receiver = in.ConsumeBool() ? dds::kBroadcast : in.ConsumeIntegral<uint16_t>();
   m.kind = in.ConsumeIntegralInRange<uint8_t>(0, 2);
   m.tick = in.ConsumeIntegralInRange<int32_t>(0, 2);
-  // Two arrays of their own lengths: the check must refuse unequal ones.
+  // The delivery's two arrays, of their own lengths (the check must refuse
+  // unequal ones), and the message's range of them, mostly within.
+  antsar_Delivery d{};
   std::vector<uint32_t> c(in.ConsumeIntegralInRange<size_t>(0, 16));
   for (auto& x : c) x = in.ConsumeBool() ? in.ConsumeIntegralInRange<uint32_t>(0, cells) : in.ConsumeIntegral<uint32_t>();
   std::vector<float> v(in.ConsumeBool() ? c.size() : in.ConsumeIntegralInRange<size_t>(0, 16));
   for (auto& x : v) x = in.ConsumeFloatingPoint<float>();
-  dds::borrow(m.cells, c);
-  dds::borrow(m.values, v);
-  if (!emu::valid_pheromone(m, 1, agents, static_cast<uint32_t>(cells))) return;
+  dds::borrow(d.cells, c);
+  dds::borrow(d.values, v);
+  const bool within = in.ConsumeBool();
+  m.first = within ? in.ConsumeIntegralInRange<uint32_t>(0, static_cast<uint32_t>(c.size())) : in.ConsumeIntegral<uint32_t>();
+  m.count = within ? in.ConsumeIntegralInRange<uint32_t>(0, static_cast<uint32_t>(c.size()) - std::min<uint32_t>(m.first, static_cast<uint32_t>(c.size())))
+                   : in.ConsumeIntegral<uint32_t>();
+  if (!emu::valid_pheromone(d, m, 1, agents, static_cast<uint32_t>(cells))) return;
   std::vector<float> map(cells, 0.0f);
   std::vector<int> heard(agents, 0);
   ++heard.at(m.sender);
   if (m.kind == dds::kPheromoneCatchUp) ++heard.at(m.receiver);
-  for (const PheromoneEntry& x : emu::entries_of(m)) {
+  for (const PheromoneEntry& x : emu::entries_of(d, m)) {  // ASan: a range off the arrays
     if (!(x.value >= 0.0f) || std::isinf(x.value)) std::abort();
     map[x.cell] = std::max(map[x.cell], x.value);  // ASan: a cell off the grid
   }

@@ -213,11 +213,12 @@ int main(int argc, char** argv) {
       batch[0].sender = static_cast<uint16_t>(as_first);
       batch[0].tick = tick;
       batch[0].receiver = dds::kBroadcast;
-      entries.lend(batch[0]);
+      emu::set_range(batch[0], 0, entries.size());
       antsar_Delivery d{};
       d.tick = tick;
       d.first = static_cast<uint16_t>(as_first);
       dds::borrow(d.messages, batch);
+      entries.lend(d);
       flood.write(d);
       flooded_matched += heard;
     }
