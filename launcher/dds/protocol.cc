@@ -1,6 +1,7 @@
 #include "launcher/dds/protocol.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 namespace antsar::emu {
@@ -178,19 +179,20 @@ void WireEntries::append(std::span<const PheromoneEntry> e) {
   }
 }
 
-size_t WireEntries::append(const antsar_Delivery& d, const antsar_Pheromone& m) {
+size_t WireEntries::append_all(const antsar_Delivery& d) {
   const size_t at = size();
-  cells.insert(cells.end(), d.cells._buffer + m.first, d.cells._buffer + m.first + m.count);
-  values.insert(values.end(), d.values._buffer + m.first, d.values._buffer + m.first + m.count);
+  if (d.cells._length != d.values._length) return at;
+  cells.insert(cells.end(), d.cells._buffer, d.cells._buffer + d.cells._length);
+  values.insert(values.end(), d.values._buffer, d.values._buffer + d.values._length);
   return at;
 }
 
 size_t WireEntries::append(const WireEntries& from, size_t first, size_t count) {
+  assert(&from != this);
   const size_t at = size();
-  cells.resize(at + count);  // from may be this: copy after the resize, from indexes
-  values.resize(at + count);
-  std::copy_n(from.cells.begin() + static_cast<std::ptrdiff_t>(first), count, cells.begin() + static_cast<std::ptrdiff_t>(at));
-  std::copy_n(from.values.begin() + static_cast<std::ptrdiff_t>(first), count, values.begin() + static_cast<std::ptrdiff_t>(at));
+  const auto f = static_cast<std::ptrdiff_t>(first), n = static_cast<std::ptrdiff_t>(count);
+  cells.insert(cells.end(), from.cells.begin() + f, from.cells.begin() + f + n);
+  values.insert(values.end(), from.values.begin() + f, from.values.begin() + f + n);
   return at;
 }
 

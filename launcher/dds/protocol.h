@@ -186,11 +186,12 @@ struct WireEntries {
   WireEntries() = default;
   explicit WireEntries(std::span<const PheromoneEntry> e) { append(e); }
   void append(std::span<const PheromoneEntry> e);
-  // Appends message m's entries of delivery d (after valid_pheromone());
-  // returns where they start here.
-  size_t append(const antsar_Delivery& d, const antsar_Pheromone& m);
-  // Appends entries first .. first + count - 1 of another (or of this);
-  // returns where they start here.
+  // Appends delivery d's two arrays whole, or nothing if their lengths
+  // differ (then valid_pheromone() refuses each of its messages); returns
+  // where they start here.
+  size_t append_all(const antsar_Delivery& d);
+  // Appends entries first .. first + count - 1 of another; returns where
+  // they start here.
   size_t append(const WireEntries& from, size_t first, size_t count);
   void clear() {
     cells.clear();

@@ -130,7 +130,9 @@ void AgentNode::take_one(const antsar_Delivery& d, const antsar_Pheromone& m) {
     ++late_;
     return;
   }
-  inbox_[m.tick].push_back(Inbound{m.sender, m.receiver, m.kind, m.tick, entries_of(d, m)});
+  Inbox& in = inbox_[m.tick];
+  in.messages.push_back(Inbound{m.sender, m.receiver, m.kind, in.entries.size(), m.count});
+  for (uint32_t k = m.first; k < m.first + m.count; ++k) in.entries.push_back({d.cells._buffer[k], d.values._buffer[k]});
 }
 
 void AgentNode::DdsRadio::begin(uint32_t tick) {
@@ -227,21 +229,38 @@ void AgentNode::receive_pheromones(int64_t tick) {
     for (int j : h.neighbours) h.deposits.push_back(expect(j, dds::kPheromoneDeposit));
     for (int j : h.newcomers) h.catch_ups.push_back(expect(j, dds::kPheromoneCatchUp));
   }
+  const size_t agents = static_cast<size_t>(s_.agents);
+  deposit_slot_.resize(agents * static_cast<size_t>(count_), -1);
+  const auto set_slots = [&](bool on) {
+    for (int k = 0; k < count_; ++k)
+      if (listening[k]) {
+        const std::vector<int>& nb = team_[k]->neighbours;
+        for (size_t x = 0; x < nb.size(); ++x)
+          deposit_slot_[static_cast<size_t>(k) * agents + static_cast<size_t>(nb[x])] = on ? static_cast<int32_t>(x) : -1;
+      }
+  };
+  set_slots(true);
   // One message for hosted agent k: the radio filter, the fault layer,
   // then the merge (of every accepted copy: the merge is idempotent; only
   // the first one counts). An agent that does not share hears nothing.
-  const auto hear = [&](const Inbound& m, int k) {
+  const auto hear = [&](const Inbound& m, std::span<const PheromoneEntry> entries, int k) {
     Hosted& h = *team_[k];
     const int me = h.ctrl.id();
     if (!listening[k] || m.sender == me) return;
     const bool deposit = m.kind == dds::kPheromoneDeposit;
-    const std::vector<int>& from = deposit ? h.neighbours : h.newcomers;
-    const auto at = std::lower_bound(from.begin(), from.end(), m.sender);
-    if (at == from.end() || *at != m.sender) {
+    int32_t slot = -1;
+    if (deposit) {
+      slot = deposit_slot_[static_cast<size_t>(k) * agents + static_cast<size_t>(m.sender)];
+      if (slot >= 0 && (static_cast<size_t>(slot) >= h.neighbours.size() || h.neighbours[slot] != m.sender)) slot = -1;
+    } else {
+      const auto at = std::lower_bound(h.newcomers.begin(), h.newcomers.end(), m.sender);
+      if (at != h.newcomers.end() && *at == m.sender) slot = static_cast<int32_t>(at - h.newcomers.begin());
+    }
+    if (slot < 0) {
       ++filtered_;  // not in range, or not a newcomer
       return;
     }
-    Hearing& state = (deposit ? h.deposits : h.catch_ups)[static_cast<size_t>(at - from.begin())];
+    Hearing& state = (deposit ? h.deposits : h.catch_ups)[static_cast<size_t>(slot)];
     if (state == Hearing::Lost) return;
     if (state == Hearing::Expected) {
       state = Hearing::Got;
@@ -251,9 +270,9 @@ void AgentNode::receive_pheromones(int64_t tick) {
     const int d = faults_.delay(m.sender, me, tick, m.kind, h.sense.pos);
     if (d > 0) {
       ++faults_acted_;
-      delayed_.push_back({Clk::now() + std::chrono::milliseconds(d), me, m.entries});
+      delayed_.push_back({Clk::now() + std::chrono::milliseconds(d), me, {entries.begin(), entries.end()}});
     } else {
-      h.dropped_entries += h.ctrl.receive(m.entries, static_cast<uint32_t>(tick));
+      h.dropped_entries += h.ctrl.receive(entries, static_cast<uint32_t>(tick));
     }
   };
 
@@ -263,12 +282,14 @@ void AgentNode::receive_pheromones(int64_t tick) {
     take_pheromones();
     auto it = inbox_.find(tick);
     if (it != inbox_.end()) {
-      for (const Inbound& m : it->second) {
+      const std::vector<PheromoneEntry>& all = it->second.entries;
+      for (const Inbound& m : it->second.messages) {
+        const std::span<const PheromoneEntry> entries(all.data() + m.first, m.count);
         if (m.receiver != dds::kBroadcast) {
-          if (hosts(m.receiver)) hear(m, m.receiver - first_);  // a catch-up (valid_pheromone)
+          if (hosts(m.receiver)) hear(m, entries, m.receiver - first_);  // a catch-up (valid_pheromone)
           continue;
         }
-        for (int k = 0; k < count_; ++k) hear(m, k);  // a deposit
+        for (int k = 0; k < count_; ++k) hear(m, entries, k);  // a deposit
       }
       inbox_.erase(it);
     }
@@ -277,6 +298,7 @@ void AgentNode::receive_pheromones(int64_t tick) {
     if (!wait || missing == 0 || delivered_.count(tick) || Clk::now() > deadline) break;
     deliveries_.wait_until(std::min(deadline, after_ms(50)));
   }
+  set_slots(false);
   missing_ += missing;
   if (missing > 0) spdlog::debug("agents {}+: {} pheromone messages missing at tick {}", first_, missing, tick);
   inbox_.erase(inbox_.begin(), inbox_.lower_bound(tick + 1));

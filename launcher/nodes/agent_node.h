@@ -62,9 +62,14 @@ class AgentNode {
     uint64_t sent = 0, bytes = 0, dropped_entries = 0, hovers = 0;
   };
 
+  // A message taken for a tick not yet heard: its entries are its tick's
+  // Inbox::entries[first .. first + count).
   struct Inbound {
     int sender, receiver, kind;
-    int64_t tick;
+    size_t first, count;
+  };
+  struct Inbox {
+    std::vector<Inbound> messages;
     std::vector<PheromoneEntry> entries;
   };
 
@@ -191,7 +196,12 @@ class AgentNode {
 
   int width_ = 0, height_ = 0;
   std::vector<std::unique_ptr<Hosted>> team_;
-  std::map<int64_t, std::vector<Inbound>> inbox_;
+  std::map<int64_t, Inbox> inbox_;
+  // Per hosted agent k and sender j, j's place in k's neighbour list this
+  // tick (deposit_slot_[k * agents + j]; -1: not in range), for the radio
+  // filter (a binary search per message and agent cost a tenth of a packed
+  // process's CPU).
+  std::vector<int32_t> deposit_slot_;
   int64_t heard_until_ = 0;  // the last tick whose exchange is done
   std::deque<View> views_;  // ticks taken, not yet acted on
   std::deque<Delayed> delayed_;

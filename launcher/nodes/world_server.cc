@@ -515,7 +515,7 @@ bool WorldServer::forward_pheromones(int64_t tick) {
   const uint32_t cells = static_cast<uint32_t>(grid_.size());
   // One pheromone message the medium was sent: judged, held for forwarding
   // (duplicates too) and struck off what the tick expects.
-  const auto take_pheromone = [&](const antsar_Delivery& d, const antsar_Pheromone& m) {
+  const auto take_pheromone = [&](const antsar_Pheromone& m, const antsar_Delivery& d, size_t base) {
     ++medium_in_;
     if (!emu::valid_pheromone(d, m, tick, n(), cells)) {
       if (++medium_bad_ <= 10)
@@ -525,8 +525,7 @@ bool WorldServer::forward_pheromones(int64_t tick) {
     }
     const bool deposit = m.kind == dds::kPheromoneDeposit;
     if (!expected_.arrived(m.sender, m.receiver, deposit, medium_)) ++medium_unexpected_;
-    const size_t at = held_entries_.append(d, m);
-    held_.push_back({m.sender, m.receiver, m.kind, static_cast<uint32_t>(at), m.count});  // duplicates are forwarded too
+    held_.push_back({m.sender, m.receiver, m.kind, static_cast<uint32_t>(base + m.first), m.count});  // duplicates too
   };
   while (expected_.missing() > 0) {
     pher_in_.take([&](const antsar_Delivery& d, const dds::SampleInfo& info) {
@@ -548,7 +547,8 @@ bool WorldServer::forward_pheromones(int64_t tick) {
                        "messages)", d.first, d.messages._length);
         return;
       }
-      for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(d, m);
+      const size_t base = held_entries_.append_all(d);  // the batch's entries, whole
+      for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(m, d, base);
     });
     if (expected_.missing() == 0 || Clk::now() > deadline) break;
     pher_in_.wait_until(std::min(deadline, after_ms(50)));
@@ -577,8 +577,12 @@ bool WorldServer::forward_pheromones(int64_t tick) {
     }
   }
   // One Delivery per agent process: the deposits of the senders its agents
-  // hear, and the catch-ups addressed to its agents.
+  // hear, and the catch-ups addressed to its agents, in the order they came.
   const int per = out_.per_process;
+  std::vector<uint32_t> deposits;
+  std::vector<std::vector<uint32_t>> catch_ups(deliver_.size());
+  for (size_t k = 0; k < held_.size(); ++k)
+    (held_[k].kind == dds::kPheromoneCatchUp ? catch_ups[held_[k].receiver / per] : deposits).push_back(static_cast<uint32_t>(k));
   std::vector<char> heard(n());
   std::vector<antsar_Pheromone> msgs;
   for (size_t p = 0; p < deliver_.size(); ++p) {
@@ -588,9 +592,7 @@ bool WorldServer::forward_pheromones(int64_t tick) {
       for (int s : medium_.neighbours(r)) heard[s] = 1;
     msgs.clear();
     out_entries_.clear();
-    for (const Held& h : held_) {
-      const bool wanted = h.kind == dds::kPheromoneCatchUp ? h.receiver >= first && h.receiver < last : heard[h.sender];
-      if (!wanted) continue;
+    const auto forward = [&](const Held& h) {
       antsar_Pheromone m{};
       m.sender = h.sender;
       m.tick = static_cast<int32_t>(tick);
@@ -598,7 +600,14 @@ bool WorldServer::forward_pheromones(int64_t tick) {
       m.kind = h.kind;
       set_range(m, out_entries_.append(held_entries_, h.first, h.count), h.count);
       msgs.push_back(m);
+    };
+    const std::vector<uint32_t>& mine = catch_ups[p];
+    size_t c = 0;
+    for (uint32_t k : deposits) {
+      for (; c < mine.size() && mine[c] < k; ++c) forward(held_[mine[c]]);
+      if (heard[held_[k].sender]) forward(held_[k]);
     }
+    for (; c < mine.size(); ++c) forward(held_[mine[c]]);
     antsar_Delivery d{};
     d.run = opt_.run;
     d.tick = static_cast<int32_t>(tick);
