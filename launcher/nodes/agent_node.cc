@@ -113,6 +113,10 @@ void AgentNode::take_pheromones() {
       return;
     }
     delivered_.insert(d.tick);
+    if (d.messages._length > 0) {  // every message is of d's tick (valid_pheromone)
+      std::vector<PheromoneEntry>& entries = inbox_[d.tick].entries;
+      entries.reserve(entries.size() + d.cells._length);
+    }
     for (const antsar_Pheromone& m : dds::view(d.messages)) take_one(d, m);
     // The relay's orders of the tick, carried by the world (no reports due).
     if (d.orders._length == 1) {
