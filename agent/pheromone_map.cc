@@ -287,15 +287,25 @@ void PheromoneMap::scale(float factor, uint32_t stamp) {
   }
 }
 
+namespace {
+// Appends every slot of first .. last - 1 stamped after `since`.
+template <class Stamp, class Value>
+void append_since(const Stamp* stamps, const Value* values, const int32_t* cell, size_t first, size_t last,
+                  uint32_t since, std::vector<PheromoneEntry>& out) {
+  for (size_t s = first; s < last; ++s)
+    if (stamps[s] > since) out.push_back({static_cast<uint32_t>(cell[s]), static_cast<float>(values[s])});
+}
+}  // namespace
+
 void PheromoneMap::changes_since(uint32_t since, std::vector<PheromoneEntry>& out) const {
   const int32_t* cell = layout_->cell.data();
-  std::vector<size_t> tiles;
+  thread_local std::vector<size_t> tiles;  // reused: an agent process asks this for every newcomer
+  tiles.clear();
   for_each_tile_since(since, [&](size_t t) { tiles.push_back(t); });
   std::sort(tiles.begin(), tiles.end());  // the payload lists cells in tile order
   for (size_t t : tiles) {
-    for (size_t s = t * kTile; s < (t + 1) * kTile; ++s) {
-      if (slot_stamp(s) > since) out.push_back({static_cast<uint32_t>(cell[s]), slot_value(s)});
-    }
+    if (wide_) append_since(s32_.data(), v32_.data(), cell, t * kTile, (t + 1) * kTile, since, out);
+    else append_since(s16_.data(), v16_.data(), cell, t * kTile, (t + 1) * kTile, since, out);
   }
 }
 
