@@ -108,6 +108,17 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
         emu::set_range(m, 0, e.size());
         return Msg{m, &e};
       };
+      // One message in a delivery of its own, as from (or to) process `first`.
+      const auto send = [&](const Msg& x, uint16_t first, dds::Writer<antsar_Delivery>& to) {
+        std::vector<antsar_Pheromone> one = {x.m};
+        antsar_Delivery d{};
+        d.run = run;
+        d.tick = tick;
+        d.first = first;
+        dds::borrow(d.messages, one);
+        x.e->lend(d);
+        to.write(d);
+      };
       // To the medium, each in a batch of its sender's process: unknown
       // sender, a tick from the future, an oversized sequence, a cell
       // outside the map, a NaN value, a bad kind; and a batch of agent 5's
@@ -116,40 +127,16 @@ void inject(int domain, std::atomic<bool>& stop, std::atomic<int>& ticks_seen) {
            {msg(9999, tick, dds::kBroadcast, 0, fine), msg(0, tick + 1000, dds::kBroadcast, 0, fine),
             msg(1, tick, 2, 1, huge), msg(2, tick, dds::kBroadcast, 0, bad_cell),
             msg(3, tick, 0, 1, nan_value), msg(4, tick, 0, 7, fine), msg(5, tick, dds::kBroadcast, 0, fine)}) {
-        std::vector<antsar_Pheromone> one = {x.m};
-        antsar_Delivery d{};
-        d.run = run;
-        d.tick = tick;
-        d.first = x.m.sender == 5 ? 0 : x.m.sender;
-        dds::borrow(d.messages, one);
-        x.e->lend(d);
-        to_medium.at(d.first).write(d);
+        const uint16_t first = x.m.sender == 5 ? 0 : x.m.sender;
+        send(x, first, to_medium.at(first));
       }
       // A message whose range runs past its delivery's entries.
-      {
-        Msg x = msg(1, tick, 2, 1, fine);
-        emu::set_range(x.m, 0, 2);
-        std::vector<antsar_Pheromone> one = {x.m};
-        antsar_Delivery d{};
-        d.run = run;
-        d.tick = tick;
-        d.first = 1;
-        dds::borrow(d.messages, one);
-        fine.lend(d);
-        to_medium.at(1).write(d);
-      }
+      Msg past = msg(1, tick, 2, 1, fine);
+      emu::set_range(past.m, 0, 2);
+      send(past, 1, to_medium.at(1));
       // Straight to agent processes: deliveries with the same faults inside,
       // a wrong first id, and a tick from the future.
-      for (const Msg& x : {msg(9999, tick, dds::kBroadcast, 0, fine), msg(1, tick, 0, 1, bad_cell)}) {
-        std::vector<antsar_Pheromone> one = {x.m};
-        antsar_Delivery d{};
-        d.run = run;
-        d.tick = tick;
-        d.first = 0;
-        dds::borrow(d.messages, one);
-        x.e->lend(d);
-        to_a0.write(d);
-      }
+      for (const Msg& x : {msg(9999, tick, dds::kBroadcast, 0, fine), msg(1, tick, 0, 1, bad_cell)}) send(x, 0, to_a0);
       antsar_Delivery wrong_first{};
       wrong_first.run = run;
       wrong_first.tick = tick;
