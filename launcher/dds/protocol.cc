@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace antsar::emu {
 
@@ -159,15 +160,32 @@ bool valid_orders(const antsar_Orders& m, uint64_t run, int agents, int width, i
   return !m.has_point || (m.point_x >= 0 && m.point_y >= 0 && m.point_x < width && m.point_y < height);
 }
 
-bool valid_pheromone(const antsar_Delivery& d, const antsar_Pheromone& m, int64_t tick, int agents, uint32_t cells) {
+bool valid_pheromone_shape(const antsar_Delivery& d, const antsar_Pheromone& m, int64_t tick, int agents,
+                           uint32_t cells) {
   const uint32_t total = d.cells._length, n = m.count;
   const bool shape = d.values._length == total && n <= total && m.first <= total - n &&
                      ((m.kind == dds::kPheromoneDeposit && m.receiver == dds::kBroadcast && n == 1) ||
                       (m.kind == dds::kPheromoneCatchUp && m.receiver < agents && n <= cells));
-  if (m.tick != tick || m.sender >= agents || !shape) return false;
-  for (uint32_t k = m.first; k < m.first + n; ++k)
+  return m.tick == tick && m.sender < agents && shape;
+}
+
+bool valid_pheromone(const antsar_Delivery& d, const antsar_Pheromone& m, int64_t tick, int agents, uint32_t cells) {
+  if (!valid_pheromone_shape(d, m, tick, agents, cells)) return false;
+  for (uint32_t k = m.first; k < m.first + m.count; ++k)
     if (!valid_entry(PheromoneEntry{d.cells._buffer[k], d.values._buffer[k]}, cells)) return false;
   return true;
+}
+
+bool valid_entries(const antsar_Delivery& d, uint32_t cells) {
+  if (d.cells._length != d.values._length) return false;
+  const uint32_t* c = d.cells._buffer;
+  const float* v = d.values._buffer;
+  // valid_entry() without a branch per entry: NaN fails both comparisons.
+  unsigned bad = 0;
+  for (uint32_t k = 0; k < d.cells._length; ++k)
+    bad |= static_cast<unsigned>(c[k] >= cells) | static_cast<unsigned>(!(v[k] >= 0.0f)) |
+           static_cast<unsigned>(!(v[k] <= std::numeric_limits<float>::max()));
+  return bad == 0;
 }
 
 void WireEntries::append(std::span<const PheromoneEntry> e) {
@@ -179,11 +197,10 @@ void WireEntries::append(std::span<const PheromoneEntry> e) {
   }
 }
 
-size_t WireEntries::append_all(const antsar_Delivery& d) {
+size_t WireEntries::append(const antsar_Delivery& d, const antsar_Pheromone& m) {
   const size_t at = size();
-  if (d.cells._length != d.values._length) return at;
-  cells.insert(cells.end(), d.cells._buffer, d.cells._buffer + d.cells._length);
-  values.insert(values.end(), d.values._buffer, d.values._buffer + d.values._length);
+  cells.insert(cells.end(), d.cells._buffer + m.first, d.cells._buffer + m.first + m.count);
+  values.insert(values.end(), d.values._buffer + m.first, d.values._buffer + m.first + m.count);
   return at;
 }
 

@@ -146,6 +146,13 @@ bool valid_rejoin(const antsar_Rejoin& r, uint64_t run, int first, int count, in
 // grid with a finite value >= 0. The medium and the agents drop, and count,
 // every message that is not.
 bool valid_pheromone(const antsar_Delivery& d, const antsar_Pheromone& m, int64_t tick, int agents, uint32_t cells);
+// Whether d's two arrays are of one length and every entry in them is on a
+// grid of `cells` cells with a finite value >= 0, in one pass over the
+// arrays. If so, valid_pheromone(d, m, ...) equals
+// valid_pheromone_shape(d, m, ...) for every message m of d.
+bool valid_entries(const antsar_Delivery& d, uint32_t cells);
+// valid_pheromone() without looking at m's entries.
+bool valid_pheromone_shape(const antsar_Delivery& d, const antsar_Pheromone& m, int64_t tick, int agents, uint32_t cells);
 
 // Whether the agents send HomeReports after the exchange of tick t: when the
 // relay's mission will ask (Mission::wants_reports), as the tick shows it:
@@ -186,10 +193,9 @@ struct WireEntries {
   WireEntries() = default;
   explicit WireEntries(std::span<const PheromoneEntry> e) { append(e); }
   void append(std::span<const PheromoneEntry> e);
-  // Appends delivery d's two arrays whole, or nothing if their lengths
-  // differ (then valid_pheromone() refuses each of its messages); returns
-  // where they start here.
-  size_t append_all(const antsar_Delivery& d);
+  // Appends message m's entries of delivery d (after valid_pheromone());
+  // returns where they start here.
+  size_t append(const antsar_Delivery& d, const antsar_Pheromone& m);
   // Appends entries first .. first + count - 1 of another; returns where
   // they start here.
   size_t append(const WireEntries& from, size_t first, size_t count);

@@ -104,8 +104,11 @@ void AgentNode::take_pheromones() {
     // sequence longer than the map) drops it, counted and logged.
     bool ok = d.run == opt_.run && d.first == first_ && d.tick >= 1 && d.tick <= tick_ + 1 &&
               d.messages._length <= static_cast<uint32_t>(4 * s_.agents * count_ + 16);
+    const auto cells = static_cast<uint32_t>(width_ * height_);
+    const bool entries_ok = emu::valid_entries(d, cells);  // else each message's are checked on their own
     for (const antsar_Pheromone& m : dds::view(d.messages))
-      ok = ok && emu::valid_pheromone(d, m, d.tick, s_.agents, static_cast<uint32_t>(width_ * height_));
+      ok = ok && (entries_ok ? emu::valid_pheromone_shape(d, m, d.tick, s_.agents, cells)
+                             : emu::valid_pheromone(d, m, d.tick, s_.agents, cells));
     if (!ok) {
       ++rejected_;
       spdlog::warn("agents {}+: dropped a malformed delivery (tick {}, {} messages)", first_, d.tick,

@@ -504,8 +504,11 @@ std::pair<int, int> WorldServer::Expected::first_missing(const Medium& medium) c
 // newcomer) and sends each agent process one Delivery holding exactly what
 // its agents' radios hear. Lost or late messages are simply not forwarded.
 bool WorldServer::forward_pheromones(int64_t tick) {
+  const int per = out_.per_process;
   held_.clear();
   held_entries_.clear();
+  to_process_.resize(deliver_.size());
+  for (WireEntries& w : to_process_) w.clear();
   std::vector<char> sharing(n());
   for (int i = 0; i < n(); ++i) sharing[i] = shares(s_.sharing, alive_[i], states_[i]);
   expected_.reset(medium_, sharing);
@@ -515,9 +518,9 @@ bool WorldServer::forward_pheromones(int64_t tick) {
   const uint32_t cells = static_cast<uint32_t>(grid_.size());
   // One pheromone message the medium was sent: judged, held for forwarding
   // (duplicates too) and struck off what the tick expects.
-  const auto take_pheromone = [&](const antsar_Pheromone& m, const antsar_Delivery& d, size_t base) {
+  const auto take_pheromone = [&](const antsar_Pheromone& m, const antsar_Delivery& d, bool entries_ok) {
     ++medium_in_;
-    if (!emu::valid_pheromone(d, m, tick, n(), cells)) {
+    if (!(entries_ok ? emu::valid_pheromone_shape(d, m, tick, n(), cells) : emu::valid_pheromone(d, m, tick, n(), cells))) {
       if (++medium_bad_ <= 10)
         spdlog::warn("antsar-world: medium dropped a malformed pheromone sample (sender {}, tick {}, {} entries)",
                      m.sender, m.tick, m.count);
@@ -525,14 +528,14 @@ bool WorldServer::forward_pheromones(int64_t tick) {
     }
     const bool deposit = m.kind == dds::kPheromoneDeposit;
     if (!expected_.arrived(m.sender, m.receiver, deposit, medium_)) ++medium_unexpected_;
-    held_.push_back({m.sender, m.receiver, m.kind, static_cast<uint32_t>(base + m.first), m.count});  // duplicates too
+    const size_t at = (deposit ? held_entries_ : to_process_[m.receiver / per]).append(d, m);
+    held_.push_back({m.sender, m.receiver, m.kind, static_cast<uint32_t>(at), m.count});  // duplicates too
   };
   while (expected_.missing() > 0) {
     pher_in_.take([&](const antsar_Delivery& d, const dds::SampleInfo& info) {
       // One sample per agent process and tick, holding its agents' messages:
       // a batch from a process that may not send for those agents is
       // dropped whole; otherwise each message is judged on its own.
-      const int per = out_.per_process;
       bool senders_ok = d.run == opt_.run && d.first < n() && d.first % per == 0;
       for (const antsar_Pheromone& m : dds::view(d.messages))
         senders_ok = senders_ok && m.sender >= d.first && m.sender < d.first + per;
@@ -547,8 +550,8 @@ bool WorldServer::forward_pheromones(int64_t tick) {
                        "messages)", d.first, d.messages._length);
         return;
       }
-      const size_t base = held_entries_.append_all(d);  // the batch's entries, whole
-      for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(m, d, base);
+      const bool entries_ok = emu::valid_entries(d, cells);  // else each message's are checked on their own
+      for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(m, d, entries_ok);
     });
     if (expected_.missing() == 0 || Clk::now() > deadline) break;
     pher_in_.wait_until(std::min(deadline, after_ms(50)));
@@ -578,7 +581,6 @@ bool WorldServer::forward_pheromones(int64_t tick) {
   }
   // One Delivery per agent process: the deposits of the senders its agents
   // hear, and the catch-ups addressed to its agents, in the order they came.
-  const int per = out_.per_process;
   std::vector<uint32_t> deposits;
   std::vector<std::vector<uint32_t>> catch_ups(deliver_.size());
   for (size_t k = 0; k < held_.size(); ++k)
@@ -591,14 +593,15 @@ bool WorldServer::forward_pheromones(int64_t tick) {
     for (int r = first; r < last; ++r)
       for (int s : medium_.neighbours(r)) heard[s] = 1;
     msgs.clear();
-    out_entries_.clear();
+    WireEntries& entries = to_process_[p];  // its catch-ups' already
     const auto forward = [&](const Held& h) {
       antsar_Pheromone m{};
       m.sender = h.sender;
       m.tick = static_cast<int32_t>(tick);
       m.receiver = h.receiver;
       m.kind = h.kind;
-      set_range(m, out_entries_.append(held_entries_, h.first, h.count), h.count);
+      const bool deposit = h.kind == dds::kPheromoneDeposit;
+      set_range(m, deposit ? entries.append(held_entries_, h.first, h.count) : h.first, h.count);
       msgs.push_back(m);
     };
     const std::vector<uint32_t>& mine = catch_ups[p];
@@ -613,7 +616,7 @@ bool WorldServer::forward_pheromones(int64_t tick) {
     d.tick = static_cast<int32_t>(tick);
     d.first = static_cast<uint16_t>(first);
     dds::borrow(d.messages, msgs);
-    out_entries_.lend(d);
+    entries.lend(d);
     if (carried) {
       d.orders._buffer = const_cast<antsar_Orders*>(&carried->sample());
       d.orders._length = d.orders._maximum = 1;

@@ -61,7 +61,9 @@ class WorldServer {
 
  private:
   // A pheromone message held by the medium between receipt and forwarding:
-  // its entries are held_entries_[first .. first + count).
+  // its entries are [first .. first + count) of held_entries_ (a deposit)
+  // or of its receiver's process's delivery entries (a catch-up, copied
+  // there as it comes).
   struct Held {
     uint16_t sender, receiver;
     uint8_t kind;
@@ -194,10 +196,12 @@ class WorldServer {
   uint64_t medium_in_ = 0, medium_out_ = 0, medium_bad_ = 0, deliveries_ = 0;
   uint64_t orders_carried_ = 0;  // ticks whose orders the deliveries carried (no reports due)
   uint64_t medium_missing_ = 0, medium_unexpected_ = 0;  // expected but not there in time / not expected
-  // Reused from tick to tick: the messages the medium holds, their entries,
-  // one delivery's entries, and what the tick expects.
+  // Reused from tick to tick: the messages the medium holds, the deposits'
+  // entries, each agent process's delivery entries, and what the tick
+  // expects.
   std::vector<Held> held_;
-  WireEntries held_entries_, out_entries_;
+  WireEntries held_entries_;
+  std::vector<WireEntries> to_process_;
   Expected expected_;
   double neighbour_sum_ = 0, sharing_sum_ = 0;
   int64_t tick_ = 0;

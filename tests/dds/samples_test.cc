@@ -89,6 +89,26 @@ TEST(PheromoneSample, ARangeOffTheDeliverysArraysIsRefused) {
   EXPECT_TRUE(x.valid()) << "an empty catch-up at the end";
 }
 
+TEST(PheromoneSample, AWholeArrayCheckStandsForEachMessagesEntryCheck) {
+  const std::vector<PheromoneEntry> fine{{0, 1.0f}, {kCells - 1, 0.0f}, {7, 3.5f}};
+  const OneMessage good(fine, 3, 4, dds::kPheromoneCatchUp);
+  ASSERT_TRUE(valid_entries(good.d, kCells));
+  EXPECT_EQ(valid_pheromone_shape(good.d, good.m, 7, kAgents, kCells), valid_pheromone(good.d, good.m, 7, kAgents, kCells));
+  for (const PheromoneEntry bad : {PheromoneEntry{kCells, 1.0f}, PheromoneEntry{1, -1.0f},
+                                   PheromoneEntry{1, std::numeric_limits<float>::infinity()},
+                                   PheromoneEntry{1, std::nanf("")}}) {
+    // The bad entry outside the message's range: the arrays fail the whole
+    // check, the message itself passes its own.
+    const OneMessage x(fine, 3, 4, dds::kPheromoneCatchUp, {bad});
+    EXPECT_FALSE(valid_entries(x.d, kCells)) << "entry cell " << bad.cell << " value " << bad.value;
+    EXPECT_TRUE(valid_pheromone(x.d, x.m, 7, kAgents, kCells));
+  }
+  auto uneven = good;
+  uneven.d.values._length = 2;
+  EXPECT_FALSE(valid_entries(uneven.d, kCells)) << "arrays of two lengths";
+  EXPECT_FALSE(valid_pheromone_shape(uneven.d, uneven.m, 7, kAgents, kCells));
+}
+
 struct OrdersFields {
   std::vector<uint16_t> stop{1}, hold{2}, release{3}, resume{}, route{1, 2, 3}, repaired_route{1, 4, 3};
   std::vector<uint8_t> states = std::vector<uint8_t>(kAgents, 0);

@@ -46,7 +46,12 @@ void pheromone(FuzzedDataProvider& in, int agents, int cells) {
   m.first = within ? in.ConsumeIntegralInRange<uint32_t>(0, static_cast<uint32_t>(c.size())) : in.ConsumeIntegral<uint32_t>();
   m.count = within ? in.ConsumeIntegralInRange<uint32_t>(0, static_cast<uint32_t>(c.size()) - std::min<uint32_t>(m.first, static_cast<uint32_t>(c.size())))
                    : in.ConsumeIntegral<uint32_t>();
-  if (!emu::valid_pheromone(d, m, 1, agents, static_cast<uint32_t>(cells))) return;
+  const bool valid = emu::valid_pheromone(d, m, 1, agents, static_cast<uint32_t>(cells));
+  // The whole-array check stands for the message's own entry check.
+  if (emu::valid_entries(d, static_cast<uint32_t>(cells)) &&
+      emu::valid_pheromone_shape(d, m, 1, agents, static_cast<uint32_t>(cells)) != valid)
+    std::abort();
+  if (!valid) return;
   std::vector<float> map(cells, 0.0f);
   std::vector<int> heard(agents, 0);
   ++heard.at(m.sender);
