@@ -220,9 +220,16 @@ void WireEntries::lend(antsar_Delivery& d) const {
   d.cells._release = d.values._release = false;
 }
 
+void append_entries(const antsar_Delivery& d, const antsar_Pheromone& m, std::vector<PheromoneEntry>& out) {
+  const size_t at = out.size();
+  out.resize(at + m.count);
+  PheromoneEntry* e = out.data() + at;
+  for (uint32_t k = 0; k < m.count; ++k) e[k] = {d.cells._buffer[m.first + k], d.values._buffer[m.first + k]};
+}
+
 std::vector<PheromoneEntry> entries_of(const antsar_Delivery& d, const antsar_Pheromone& m) {
-  std::vector<PheromoneEntry> v(m.count);
-  for (uint32_t k = 0; k < m.count; ++k) v[k] = {d.cells._buffer[m.first + k], d.values._buffer[m.first + k]};
+  std::vector<PheromoneEntry> v;
+  append_entries(d, m, v);
   return v;
 }
 

@@ -213,8 +213,8 @@ inline void set_range(antsar_Pheromone& m, size_t first, size_t count) {
   m.first = static_cast<uint32_t>(first);
   m.count = static_cast<uint32_t>(count);
 }
-// How many entries m has.
-inline uint32_t entry_count(const antsar_Pheromone& m) { return m.count; }
+// Appends m's entries in d to out (after valid_pheromone()).
+void append_entries(const antsar_Delivery& d, const antsar_Pheromone& m, std::vector<PheromoneEntry>& out);
 // m's entries in d, copied (after valid_pheromone()).
 std::vector<PheromoneEntry> entries_of(const antsar_Delivery& d, const antsar_Pheromone& m);
 

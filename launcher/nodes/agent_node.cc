@@ -139,10 +139,7 @@ void AgentNode::take_one(const antsar_Delivery& d, const antsar_Pheromone& m) {
   }
   Inbox& in = inbox_[m.tick];
   in.messages.push_back(Inbound{m.sender, m.receiver, m.kind, in.entries.size(), m.count});
-  const size_t at = in.entries.size();
-  in.entries.resize(at + m.count);
-  PheromoneEntry* e = in.entries.data() + at;
-  for (uint32_t k = 0; k < m.count; ++k) e[k] = {d.cells._buffer[m.first + k], d.values._buffer[m.first + k]};
+  append_entries(d, m, in.entries);
 }
 
 void AgentNode::DdsRadio::begin(uint32_t tick) {
