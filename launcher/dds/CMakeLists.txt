@@ -28,6 +28,7 @@ add_library(antsar_dds STATIC
   protocol.cc
   faults.cc
   copies.cc
+  resend.cc
   ${CMAKE_CURRENT_BINARY_DIR}/config_xml.cc)
 target_link_libraries(antsar_dds PRIVATE antsar_idl)
 target_link_libraries(antsar_dds PUBLIC antsar_sim CycloneDDS::ddsc)

@@ -44,6 +44,12 @@ bool CopyOrder::reliable(const std::array<uint8_t, 16>& participant, dds_time_t 
   return true;
 }
 
+bool CopyOrder::had(const std::array<uint8_t, 16>& participant, dds_time_t ts) const {
+  if (!stamped(ts)) return false;
+  const auto it = next_.find(Key{participant, serial_of(ts)});
+  return it != next_.end() && number_of(ts) < it->second;
+}
+
 bool CopyOrder::copy(const std::array<uint8_t, 16>& participant, dds_time_t ts) {
   if (!stamped(ts)) {
     ++dropped_;

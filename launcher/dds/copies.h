@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <cstring>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <unordered_map>
@@ -43,6 +44,9 @@ namespace antsar::dds {
 // A serial for a new CopiedWriter, unique in this process (1, 2, ...).
 uint32_t next_writer_serial();
 inline constexpr int kCopyNumberBits = 32;
+// Set in the stamp of a copy written again (CopiedWriter::again): the
+// reader tells the writer's asking for something back from a plain copy.
+inline constexpr dds_time_t kAgainBit = dds_time_t{1} << (kCopyNumberBits - 1);
 inline constexpr uint32_t kMaxWriterSerial = 1u << 20;
 
 // The twin topic's name for a topic of type T.
@@ -95,12 +99,28 @@ class CopiedWriter {
     if (twin_.start(parent)) stamp_ = static_cast<dds_time_t>(next_writer_serial()) << kCopyNumberBits;
   }
 
-  void write(const T& sample) {
+  // Returns the write's stamp (0 without copies), for again().
+  dds_time_t write(const T& sample) {
     Writer<T>* twin = twin_.get();
-    if (!twin) return main_.write(sample);
+    if (!twin) {
+      main_.write(sample);
+      return 0;
+    }
     const dds_time_t ts = ++stamp_;
+    if (ts & kAgainBit) throw std::length_error("a copied writer wrote 2^31 - 1 samples");
     main_.write(sample, ts);
     for (int i = 1; i < twin_.copies(); ++i) twin->write(sample, ts);
+    return ts;
+  }
+  // Writes the copies of an earlier write again, best-effort: `sample` must
+  // be what the write that returned `stamp` wrote. A reader that lacks it
+  // takes them as that write; one that handed it on drops them and counts
+  // an ask (CopiedReader::asked): the writer, still waiting, wants what it
+  // would have sent back. Without copies (stamp 0) it writes nothing.
+  void again(const T& sample, dds_time_t stamp) {
+    Writer<T>* twin = twin_.get();
+    if (!twin || stamp == 0) return;
+    for (int i = 1; i < twin_.copies(); ++i) twin->write(sample, stamp | kAgainBit);
   }
   bool wait_for_readers(uint32_t n, std::chrono::nanoseconds timeout) const {
     return main_.wait_for_readers(n, timeout);
@@ -128,6 +148,8 @@ class CopyOrder {
   bool reliable(const std::array<uint8_t, 16>& participant, dds_time_t ts);
   // A copy of stamp ts: true if it is the next one of its writer.
   bool copy(const std::array<uint8_t, 16>& participant, dds_time_t ts);
+  // Whether the sample of stamp ts went on already.
+  bool had(const std::array<uint8_t, 16>& participant, dds_time_t ts) const;
   uint64_t dropped() const { return dropped_; }
 
  private:
@@ -202,6 +224,9 @@ class CopiedReader {
   // Samples not handed on: a second copy, one out of order, or a copy
   // whose writer is unknown.
   uint64_t copies_dropped() const { return order_.dropped() + unknown_; }
+  // Copies written again (CopiedWriter::again) of samples handed on
+  // already: each a writer asking, in lockstep, for what it waits for.
+  uint64_t asked() const { return asked_; }
 
  private:
   // A main sample whose writer is gone is handed on (as without copies);
@@ -216,7 +241,22 @@ class CopiedReader {
       }
       it = participant_.emplace(i.publication, p->participant).first;
     }
-    return twin ? order_.copy(it->second, i.source_timestamp) : order_.reliable(it->second, i.source_timestamp);
+    if (!twin) return order_.reliable(it->second, i.source_timestamp);
+    const dds_time_t ts = i.source_timestamp & ~kAgainBit;
+    const bool again = i.source_timestamp != ts;
+    const bool next = order_.copy(it->second, ts);
+    // An ask counts once, whichever of its copies comes (they come within
+    // microseconds; the writer asks the same again after 0.4 ms at the
+    // soonest, Resend), and not at all when one of them went on (it
+    // brought what was lost).
+    if (again && (next || order_.had(it->second, ts))) {
+      const auto now = std::chrono::steady_clock::now();
+      const bool sibling = i.source_timestamp == last_ask_ && now - last_ask_at_ <= std::chrono::microseconds(150);
+      if (!next && !sibling) ++asked_;
+      last_ask_ = i.source_timestamp;
+      last_ask_at_ = now;
+    }
+    return next;
   }
 
   Reader<T> main_;
@@ -225,7 +265,9 @@ class CopiedReader {
   std::optional<WaitSet> ws_;
   std::unordered_map<dds_instance_handle_t, std::array<uint8_t, 16>> participant_;
   CopyOrder order_;
-  uint64_t unknown_ = 0;
+  uint64_t unknown_ = 0, asked_ = 0;
+  dds_time_t last_ask_ = 0;
+  std::chrono::steady_clock::time_point last_ask_at_{};
 };
 
 }  // namespace antsar::dds

@@ -8,6 +8,7 @@
 //   Topic<T>, Writer<T>, Reader<T>, SampleInfo, InstanceState    (endpoint.h)
 //   CopiedWriter<T>, CopiedReader<T>: best-effort copies beside  (copies.h)
 //                    a reliable stream, for lockstep under loss
+//   Resend           when a waiting stage writes its copies again (resend.h)
 //   WaitSet, ReadCondition, GuardCondition                       (waitset.h)
 //   TopicTraits / QoS / sequence helpers for the antsar topics   (topics.h,
 //                                                    includes the generated header)
@@ -23,4 +24,5 @@
 #include "launcher/dds/error.h"
 #include "launcher/dds/participant.h"
 #include "launcher/dds/qos.h"
+#include "launcher/dds/resend.h"
 #include "launcher/dds/waitset.h"

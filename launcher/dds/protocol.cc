@@ -83,12 +83,6 @@ OrdersSample::OrdersSample(const OrdersMsg& o, uint64_t run, bool with_state)
   if (with_state) dds::borrow(msg_.mission_state, o.mission_state);
 }
 
-void write_orders(dds::CopiedWriter<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
-                  uint64_t reports_rejected, uint64_t reports_missing, bool with_state) {
-  const OrdersMsg msg = orders_msg(tick, m, o, reports_rejected, reports_missing, with_state);
-  w.write(OrdersSample(msg, run).sample());
-}
-
 OrdersMsg orders_from_idl(const antsar_Orders& m) {
   OrdersMsg o;
   o.tick = m.tick;

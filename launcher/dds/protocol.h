@@ -109,12 +109,6 @@ class OrdersSample {
   std::vector<std::vector<uint16_t>> repair_routes_;
   std::vector<antsar_RouteRepair> repairs_;
 };
-// The relay's side: writes tick `tick`'s Orders of mission `m` for run
-// `run` (what orders_from_idl reads back), with the relay's counts of
-// dropped and missing HomeReports so far; with_state: the mission's
-// checkpoint goes with them (the run may restart the relay).
-void write_orders(dds::CopiedWriter<antsar_Orders>& w, uint64_t run, int64_t tick, const Mission& m, const Orders& o,
-                  uint64_t reports_rejected, uint64_t reports_missing, bool with_state = false);
 // The most bytes a mission's checkpoint of a team of `agents` may take on
 // the wire (a longer one is refused as hostile).
 inline size_t max_mission_state(int agents) { return 65536 + 4096 * static_cast<size_t>(agents); }

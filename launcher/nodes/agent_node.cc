@@ -172,25 +172,31 @@ void AgentNode::DdsRadio::send(AgentController& a) {
 
 // Every message of this tick in one sample (a packet, not one per message).
 void AgentNode::DdsRadio::write() {
+  stamp_ = 0;
   if (out_.empty()) return;
   wire_.clear();
   wire_.append(entries_);  // the same indexes as entries_
-  std::vector<antsar_Pheromone> msgs(out_.size());
+  msgs_.assign(out_.size(), antsar_Pheromone{});
   for (size_t k = 0; k < out_.size(); ++k) {
-    antsar_Pheromone& m = msgs[k];
+    antsar_Pheromone& m = msgs_[k];
     m.sender = out_[k].sender;
     m.tick = static_cast<int32_t>(tick_);
     m.receiver = out_[k].receiver;
     m.kind = out_[k].kind;
     set_range(m, out_[k].first, out_[k].count);
   }
-  antsar_Delivery d{};
+  antsar_Delivery& d = sent_;
+  d = antsar_Delivery{};
   d.run = node_.opt_.run;
   d.tick = static_cast<int32_t>(tick_);
   d.first = static_cast<uint16_t>(node_.first_);
-  dds::borrow(d.messages, msgs);
+  dds::borrow(d.messages, msgs_);
   wire_.lend(d);
-  node_.pher_out_.write(d);
+  stamp_ = node_.pher_out_.write(d);
+}
+
+void AgentNode::DdsRadio::again() {
+  if (stamp_ != 0) node_.pher_out_.again(sent_, stamp_);
 }
 
 void AgentNode::DdsRadio::carry() {
@@ -303,6 +309,7 @@ void AgentNode::receive_pheromones(int64_t tick) {
     // The medium sends one Delivery per tick: once it is here, nothing
     // more of this tick is coming.
     if (!wait || missing == 0 || delivered_.count(tick) || Clk::now() > deadline) break;
+    if (asked_again()) radio_.again();  // the medium lacks this process's batch
     deliveries_.wait_until(std::min(deadline, after_ms(50)));
   }
   set_slots(false);
@@ -355,15 +362,27 @@ bool AgentNode::await_orders(int64_t tick, bool carried) {
     }
     if (opt_.clock == Clock::Free) return false;
     if (Clk::now() > deadline) return false;
-    if (carried) deliveries_.wait_until(std::min(deadline, after_ms(100)));
-    else orders_.wait_until(std::min(deadline, after_ms(100)));
+    if (carried) {
+      if (asked_again()) radio_.again();  // the delivery that carries them waits for this process's batch
+      deliveries_.wait_until(std::min(deadline, after_ms(100)));
+    } else {
+      orders_.wait_until(std::min(deadline, after_ms(100)));
+    }
     watch_parent(opt_.parent_pid);
   }
 }
 
 void AgentNode::send_moves(int64_t tick) {
+  moves_sent_.clear();
   for (auto& hp : team_)
     if (hp->alive) send_move(*hp, tick);
+}
+
+bool AgentNode::asked_again() {
+  if (deliveries_.asked() == asked_seen_) return false;
+  asked_seen_ = deliveries_.asked();
+  ++resends_;
+  return true;
 }
 
 void AgentNode::send_move(Hosted& h, int64_t tick) {
@@ -374,7 +393,7 @@ void AgentNode::send_move(Hosted& h, int64_t tick) {
   m.dir = static_cast<uint8_t>(h.ctrl.decide(h.sense));
   m.energy = h.ctrl.energy();
   m.state = static_cast<uint8_t>(h.ctrl.state());
-  moves_.write(m);
+  moves_sent_.emplace_back(m, moves_.write(m));
 }
 
 // What each searching or stopped agent (in a repair: every agent) computed
@@ -603,6 +622,7 @@ void AgentNode::report() {
     r.messages_missing = first ? missing_ : 0;
     r.views_missing = first ? views_missing_ : 0;
     r.faults_acted = first ? faults_acted_ : 0;
+    r.resends = first ? resends_ : 0;
     r.hovers = h.hovers;
     dds::borrow(r.known_at_discovery, h.known_at_disc);
     reports_.write(r);
@@ -628,6 +648,10 @@ int AgentNode::run() {
       rejoin_at(tick_);
     }
     if (views_.empty()) {
+      // The world may lack this process's moves: all of them again, in
+      // their order (a copy goes on only after its writer's earlier ones).
+      if (asked_again())
+        for (const auto& [m, stamp] : moves_sent_) moves_.again(m, stamp);
       if (!deliveries_.wait_until(std::min(deadline, after_ms(rejoin_in_ ? 10 : 200))) && Clk::now() > deadline)
         throw std::runtime_error("the world went silent");
       continue;

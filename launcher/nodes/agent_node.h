@@ -101,6 +101,8 @@ class AgentNode {
     void begin(uint32_t tick) override;
     void send(AgentController& a) override;
     void carry() override;
+    // Writes the copies of this tick's batch again (none sent: nothing).
+    void again();
 
    private:
     struct Out {
@@ -116,6 +118,9 @@ class AgentNode {
     std::vector<Out> out_;                 // then the messages pointing into them
     std::vector<uint32_t> starts_;
     WireEntries wire_;  // entries_ in the wire's two arrays, while write() sends them
+    std::vector<antsar_Pheromone> msgs_;  // the batch's messages, kept (with wire_) for again()
+    antsar_Delivery sent_{};              // the batch as written, lending msgs_ and wire_
+    dds_time_t stamp_ = 0;                // its write's stamp (0: none this tick)
   };
 
   struct Delayed {
@@ -220,6 +225,14 @@ class AgentNode {
   std::map<int, antsar_Rejoin> rejoins_;  // taken, not yet acted on (by id)
   int64_t standby_until_ = -1;            // the tick a restarted process's agents came back at
   int64_t orders_applied_ = 0;            // the last tick whose orders were applied (a restarted relay may repeat it)
+  // Lockstep under loss (copies): when the world, still waiting, writes
+  // this process's view or delivery again and they are here already
+  // (CopiedReader::asked), the world lacks what this process sent last:
+  // its batch while it waits for its tick's delivery, its moves while it
+  // waits for the next view. True once per such ask.
+  bool asked_again();
+  uint64_t asked_seen_ = 0, resends_ = 0;
+  std::vector<std::pair<antsar_Move, dds_time_t>> moves_sent_;  // the last send_moves(), with their stamps
 };
 
 }  // namespace antsar::emu

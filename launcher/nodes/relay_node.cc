@@ -139,7 +139,11 @@ bool RelayNode::on_tick(const antsar_WorldTick& t) {
   // Without reports due, in lockstep, the world carries the orders on in
   // its deliveries (one sample a process less a tick): they go to it alone.
   auto& to = opt_.clock == Clock::Lockstep && !t.reports_due ? world_orders_ : orders_;
-  write_orders(to, opt_.run, t.tick, mission_, o, counters_.bad_reports, counters_.missing_reports, with_state_);
+  sent_.sample.reset();
+  sent_.msg = orders_msg(t.tick, mission_, o, counters_.bad_reports, counters_.missing_reports, with_state_);
+  sent_.sample.emplace(sent_.msg, opt_.run);
+  sent_.to = &to;
+  sent_.stamp = to.write(sent_.sample->sample());
   // A fault that ends this relay acts once the world has its orders (and
   // with them the state a new relay takes up from).
   for (const FaultSpec& f : s_.faults)
@@ -167,6 +171,10 @@ int RelayNode::run() {
       if (done || t.run != opt_.run || t.tick <= last_) return;
       done = !on_tick(t);
     });
+    if (ticks_.asked() != asked_seen_) {  // the world still waits for the last orders
+      asked_seen_ = ticks_.asked();
+      if (sent_.sample) sent_.to->again(sent_.sample->sample(), sent_.stamp);
+    }
     deadline = after_ms(std::max(opt_.timeout_ms * 4, 30000));
   }
   orders_.wait_for_acks(std::chrono::seconds(2));

@@ -73,6 +73,16 @@ class RelayNode {
   int64_t last_ = 0;
   int resume_;
   bool with_state_;  // the run may restart the relay: every Orders carries the mission's state
+  // The last orders as written, kept for the world's asking: when it writes
+  // the tick again that this relay has (CopiedReader::asked), it lacks
+  // them, and they go again.
+  struct Sent {
+    OrdersMsg msg;                        // borrowed by sample
+    std::optional<OrdersSample> sample;
+    dds::CopiedWriter<antsar_Orders>* to = nullptr;
+    dds_time_t stamp = 0;
+  } sent_;
+  uint64_t asked_seen_ = 0;
 };
 
 }  // namespace antsar::emu

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 #include <algorithm>
@@ -288,6 +289,7 @@ void WorldServer::collect_moves(int64_t tick) {
   const bool lockstep = opt_.clock == Clock::Lockstep;
   const auto tick_start = Clk::now();
   const auto deadline = after_ms(lockstep ? opt_.timeout_ms : opt_.tick_ms);
+  moves_wait_.begin(tick_start);
   while (true) {
     moves_.take([&](const antsar_Move& m, const dds::SampleInfo& info) {
       if (m.id >= n() || m.dir > 4) {
@@ -312,22 +314,29 @@ void WorldServer::collect_moves(int64_t tick) {
     for (int i = 0; i < n() && all; ++i)
       if (alive_[i] && !have_move_[i]) all = false;
     if ((lockstep && all) || Clk::now() >= deadline) break;
-    moves_.wait_until(std::min(deadline, after_ms(100)));
+    // A process whose moves are missing may lack its view or delivery.
+    if (moves_wait_.due())
+      ask_stragglers([&](int i) { return alive_[i] && !have_move_[i]; }, true);
+    moves_.wait_until(moves_wait_.wake(std::min(deadline, after_ms(100))));
     watch_parent(opt_.parent_pid);
   }
+  moves_wait_.end();
 }
 
 void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>& done) {
-  antsar_WorldTick t{};
+  Sent& o = sent_;
+  antsar_WorldTick& t = o.tick;
+  t = antsar_WorldTick{};
   t.run = opt_.run;
   t.tick = static_cast<int32_t>(tick);
   t.phase = static_cast<uint8_t>(phase);
-  std::vector<antsar_AgentTick> views(n());
-  std::vector<std::vector<uint16_t>> nb(n()), fresh(n());
+  o.views.assign(n(), antsar_AgentTick{});
+  o.nb.resize(n());
+  o.fresh.resize(n());
   if (phase != Phase::Done) {
     for (int i = 0; i < n(); ++i) {
       const Sense sense = world_.sense(i);
-      antsar_AgentTick& v = views[i];
+      antsar_AgentTick& v = o.views[i];
       v.id = static_cast<uint16_t>(i);
       v.x = static_cast<int16_t>(sense.pos.x);
       v.y = static_cast<int16_t>(sense.pos.y);
@@ -337,43 +346,91 @@ void WorldServer::publish_tick(int64_t tick, Phase phase, const std::vector<Dir>
       v.on_target = sense.on_target;
       v.alive = alive_[i];
       v.sharing = shares(true, alive_[i], states_[i]);  // the run's switch aside (idl/antsar.idl)
-      for (int j : medium_.neighbours(i)) nb[i].push_back(static_cast<uint16_t>(j));
-      for (int j : medium_.newcomers(i)) fresh[i].push_back(static_cast<uint16_t>(j));
-      dds::borrow(v.neighbours, nb[i]);
-      dds::borrow(v.newcomers, fresh[i]);
+      o.nb[i].clear();
+      o.fresh[i].clear();
+      for (int j : medium_.neighbours(i)) o.nb[i].push_back(static_cast<uint16_t>(j));
+      for (int j : medium_.newcomers(i)) o.fresh[i].push_back(static_cast<uint16_t>(j));
+      dds::borrow(v.neighbours, o.nb[i]);
+      dds::borrow(v.newcomers, o.fresh[i]);
     }
-    dds::borrow(t.agents, views);
+    dds::borrow(t.agents, o.views);
     t.reports_due = home_reports_due(t);
   }
   reports_due_ = t.reports_due;
-  {
-    // Every agent, to the relay, which builds its graph from the positions:
-    // without the radio lists, a tenth of the bytes at 100 agents.
-    std::vector<antsar_AgentTick> bare(views);
-    for (antsar_AgentTick& v : bare) v.neighbours = v.newcomers = {};
-    antsar_WorldTick r = t;
-    if (phase != Phase::Done) dds::borrow(r.agents, bare);
-    ticks_.write(r);
-  }
+  // Every agent, to the relay, which builds its graph from the positions:
+  // without the radio lists, a tenth of the bytes at 100 agents.
+  o.bare = o.views;
+  for (antsar_AgentTick& v : o.bare) v.neighbours = v.newcomers = {};
+  o.relay = t;
+  if (phase != Phase::Done) dds::borrow(o.relay.agents, o.bare);
+  o.relay_stamp = ticks_.write(o.relay);
   // Each agent process is sent its own agents' views: a tick's size and
   // decoding cost per process do not grow with the team.
-  const int per = out_.per_process;
+  o.view_stamp.assign(deliver_.size(), 0);
+  o.delivery_stamp.assign(deliver_.size(), 0);
   for (size_t p = 0; p < deliver_.size(); ++p) {
-    const size_t first = p * static_cast<size_t>(per);
-    antsar_WorldTick slice = t;
-    if (phase != Phase::Done) {
-      slice.agents._buffer = views.data() + first;
-      slice.agents._length = slice.agents._maximum = static_cast<uint32_t>(std::min<size_t>(per, views.size() - first));
-    }
-    antsar_Delivery d{};
-    d.run = opt_.run;
-    d.tick = t.tick;
-    d.first = static_cast<uint16_t>(first);
-    d.view._buffer = &slice;
-    d.view._length = d.view._maximum = 1;
-    d.view._release = false;
-    deliver_[p]->write(d);
+    antsar_WorldTick slice;
+    o.view_stamp[p] = deliver_[p]->write(view_for(p, slice));
   }
+}
+
+antsar_Delivery WorldServer::view_for(size_t p, antsar_WorldTick& slice) const {
+  const Sent& o = sent_;
+  const size_t first = p * static_cast<size_t>(out_.per_process);
+  slice = o.tick;
+  if (o.tick.phase != static_cast<uint8_t>(Phase::Done)) {
+    slice.agents._buffer = const_cast<antsar_AgentTick*>(o.views.data()) + first;
+    slice.agents._length = slice.agents._maximum =
+        static_cast<uint32_t>(std::min<size_t>(out_.per_process, o.views.size() - first));
+  }
+  antsar_Delivery d{};
+  d.run = opt_.run;
+  d.tick = o.tick.tick;
+  d.first = static_cast<uint16_t>(first);
+  d.view._buffer = &slice;
+  d.view._length = d.view._maximum = 1;
+  d.view._release = false;
+  return d;
+}
+
+antsar_Delivery WorldServer::delivery_for(size_t p) const {
+  const Sent& o = sent_;
+  antsar_Delivery d{};
+  d.run = opt_.run;
+  d.tick = o.tick.tick;
+  d.first = static_cast<uint16_t>(p * static_cast<size_t>(out_.per_process));
+  dds::borrow(d.messages, o.msgs[p]);
+  to_process_[p].lend(d);
+  if (o.carried) {
+    d.orders._buffer = const_cast<antsar_Orders*>(&o.carried->sample());
+    d.orders._length = d.orders._maximum = 1;
+    d.orders._release = false;
+  }
+  return d;
+}
+
+// Loss leaves a few samples of a stage behind (at 300 per mille with three
+// copies, 2.7%); many processes behind are still at work (both cores
+// busy), and asking them costs the CPU they need. Measured with every
+// process behind asked: 20 agents at 300 per mille 68.8 -> 61.1 ticks/s
+// against no asking (4 runs each, in turns).
+void WorldServer::ask_stragglers(const std::function<bool(int)>& behind, bool with_delivery) {
+  const int per = out_.per_process;
+  std::vector<size_t> late;
+  for (size_t p = 0; p < deliver_.size(); ++p)
+    for (int i = static_cast<int>(p) * per; i < std::min(n(), static_cast<int>(p + 1) * per); ++i)
+      if (behind(i)) {
+        late.push_back(p);
+        break;
+      }
+  if (late.size() > std::max<size_t>(2, deliver_.size() / 4)) return;
+  for (size_t p : late) again_to(p, with_delivery);
+}
+
+void WorldServer::again_to(size_t p, bool with_delivery) {
+  antsar_WorldTick slice;
+  deliver_[p]->again(view_for(p, slice), sent_.view_stamp[p]);
+  if (with_delivery && sent_.delivery_stamp[p] != 0) deliver_[p]->again(delivery_for(p), sent_.delivery_stamp[p]);
 }
 
 // The launcher says the relay ended and starts a new one: the new relay
@@ -406,6 +463,7 @@ bool WorldServer::await_orders(int64_t tick) {
   const bool lockstep = opt_.clock == Clock::Lockstep;
   auto deadline = after_ms(lockstep ? opt_.orders_wait_ms() : 0);
   bool got = false, waited = false;
+  orders_wait_.begin();
   while (true) {
     if (relay_waiting_) {
       waited = true;
@@ -432,10 +490,17 @@ bool WorldServer::await_orders(int64_t tick) {
     };
     orders_.take(take);
     world_orders_.take(take);
-    if (got || (!lockstep && !relay_waiting_) || Clk::now() > deadline) return got;
+    if (got || (!lockstep && !relay_waiting_) || Clk::now() > deadline) {
+      orders_wait_.end();
+      return got;
+    }
+    // The relay may lack its tick (it then waits for it; a new relay is
+    // sent the checkpoint instead).
+    if (orders_wait_.due() && !relay_waiting_) ticks_.again(sent_.relay, sent_.relay_stamp);
     // The relay writes a lockstep tick's orders to the world alone when no
     // reports are due (RelayNode::on_tick).
-    (lockstep && !reports_due_ ? world_orders_ : orders_).wait_until(std::min(deadline, after_ms(relay_waiting_ ? 20 : 100)));
+    (lockstep && !reports_due_ ? world_orders_ : orders_)
+        .wait_until(orders_wait_.wake(std::min(deadline, after_ms(relay_waiting_ ? 20 : 100))));
     poll_status();
     watch_parent(opt_.parent_pid);
   }
@@ -477,6 +542,13 @@ bool WorldServer::Expected::arrived(int sender, int receiver, bool deposit, cons
   }
   if (state && *state == kHere) return true;  // a duplicate of a message it expected
   return !unexpected_.insert({sender, deposit ? dds::kBroadcast : receiver}).second;  // counted once
+}
+
+bool WorldServer::Expected::wants(int sender) const {
+  if (deposit_[sender] == kWanted) return true;
+  for (size_t k = begin_[sender]; k < begin_[sender + 1]; ++k)
+    if (catch_up_[k] == kWanted) return true;
+  return false;
 }
 
 void WorldServer::Expected::give_up(int sender) {
@@ -531,6 +603,7 @@ bool WorldServer::forward_pheromones(int64_t tick) {
     const size_t at = (deposit ? held_entries_ : to_process_[m.receiver / per]).append(d, m);
     held_.push_back({m.sender, m.receiver, m.kind, static_cast<uint32_t>(at), m.count});  // duplicates too
   };
+  batches_wait_.begin();
   while (expected_.missing() > 0) {
     pher_in_.take([&](const antsar_Delivery& d, const dds::SampleInfo& info) {
       // One sample per agent process and tick, holding its agents' messages:
@@ -554,7 +627,9 @@ bool WorldServer::forward_pheromones(int64_t tick) {
       for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(m, d, entries_ok);
     });
     if (expected_.missing() == 0 || Clk::now() > deadline) break;
-    pher_in_.wait_until(std::min(deadline, after_ms(50)));
+    // A process whose batch is missing may lack its view.
+    if (batches_wait_.due()) ask_stragglers([&](int i) { return expected_.wants(i); }, false);
+    pher_in_.wait_until(batches_wait_.wake(std::min(deadline, after_ms(50))));
     poll_status();
     // A sender whose liveliness is gone sends nothing more: stop waiting.
     if (Clk::now() - started > std::chrono::milliseconds(static_cast<int>(kSilenceMs)))
@@ -562,6 +637,7 @@ bool WorldServer::forward_pheromones(int64_t tick) {
         if (suspect_[i] || gone_[i] || !alive_[i]) expected_.give_up(i);
     watch_parent(opt_.parent_pid);
   }
+  batches_wait_.end();
   if (expected_.missing() > 0) {
     medium_missing_ += expected_.missing();
     const auto [from, to] = expected_.first_missing(medium_);
@@ -570,7 +646,8 @@ bool WorldServer::forward_pheromones(int64_t tick) {
   }
   // In lockstep without reports due, the relay's orders of the tick go
   // inside the deliveries: the agents then need no sample of the relay's.
-  std::optional<OrdersSample> carried;
+  std::optional<OrdersSample>& carried = sent_.carried;
+  carried.reset();
   bool orders_came = true;
   if (lockstep && !reports_due_) {
     orders_came = last_orders_.tick == tick || await_orders(tick);
@@ -586,12 +663,13 @@ bool WorldServer::forward_pheromones(int64_t tick) {
   for (size_t k = 0; k < held_.size(); ++k)
     (held_[k].kind == dds::kPheromoneCatchUp ? catch_ups[held_[k].receiver / per] : deposits).push_back(static_cast<uint32_t>(k));
   std::vector<char> heard(n());
-  std::vector<antsar_Pheromone> msgs;
+  sent_.msgs.resize(deliver_.size());
   for (size_t p = 0; p < deliver_.size(); ++p) {
     const int first = static_cast<int>(p) * per, last = std::min(n(), first + per);
     std::fill(heard.begin(), heard.end(), 0);
     for (int r = first; r < last; ++r)
       for (int s : medium_.neighbours(r)) heard[s] = 1;
+    std::vector<antsar_Pheromone>& msgs = sent_.msgs[p];
     msgs.clear();
     WireEntries& entries = to_process_[p];  // its catch-ups' already
     const auto forward = [&](const Held& h) {
@@ -611,18 +689,7 @@ bool WorldServer::forward_pheromones(int64_t tick) {
       if (heard[held_[k].sender]) forward(held_[k]);
     }
     for (; c < mine.size(); ++c) forward(held_[mine[c]]);
-    antsar_Delivery d{};
-    d.run = opt_.run;
-    d.tick = static_cast<int32_t>(tick);
-    d.first = static_cast<uint16_t>(first);
-    dds::borrow(d.messages, msgs);
-    entries.lend(d);
-    if (carried) {
-      d.orders._buffer = const_cast<antsar_Orders*>(&carried->sample());
-      d.orders._length = d.orders._maximum = 1;
-      d.orders._release = false;
-    }
-    deliver_[p]->write(d);
+    sent_.delivery_stamp[p] = deliver_[p]->write(delivery_for(p));
     medium_out_ += msgs.size();
     ++deliveries_;
   }
@@ -785,6 +852,11 @@ nlohmann::json WorldServer::emulation_figures(int64_t ticks) {
   e["pheromone_samples_rejected"] = total(&antsar_AgentReport::samples_rejected);
   e["pheromone_samples_filtered"] = total(&antsar_AgentReport::samples_filtered);
   e["agent_hovers"] = agent_hovers;
+  // Lockstep waits under loss that wrote their last samples again
+  // (dds::Resend): the agent processes', the world's (the relay's are in
+  // its log).
+  e["resends"] = {{"agents", total(&antsar_AgentReport::resends)},
+                  {"world", moves_wait_.count() + batches_wait_.count() + orders_wait_.count()}};
   // Honest determinism: every way this run's ticks can differ from antsar
   // sim's, counted. The run is the deterministic one (deterministic: true)
   // only in lockstep with every count 0.

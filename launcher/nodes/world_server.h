@@ -10,6 +10,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -85,6 +86,8 @@ class WorldServer {
     // Gives up on everything still wanted from the sender.
     void give_up(int sender);
     size_t missing() const { return missing_; }
+    // Whether anything is still wanted from the sender.
+    bool wants(int sender) const;
     // The first message still missing, as (sender, receiver or kBroadcast).
     std::pair<int, int> first_missing(const Medium& medium) const;
 
@@ -203,6 +206,35 @@ class WorldServer {
   WireEntries held_entries_;
   std::vector<WireEntries> to_process_;
   Expected expected_;
+  // Lockstep under loss (copies): what the world wrote last, kept so that a
+  // wait that lasts can write it again (dds::Resend): each process's view
+  // and delivery of the tick (to those whose batch or moves are missing)
+  // and the relay's tick (while its orders are missing). Stamps are 0
+  // where nothing was written.
+  struct Sent {
+    antsar_WorldTick tick{};  // the views; lends views, nb, fresh
+    std::vector<antsar_AgentTick> views;
+    std::vector<std::vector<uint16_t>> nb, fresh;
+    antsar_WorldTick relay{};  // the relay's tick; lends bare
+    std::vector<antsar_AgentTick> bare;
+    dds_time_t relay_stamp = 0;
+    std::vector<dds_time_t> view_stamp, delivery_stamp;  // per process
+    std::vector<std::vector<antsar_Pheromone>> msgs;      // per process's delivery (entries: to_process_)
+    std::optional<OrdersSample> carried;                  // the deliveries' orders, if they carry them
+  } sent_;
+  bool resending() const { return opt_.clock == Clock::Lockstep && opt_.copies() > 1; }
+  dds::Resend moves_wait_{resending()}, batches_wait_{resending()}, orders_wait_{resending()};
+  // Process p's Delivery of the last published view (slice: its storage),
+  // and of the tick's pheromone messages (after forward_pheromones).
+  antsar_Delivery view_for(size_t p, antsar_WorldTick& slice) const;
+  antsar_Delivery delivery_for(size_t p) const;
+  // Writes process p's view (and, with_delivery, its delivery once
+  // written) again, in that order: a copy goes on only after its writer's
+  // earlier samples.
+  void again_to(size_t p, bool with_delivery);
+  // again_to() every process with an agent behind(id), unless more than a
+  // quarter of them (at least 2) are.
+  void ask_stragglers(const std::function<bool(int)>& behind, bool with_delivery);
   double neighbour_sum_ = 0, sharing_sum_ = 0;
   int64_t tick_ = 0;
   OrdersMsg last_orders_;

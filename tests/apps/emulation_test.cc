@@ -275,6 +275,8 @@ TEST(Emulation, DdsLevelLossIsSurvivedByReliableTopics) {
   // Reliable topics retransmit: the result is still the fault-free one.
   expect_same(run_sim({"--maze", temp("umaze_x.txt"), "--agents", "6", "--walls", "penetrable"}), run);
   EXPECT_EQ(run["emulation"]["dds_copies"], 1) << "below 200 per mille no copies unless asked for";
+  EXPECT_EQ(run["emulation"]["resends"]["world"], 0) << "without copies nothing is written again";
+  EXPECT_EQ(run["emulation"]["resends"]["agents"], 0);
 }
 
 // At 300 per mille most lockstep samples come by a best-effort copy
@@ -290,6 +292,12 @@ TEST(Emulation, HeavyDdsLossWithCopiesIsStillTheSimsRun) {
   EXPECT_EQ(code, 0);
   EXPECT_EQ(run["emulation"]["dds_copies"], 3) << "from 200 per mille on, three copies by default";
   expect_same(run_sim({"--maze", temp("umaze_c.txt"), "--agents", "8", "--walls", "penetrable"}), run);
+  // A sample lost with its copies: the world, still waiting, writes its
+  // own samples again and the process that had them answers with its own
+  // (dds::Resend, CopiedWriter::again). Over hundreds of ticks at 300 per
+  // mille both happen (2.7% of samples lose all three copies).
+  EXPECT_GT(run["emulation"]["resends"]["world"].get<int>(), 0);
+  EXPECT_GT(run["emulation"]["resends"]["agents"].get<int>(), 0);
 }
 
 TEST(Emulation, FreeRunClockFinishes) {

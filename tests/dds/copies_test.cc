@@ -150,5 +150,77 @@ TEST(CopiedStream, OneCopyIsThePlainReliableStream) {
   EXPECT_EQ(r.copies_dropped(), 0u);
 }
 
+// again(): a reader that has the sample drops the copies written again and
+// counts one ask for them (whichever copy comes); a reader that lacks it
+// takes them as that write, and no ask.
+TEST(CopiedStream, WrittenAgainIsAnAskWhereTheSampleCameAndTheSampleWhereItDidNot) {
+  Participant p(kDomainBase + 84);
+  Topic<antsar_test_Ping> t(p);
+  CopiedWriter<antsar_test_Ping> w(p, t, TopicTraits<antsar_test_Ping>::qos(), 3);
+  CopiedReader<antsar_test_Ping> r(p, t, TopicTraits<antsar_test_Ping>::qos(), 3);
+  w.start_copies(p);
+  r.start_copies(p);
+  ASSERT_TRUE(w.wait_for_readers(1, 5s));
+  const auto take_for = [&](std::chrono::milliseconds d) {
+    std::vector<int> got;
+    const auto until = std::chrono::steady_clock::now() + d;
+    while (std::chrono::steady_clock::now() < until) {
+      r.take([&](const antsar_test_Ping& s, const SampleInfo&) { got.push_back(s.tick); });
+      r.wait_until(std::min(until, std::chrono::steady_clock::now() + 20ms));
+    }
+    return got;
+  };
+  std::this_thread::sleep_for(500ms);  // the twin endpoints match too
+  const antsar_test_Ping one{1, 1, 0};
+  const dds_time_t stamp = w.write(one);
+  EXPECT_NE(stamp, 0);
+  EXPECT_EQ(take_for(300ms), std::vector<int>{1});
+  EXPECT_EQ(r.asked(), 0u) << "plain copies are no ask";
+  w.again(one, stamp);
+  EXPECT_TRUE(take_for(300ms).empty()) << "the sample is here: its copies go no further";
+  EXPECT_EQ(r.asked(), 1u) << "two copies written again: one ask";
+  std::this_thread::sleep_for(200ms);
+  w.again(one, stamp);
+  take_for(300ms);
+  EXPECT_EQ(r.asked(), 2u) << "asked again later: a second ask";
+
+  // A reader that joins now never had sample 1 (volatile): written again,
+  // it is taken as that write, and is no ask.
+  CopiedReader<antsar_test_Ping> late(p, t, TopicTraits<antsar_test_Ping>::qos(), 3);
+  late.start_copies(p);
+  ASSERT_TRUE(w.wait_for_readers(2, 5s));
+  std::this_thread::sleep_for(500ms);
+  w.again(one, stamp);
+  std::vector<int> got;
+  const auto until = std::chrono::steady_clock::now() + 300ms;
+  while (std::chrono::steady_clock::now() < until) {
+    late.take([&](const antsar_test_Ping& s, const SampleInfo&) { got.push_back(s.tick); });
+    late.wait_until(std::min(until, std::chrono::steady_clock::now() + 20ms));
+  }
+  EXPECT_EQ(got, std::vector<int>{1}) << "once, though two copies came";
+  EXPECT_EQ(late.asked(), 0u);
+  EXPECT_TRUE(take_for(100ms).empty());
+  EXPECT_EQ(r.asked(), 3u);
+}
+
+TEST(CopiedStream, WithoutCopiesNothingIsWrittenAgain) {
+  Participant p(kDomainBase + 84);
+  Topic<antsar_test_Ping> t(p);
+  CopiedWriter<antsar_test_Ping> w(p, t, TopicTraits<antsar_test_Ping>::qos(), 1);
+  CopiedReader<antsar_test_Ping> r(p, t, TopicTraits<antsar_test_Ping>::qos(), 1);
+  ASSERT_TRUE(w.wait_for_readers(1, 5s));
+  const antsar_test_Ping one{1, 1, 0};
+  EXPECT_EQ(w.write(one), 0) << "no stamp without copies";
+  w.again(one, 0);
+  std::vector<int> got;
+  const auto until = std::chrono::steady_clock::now() + 300ms;
+  while (std::chrono::steady_clock::now() < until) {
+    r.take([&](const antsar_test_Ping& s, const SampleInfo&) { got.push_back(s.tick); });
+    r.wait_until(std::min(until, std::chrono::steady_clock::now() + 20ms));
+  }
+  EXPECT_EQ(got, std::vector<int>{1});
+  EXPECT_EQ(r.asked(), 0u);
+}
+
 }  // namespace
 }  // namespace antsar::dds
