@@ -64,7 +64,7 @@ struct RunSettings {
   bool quiet = false;
   int wall_timeout_s = 0;
   int heartbeat_ms = 0;
-  int spdp_ms = 0;  // Cyclone SPDP interval (0: 250 ms with a relay restart to come, else 5 s)
+  int spdp_ms = 0;  // Cyclone SPDP interval (0: 250 ms with a relay restart to come, else 1 s under loss, else 5 s)
   std::string discovery = "star";
   std::string secure;  // DDS Security: the folder antsar certs wrote
   std::string roles = "all";  // which of the run's processes this launcher starts
@@ -926,10 +926,12 @@ void add_run_command(CLI::App& app, int* exit_code) {
                   "every other (O(N^2))")
       ->check(CLI::IsMember({"star", "multicast"}))->capture_default_str();
   cmd->add_option("--heartbeat-ms", rs->heartbeat_ms,
-                  "Cyclone heartbeat interval, ms (0: 500 ms with one agent per process, else 50 ms)")
+                  "Cyclone heartbeat interval, ms (0: 500 ms with one agent per process, else 50 ms; under "
+                  "--dds-loss 1 ms for agent processes, 5 ms for the world and the relay)")
       ->check(CLI::Range(0, 60000));
   cmd->add_option("--spdp-ms", rs->spdp_ms,
-                  "Cyclone SPDP interval, ms (0: 250 ms with a relay restart to come, else 5 s)")
+                  "Cyclone SPDP interval, ms (0: 250 ms with a relay restart to come, else 1 s under --dds-loss, "
+                  "else 5 s)")
       ->check(CLI::Range(0, 60000));
   cmd->add_option("--roles", rs->roles,
                   "the parts of the run this launcher starts: all, or a comma list of world, relay, agents, "

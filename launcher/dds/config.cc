@@ -160,8 +160,9 @@ std::string config_xml(const ConfigOptions& o) {
   const std::string hb =
       !o.heartbeat_interval.empty() ? o.heartbeat_interval : (o.permille_loss > 0 ? "1 ms" : "");
   if (!hb.empty()) set_element(xml, "HeartbeatInterval", xml_escape(hb));
-  // Not shortened under loss: at 300 per mille an SPDP every 250 ms matched
-  // 10 processes in 0.5-1.1 s instead of 6-15 s, but 20 processes in 7 s,
+  // Under loss the processes ask for 1 s (participant_options). Before
+  // star discovery, at 300 per mille, an SPDP every 250 ms matched 10
+  // processes in 0.5-1.1 s instead of 6-15 s, but 20 processes in 7 s,
   // 86 s or never (both cores busy), against 6-10 s with the 5 s interval.
   if (!o.spdp_interval.empty()) set_element(xml, "SPDPInterval", xml_escape(o.spdp_interval));
   if (o.permille_loss > 0) {

@@ -93,19 +93,41 @@ int exit_on(const char* program, const std::exception& e) {
   return dynamic_cast<const NotAllReady*>(&e) ? kNotAllReadyExit : 2;
 }
 
+dds::ConfigOptions participant_options(const ProcessOptions& o, Role role) {
+  dds::ConfigOptions c;
+  c.permille_loss = o.dds_loss;
+  if (o.heartbeat_ms > 0) {
+    c.heartbeat_interval = std::to_string(o.heartbeat_ms) + " ms";
+  } else if (o.dds_loss > 0 && role != Role::Agent) {
+    // Under loss the hubs heartbeat at 5 ms within Cyclone's floors, the
+    // agent processes at the loss config's 1 ms (config.cc): with 1 ms at
+    // the hubs too, their discovery writers, each with every process as a
+    // lossy reader, kept both cores busy and 50 processes at 300 permille
+    // never matched (2 of 50 within 120 s); with 5 ms they matched in 6.4
+    // s. 10 and 20 agents tick as fast either way (3 runs each: 218-251
+    // against 228-284, 75-123 against 80-132; the lockstep samples'
+    // losses are mended by the world's asks, Resend).
+    c.heartbeat_interval = "5 ms";
+  }
+  // An SPDP every second under loss (Cyclone's 5 s otherwise): a lost
+  // announcement then costs a second, not five. 20 agents at 300 permille
+  // matched in 1.3-4.3 s against 10-16 s; 10 agents in 1.1-3.1 s against
+  // 5-20 s.
+  if (o.spdp_ms > 0) c.spdp_interval = std::to_string(o.spdp_ms) + " ms";
+  else if (o.dds_loss > 0) c.spdp_interval = "1000 ms";
+  c.discovery = o.discovery;
+  c.hubs = 2;
+  c.hub_index = role == Role::World ? 0 : role == Role::Relay ? 1 : -1;
+  c.interface_name = o.interface_name;
+  return c;
+}
+
 dds::Participant make_participant(const ProcessOptions& o, Role role, int first_id) {
   // Every unicast socket on the interface's own address, not on 0.0.0.0
   // where any interface of the host reaches it (idl/bind.h).
   const std::string address = ipv4_of_interface(o.interface_name);
   dds::bind_unicast_to(address);
-  dds::ConfigOptions c;
-  c.permille_loss = o.dds_loss;
-  if (o.heartbeat_ms > 0) c.heartbeat_interval = std::to_string(o.heartbeat_ms) + " ms";
-  if (o.spdp_ms > 0) c.spdp_interval = std::to_string(o.spdp_ms) + " ms";
-  c.discovery = o.discovery;
-  c.hubs = 2;
-  c.hub_index = role == Role::World ? 0 : role == Role::Relay ? 1 : -1;
-  c.interface_name = o.interface_name;
+  dds::ConfigOptions c = participant_options(o, role);
   c.peer = o.hub_address.empty() ? address : o.hub_address;
   if (!o.secure_dir.empty()) c.security = security_files(o.secure_dir, role, first_id);
   std::optional<dds::Participant> p;

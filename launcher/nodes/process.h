@@ -28,8 +28,8 @@ struct ProcessOptions {
   int startup_ms = 120000;     // how long to wait for everyone at start-up
   int parent_pid = 0;          // exit when this process is gone (0: not watched)
   int processes = 1;           // agent processes in the run (to wait for their endpoints)
-  int heartbeat_ms = 0;        // Cyclone heartbeat interval (0: the shipped config's)
-  int spdp_ms = 0;             // Cyclone SPDP interval (0: the shipped config's 5 s)
+  int heartbeat_ms = 0;        // Cyclone heartbeat interval (0: the shipped config's; under loss see participant_options)
+  int spdp_ms = 0;             // Cyclone SPDP interval (0: the shipped config's 5 s, 1 s under loss)
   int dds_copies = 0;          // copies of each lockstep sample (0: 3 under --dds-loss >= 200, else 1)
   // Star: the world and the relay are discovery hubs, agent processes
   // discover only them (dds::Discovery::Star); multicast: everyone everyone.
@@ -77,6 +77,11 @@ enum class Role { World, Relay, Agent };
 void act_on_faults(const Scenario& s, Role role, int first, int count, int64_t tick, bool discovered_now,
                    bool closed_now, const char* program);
 
+
+// The configuration of one process's participant (role: hub index,
+// heartbeat and SPDP timing under loss), without its peers' address and
+// security files (make_participant adds them).
+dds::ConfigOptions participant_options(const ProcessOptions& o, Role role);
 
 // The participant of one process, on the project's loopback-only config;
 // then writes o.ready_file (if named), so a launcher can start what needs it.

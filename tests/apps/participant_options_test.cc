@@ -1,0 +1,62 @@
+// participant_options (launcher/nodes/process.h): what each role's
+// participant is configured with, and the heartbeat and SPDP timing
+// under loss, in the XML the process hands to Cyclone.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "launcher/dds/config.h"
+#include "launcher/nodes/process.h"
+
+namespace antsar::emu {
+namespace {
+
+std::string xml_of(const ProcessOptions& o, Role role) { return dds::config_xml(participant_options(o, role)); }
+
+TEST(ParticipantOptions, TheHubsHaveTheirIndexesAndTheAgentsNone) {
+  ProcessOptions o;
+  EXPECT_EQ(participant_options(o, Role::World).hub_index, 0);
+  EXPECT_EQ(participant_options(o, Role::Relay).hub_index, 1);
+  EXPECT_EQ(participant_options(o, Role::Agent).hub_index, -1);
+  EXPECT_EQ(participant_options(o, Role::Agent).hubs, 2);
+}
+
+// Under loss: the agent processes heartbeat 1 ms after a write (the loss
+// config), the hubs at 5 ms within Cyclone's floors (their discovery
+// writers have every process as a reader), and everyone announces itself
+// every second.
+TEST(ParticipantOptions, UnderLossTheHubsHeartbeatSlowerAndEveryoneAnnouncesEverySecond) {
+  ProcessOptions o;
+  o.dds_loss = 300;
+  const std::string agent = xml_of(o, Role::Agent), world = xml_of(o, Role::World), relay = xml_of(o, Role::Relay);
+  EXPECT_NE(agent.find(R"(<HeartbeatInterval min="1 ms" minsched="1 ms" max="100 ms">1 ms</HeartbeatInterval>)"),
+            std::string::npos)
+      << agent;
+  for (const std::string& hub : {world, relay}) {
+    EXPECT_NE(hub.find("<HeartbeatInterval>5 ms</HeartbeatInterval>"), std::string::npos) << hub;
+    EXPECT_EQ(hub.find("minsched"), std::string::npos) << "Cyclone's floors";
+  }
+  for (const std::string& x : {agent, world, relay})
+    EXPECT_NE(x.find("<SPDPInterval>1000 ms</SPDPInterval>"), std::string::npos) << x;
+}
+
+TEST(ParticipantOptions, WithoutLossOrWhenGivenTheTimingIsLeftAlone) {
+  ProcessOptions lossless;
+  for (Role r : {Role::Agent, Role::World, Role::Relay}) {
+    const dds::ConfigOptions c = participant_options(lossless, r);
+    EXPECT_TRUE(c.heartbeat_interval.empty());
+    EXPECT_TRUE(c.spdp_interval.empty());
+  }
+  ProcessOptions given;
+  given.dds_loss = 300;
+  given.heartbeat_ms = 20;
+  given.spdp_ms = 250;  // a relay restart to come
+  for (Role r : {Role::Agent, Role::World, Role::Relay}) {
+    const dds::ConfigOptions c = participant_options(given, r);
+    EXPECT_EQ(c.heartbeat_interval, "20 ms");
+    EXPECT_EQ(c.spdp_interval, "250 ms");
+  }
+}
+
+}  // namespace
+}  // namespace antsar::emu
