@@ -22,6 +22,11 @@
 // it is the next one (or the writer's first), and dropped otherwise (its
 // reliable sample comes in order). copies = 1: no twin topic or endpoints,
 // plain writes, and a reader hands on what it takes.
+//
+// A writer still waiting in lockstep may write an earlier sample's copies
+// again (again(), the stamp marked with kAgainBit): a reader that lacks
+// the sample takes it as that write, one that has it counts an ask
+// (asked()) and answers with what it sent last (launcher/dds/resend.h).
 #pragma once
 
 #include <array>

@@ -150,6 +150,17 @@ TEST(CopiedStream, OneCopyIsThePlainReliableStream) {
   EXPECT_EQ(r.copies_dropped(), 0u);
 }
 
+// The ticks of the pings a reader hands on within d.
+std::vector<int> taken_for(CopiedReader<antsar_test_Ping>& r, std::chrono::milliseconds d) {
+  std::vector<int> got;
+  const auto until = std::chrono::steady_clock::now() + d;
+  while (std::chrono::steady_clock::now() < until) {
+    r.take([&](const antsar_test_Ping& s, const SampleInfo&) { got.push_back(s.tick); });
+    r.wait_until(std::min(until, std::chrono::steady_clock::now() + 20ms));
+  }
+  return got;
+}
+
 // again(): a reader that has the sample drops the copies written again and
 // counts one ask for them (whichever copy comes); a reader that lacks it
 // takes them as that write, and no ask.
@@ -161,15 +172,7 @@ TEST(CopiedStream, WrittenAgainIsAnAskWhereTheSampleCameAndTheSampleWhereItDidNo
   w.start_copies(p);
   r.start_copies(p);
   ASSERT_TRUE(w.wait_for_readers(1, 5s));
-  const auto take_for = [&](std::chrono::milliseconds d) {
-    std::vector<int> got;
-    const auto until = std::chrono::steady_clock::now() + d;
-    while (std::chrono::steady_clock::now() < until) {
-      r.take([&](const antsar_test_Ping& s, const SampleInfo&) { got.push_back(s.tick); });
-      r.wait_until(std::min(until, std::chrono::steady_clock::now() + 20ms));
-    }
-    return got;
-  };
+  const auto take_for = [&](std::chrono::milliseconds d) { return taken_for(r, d); };
   std::this_thread::sleep_for(500ms);  // the twin endpoints match too
   const antsar_test_Ping one{1, 1, 0};
   const dds_time_t stamp = w.write(one);
@@ -191,13 +194,7 @@ TEST(CopiedStream, WrittenAgainIsAnAskWhereTheSampleCameAndTheSampleWhereItDidNo
   ASSERT_TRUE(w.wait_for_readers(2, 5s));
   std::this_thread::sleep_for(500ms);
   w.again(one, stamp);
-  std::vector<int> got;
-  const auto until = std::chrono::steady_clock::now() + 300ms;
-  while (std::chrono::steady_clock::now() < until) {
-    late.take([&](const antsar_test_Ping& s, const SampleInfo&) { got.push_back(s.tick); });
-    late.wait_until(std::min(until, std::chrono::steady_clock::now() + 20ms));
-  }
-  EXPECT_EQ(got, std::vector<int>{1}) << "once, though two copies came";
+  EXPECT_EQ(taken_for(late, 300ms), std::vector<int>{1}) << "once, though two copies came";
   EXPECT_EQ(late.asked(), 0u);
   EXPECT_TRUE(take_for(100ms).empty());
   EXPECT_EQ(r.asked(), 3u);
@@ -212,13 +209,7 @@ TEST(CopiedStream, WithoutCopiesNothingIsWrittenAgain) {
   const antsar_test_Ping one{1, 1, 0};
   EXPECT_EQ(w.write(one), 0) << "no stamp without copies";
   w.again(one, 0);
-  std::vector<int> got;
-  const auto until = std::chrono::steady_clock::now() + 300ms;
-  while (std::chrono::steady_clock::now() < until) {
-    r.take([&](const antsar_test_Ping& s, const SampleInfo&) { got.push_back(s.tick); });
-    r.wait_until(std::min(until, std::chrono::steady_clock::now() + 20ms));
-  }
-  EXPECT_EQ(got, std::vector<int>{1});
+  EXPECT_EQ(taken_for(r, 300ms), std::vector<int>{1});
   EXPECT_EQ(r.asked(), 0u);
 }
 
