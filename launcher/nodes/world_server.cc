@@ -428,6 +428,7 @@ void WorldServer::ask_stragglers(const std::function<bool(int)>& behind, bool wi
 }
 
 void WorldServer::again_to(size_t p, bool with_delivery) {
+  ++resends_;
   antsar_WorldTick slice;
   deliver_[p]->again(view_for(p, slice), sent_.view_stamp[p]);
   if (with_delivery && sent_.delivery_stamp[p] != 0) deliver_[p]->again(delivery_for(p), sent_.delivery_stamp[p]);
@@ -496,7 +497,10 @@ bool WorldServer::await_orders(int64_t tick) {
     }
     // The relay may lack its tick (it then waits for it; a new relay is
     // sent the checkpoint instead).
-    if (orders_wait_.due() && !relay_waiting_) ticks_.again(sent_.relay, sent_.relay_stamp);
+    if (orders_wait_.due() && !relay_waiting_) {
+      ticks_.again(sent_.relay, sent_.relay_stamp);
+      ++resends_;
+    }
     // The relay writes a lockstep tick's orders to the world alone when no
     // reports are due (RelayNode::on_tick).
     (lockstep && !reports_due_ ? world_orders_ : orders_)
@@ -852,11 +856,12 @@ nlohmann::json WorldServer::emulation_figures(int64_t ticks) {
   e["pheromone_samples_rejected"] = total(&antsar_AgentReport::samples_rejected);
   e["pheromone_samples_filtered"] = total(&antsar_AgentReport::samples_filtered);
   e["agent_hovers"] = agent_hovers;
-  // Lockstep waits under loss that wrote their last samples again
-  // (dds::Resend): the agent processes', the world's (the relay's are in
-  // its log).
+  // Samples written again under loss (dds::Resend): the agent processes'
+  // answers to asks, and the world's asks (a process's view, with or
+  // without its delivery, or the relay's tick, each once). The relay's
+  // answers are not counted.
   e["resends"] = {{"agents", total(&antsar_AgentReport::resends)},
-                  {"world", moves_wait_.count() + batches_wait_.count() + orders_wait_.count()}};
+                  {"world", resends_}};
   // Honest determinism: every way this run's ticks can differ from antsar
   // sim's, counted. The run is the deterministic one (deterministic: true)
   // only in lockstep with every count 0.

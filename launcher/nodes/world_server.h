@@ -224,6 +224,7 @@ class WorldServer {
   } sent_;
   bool resending() const { return opt_.clock == Clock::Lockstep && opt_.copies() > 1; }
   dds::Resend moves_wait_{resending()}, batches_wait_{resending()}, orders_wait_{resending()};
+  uint64_t resends_ = 0;  // writes again: a process's view (and delivery), or the relay's tick
   // Process p's Delivery of the last published view (slice: its storage),
   // and of the tick's pheromone messages (after forward_pheromones).
   antsar_Delivery view_for(size_t p, antsar_WorldTick& slice) const;
