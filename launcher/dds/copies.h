@@ -12,7 +12,8 @@
 // sample arrives, in order per writer), and a copy can only come first.
 //
 // Invariant: a CopiedReader hands on the samples of one CopiedWriter in the
-// order they were written, each at most once. For that, the writer stamps
+// order they were written, each at most once (with a best-effort main
+// endpoint, see below: each at most once). For that, the writer stamps
 // every write of a sample (reliable and copies alike) with one source
 // timestamp that is not a time: the writer's serial in this process times
 // 2^32 plus the write's number (1, 2, ...). The reader keeps, per writer
@@ -22,6 +23,13 @@
 // it is the next one (or the writer's first), and dropped otherwise (its
 // reliable sample comes in order). copies = 1: no twin topic or endpoints,
 // plain writes, and a reader hands on what it takes.
+//
+// A stream whose reader asks for what it lacks (the agents' moves and
+// batches to the world, which asks for them: launcher/dds/resend.h) may
+// have a best-effort main endpoint as well: no heartbeats, ACKNACKs or
+// retransmissions, the asks its only repair. Its CopiedReader (told by the
+// main endpoint's QoS) hands on each sample at most once in whatever order
+// its first copy comes, gaps allowed (CopyOrder with gaps).
 //
 // A writer still waiting in lockstep may write an earlier sample's copies
 // again (again(), the stamp marked with kAgainBit): a reader that lacks
@@ -59,6 +67,9 @@ template <class T>
 std::string twin_name() {
   return std::string(TopicTraits<T>::name()) + "_copy";
 }
+
+// Whether qos asks for best-effort reliability.
+bool best_effort(const Qos& qos);
 
 namespace detail {
 // The best-effort side of a CopiedWriter or CopiedReader (E: Writer<T> or
@@ -131,6 +142,11 @@ class CopiedWriter {
     return main_.wait_for_readers(n, timeout);
   }
   bool wait_for_acks(std::chrono::nanoseconds timeout) const { return main_.wait_for_acks(timeout); }
+  // Whether the twin has matched n readers within timeout (no twin: true).
+  bool wait_for_twin_readers(uint32_t n, std::chrono::nanoseconds timeout) const {
+    const Writer<T>* twin = twin_.get();
+    return !twin || twin->wait_for_readers(n, timeout);
+  }
   MatchedStatus matched() const { return main_.matched(); }
   // How many times each sample goes out (1 until start_copies()).
   int copies() const { return twin_.get() ? twin_.copies() : 1; }
@@ -146,9 +162,18 @@ class CopiedWriter {
 // It follows at most kMaxStreams writers (a hostile participant may make
 // up serials): past that, a new writer's reliable samples pass untracked
 // and its copies are dropped.
+//
+// With gaps (a best-effort main endpoint): every sample, main or copy, goes
+// on unless one of its number did, in any order; a writer's stream may
+// start anywhere, and of the numbers below the highest one it keeps
+// kWindow (a sample older than that is dropped: in lockstep a writer has
+// at most a tick's samples out, one per agent it hosts).
 class CopyOrder {
  public:
   static constexpr size_t kMaxStreams = 4096;
+  static constexpr uint32_t kWindow = 64;
+  explicit CopyOrder(bool gaps = false) : gaps_(gaps) {}
+  bool gaps() const { return gaps_; }
   // A reliable sample of stamp ts: true unless a copy of it went on.
   bool reliable(const std::array<uint8_t, 16>& participant, dds_time_t ts);
   // A copy of stamp ts: true if it is the next one of its writer.
@@ -166,7 +191,16 @@ class CopyOrder {
   struct Hash {
     size_t operator()(const Key& k) const noexcept;
   };
-  std::unordered_map<Key, uint32_t, Hash> next_;
+  // next: the number after the last one handed on in order (with gaps,
+  // after the highest one); with gaps, bit i of seen: number next - 1 - i
+  // went on.
+  struct Stream {
+    uint32_t next = 0;
+    uint64_t seen = 0;
+  };
+  bool unordered(const std::array<uint8_t, 16>& participant, dds_time_t ts, bool copy);
+  bool gaps_;
+  std::unordered_map<Key, Stream, Hash> next_;
   uint64_t dropped_ = 0;
 };
 
@@ -175,7 +209,7 @@ class CopiedReader {
  public:
   template <class P>
   CopiedReader(const P& parent, const Topic<T>& topic, const Qos& qos, int copies)
-      : main_(parent, topic, qos), twin_(qos, copies) {}
+      : main_(parent, topic, qos), twin_(qos, copies), order_(copies > 1 && best_effort(qos)) {}
   // Makes the twin reader (see CopiedWriter::start_copies).
   template <class P>
   void start_copies(const P& parent) {
@@ -225,10 +259,17 @@ class CopiedReader {
   bool wait_for_writers(uint32_t n, std::chrono::nanoseconds timeout) const {
     return main_.wait_for_writers(n, timeout);
   }
+  // Whether the twin has matched n writers within timeout (no twin: true).
+  bool wait_for_twin_writers(uint32_t n, std::chrono::nanoseconds timeout) const {
+    const Reader<T>* twin = twin_.get();
+    return !twin || twin->wait_for_writers(n, timeout);
+  }
   MatchedStatus matched() const { return main_.matched(); }
   // Samples not handed on: a second copy, one out of order, or a copy
   // whose writer is unknown.
   uint64_t copies_dropped() const { return order_.dropped() + unknown_; }
+  // Whether its main endpoint is best-effort (samples go on with gaps).
+  bool gaps() const { return order_.gaps(); }
   // Copies written again (CopiedWriter::again) of samples handed on
   // already: each a writer asking, in lockstep, for what it waits for.
   uint64_t asked() const { return asked_; }

@@ -15,6 +15,8 @@ Resend::Clock::duration Resend::first_gap() const {
 void Resend::begin(Clock::time_point now) {
   if (!on_) return;
   waiting_ = true;
+  heard_ = false;
+  resends_ = 0;
   start_ = now;
   gap_ = first_gap();
   next_ = now + gap_;
@@ -28,14 +30,25 @@ void Resend::end(Clock::time_point now) {
   filled_ = std::min(filled_ + 1, kWindow);
 }
 
+void Resend::heard(Clock::time_point now) {
+  if (!on_ || !waiting_) return;
+  heard_ = true;
+  last_ = now;
+}
+
 Resend::Clock::time_point Resend::wake(Clock::time_point limit) const {
-  return on_ && waiting_ ? std::min(limit, next_) : limit;
+  if (!on_ || !waiting_) return limit;
+  return std::min({limit, next_, heard_ ? last_ + quiet_ : next_});
 }
 
 bool Resend::due(Clock::time_point now) {
-  if (!on_ || !waiting_ || now < next_) return false;
+  if (!on_ || !waiting_) return false;
+  const bool quiet = heard_ && now >= last_ + quiet_;
+  if (now < next_ && !quiet) return false;
   ++count_;
-  gap_ = std::min(2 * gap_, ceiling_);
+  ++resends_;
+  heard_ = false;
+  if (now >= next_) gap_ = std::min(2 * gap_, ceiling_);
   next_ = now + gap_;
   return true;
 }

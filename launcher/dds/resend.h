@@ -15,8 +15,14 @@
 // twice the gap before, up to `ceiling`. (The quartile, not the median:
 // under loss half the waits may be ones a resend should have cut short.
 // Measured, 10 agents at 300 per mille, 5 runs each: 1.5 x the quartile
-// 243 ticks/s, 2 x the median 201.) Invariant: off (no copies), due() is
-// never true and wake() is the limit it is given.
+// 243 ticks/s, 2 x the median 201.) A resend also comes when samples came
+// since the last one (heard()) and then none for `quiet`: a stage's
+// samples come in a burst, and what is missing after it is lost more often
+// than late. Such a resend keeps the gap (the next one is a gap later).
+// (Measured, 20 agents at 300 per mille with best-effort moves and
+// batches, 2 runs each: 142-162 ticks/s without it, 212-254 with 300 us.)
+// Invariant: off (no copies), due() is never true and wake() is the limit
+// it is given.
 #pragma once
 
 #include <array>
@@ -32,13 +38,16 @@ class Resend {
   static constexpr size_t kWindow = 15;
 
   explicit Resend(bool on, Clock::duration floor = std::chrono::microseconds(200),
-                  Clock::duration ceiling = std::chrono::milliseconds(20))
-      : on_(on), floor_(floor), ceiling_(ceiling) {}
+                  Clock::duration ceiling = std::chrono::milliseconds(20),
+                  Clock::duration quiet = std::chrono::microseconds(300))
+      : on_(on), floor_(floor), ceiling_(ceiling), quiet_(quiet) {}
 
   // A wait begins at `now`.
   void begin(Clock::time_point now = Clock::now());
   // The wait ends at `now`: its length joins the window.
   void end(Clock::time_point now = Clock::now());
+  // A sample of the stage came at `now`.
+  void heard(Clock::time_point now = Clock::now());
   // The earlier of `limit` and the next resend (while waiting and on).
   Clock::time_point wake(Clock::time_point limit) const;
   // True once per resend that is due by `now` (counted; the next one is
@@ -47,14 +56,17 @@ class Resend {
 
   bool on() const { return on_; }
   uint64_t count() const { return count_; }
+  // Resends due in this wait so far.
+  int resends() const { return resends_; }
   // What a wait must last before its first resend.
   Clock::duration first_gap() const;
 
  private:
   bool on_;
-  Clock::duration floor_, ceiling_;
-  bool waiting_ = false;
-  Clock::time_point start_{}, next_{};
+  Clock::duration floor_, ceiling_, quiet_;
+  bool waiting_ = false, heard_ = false;  // heard_: a sample came since the wait began or the last resend
+  int resends_ = 0;
+  Clock::time_point start_{}, next_{}, last_{};
   Clock::duration gap_{};
   std::array<Clock::duration, kWindow> window_{};
   size_t filled_ = 0, at_ = 0;

@@ -56,6 +56,18 @@ struct ProcessOptions {
   // than the repairs they save).
   static constexpr int kAutoCopiesFromLoss = 200;  // per mille
   int copies() const { return dds_copies > 0 ? dds_copies : dds_loss >= kAutoCopiesFromLoss ? 3 : 1; }
+  // Lockstep with copies: the world asks for what it waits for
+  // (dds::Resend), and the agents' moves and batches, which it asks for,
+  // go best-effort: the asks their only repair (no heartbeats, ACKNACKs or
+  // retransmissions of samples a copy brought already). Measured, 20
+  // agents at 300 per mille, 2 runs each with the quiet resend: reliable
+  // 135-152 ticks/s, best-effort 212-254.
+  bool asks_repair() const { return clock == Clock::Lockstep && copies() > 1; }
+  // The QoS of a stream the world asks for: best-effort if asks_repair().
+  dds::Qos asked_for(dds::Qos q) const {
+    if (asks_repair()) q.best_effort();
+    return q;
+  }
   Scenario scenario() const;   // loads scenario_file (throws ScenarioError)
 };
 

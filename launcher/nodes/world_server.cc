@@ -34,7 +34,8 @@ WorldServer::WorldServer(const ProcessOptions& opt, const Scenario& s, const Wor
       recorder_(s, grid_), p_(make_participant(opt, Role::World)), setup_t_(p_), tick_t_(p_), move_t_(p_),
       status_t_(p_), orders_t_(p_),
       report_t_(p_), result_t_(p_), delivery_t_(p_), setup_(p_, setup_t_), ticks_(p_, tick_t_, dds::topic_qos::tick(), opt.copies()),
-      moves_(p_, move_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::move()).partition(kAnySender), opt.copies()),
+      moves_(p_, move_t_, opt.asked_for(dds::topic_qos::lockstep_reader(dds::topic_qos::move()).partition(kAnySender)),
+             opt.copies()),
       status_(p_, status_t_, dds::topic_qos::agent_status().partitions({kAnySender, kRelayPartition})),
       orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders()), opt.copies()),
       world_orders_(p_, orders_t_, dds::topic_qos::lockstep_reader(dds::topic_qos::orders()).partition(kWorldOrders),
@@ -44,7 +45,7 @@ WorldServer::WorldServer(const ProcessOptions& opt, const Scenario& s, const Wor
       alive_(s.agents, true), ready_(s.agents, false), states_(s.agents, AgentState::Searching),
       move_(s.agents, Dir::Stay), have_move_(s.agents, false), last_energy_(s.agents, 0.0),
       reports_in_(s.agents), last_heard_(s.agents, Clk::now()), suspect_(s.agents, false), gone_(s.agents, false),
-      pher_in_(p_, delivery_t_, dds::topic_qos::pheromone().partition(kAnySender), opt.copies()) {
+      pher_in_(p_, delivery_t_, opt.asked_for(dds::topic_qos::pheromone().partition(kAnySender)), opt.copies()) {
   for (int first = 0; first < n(); first += out_.per_process)
     deliver_.push_back(std::make_unique<dds::CopiedWriter<antsar_Delivery>>(
         p_, delivery_t_, dds::topic_qos::delivery().partition(delivery_partition(first)), opt.copies()));
@@ -279,6 +280,19 @@ void WorldServer::await_ready() {
   discovery_seconds_ = secs;
 }
 
+void WorldServer::await_copies() {
+  const auto deadline = after_ms(opt_.startup_ms);
+  const auto left = [&] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::max(deadline - Clk::now(), Clk::duration(0)));
+  };
+  const auto procs = static_cast<uint32_t>(opt_.processes);
+  bool matched = moves_.wait_for_twin_writers(procs, left()) && pher_in_.wait_for_twin_writers(procs, left());
+  for (auto& w : deliver_) matched = matched && w->wait_for_twin_readers(1, left());
+  if (!matched) throw std::runtime_error("the copies' endpoints (--dds-copies) not all matched within --startup-ms");
+  discovery_seconds_ = std::chrono::duration<double>(Clk::now() - start_).count();
+  spdlog::info("antsar-world: the copies' endpoints matched at {:.2f} s", discovery_seconds_);
+}
+
 void WorldServer::collect_moves(int64_t tick) {
   std::fill(have_move_.begin(), have_move_.end(), false);
   // Whose writers are whose, while they are all there to be asked.
@@ -307,6 +321,7 @@ void WorldServer::collect_moves(int64_t tick) {
       if (m.tick != tick) return;  // late (after its deadline) or stale
       move_[m.id] = static_cast<Dir>(m.dir);
       have_move_[m.id] = true;
+      moves_wait_.heard();
     });
     poll_status();
     declare_deaths(tick_start);
@@ -316,7 +331,7 @@ void WorldServer::collect_moves(int64_t tick) {
     if ((lockstep && all) || Clk::now() >= deadline) break;
     // A process whose moves are missing may lack its view or delivery.
     if (moves_wait_.due())
-      ask_stragglers([&](int i) { return alive_[i] && !have_move_[i]; }, true);
+      ask_stragglers([&](int i) { return alive_[i] && !have_move_[i]; }, true, moves_wait_.resends());
     moves_.wait_until(moves_wait_.wake(std::min(deadline, after_ms(100))));
     watch_parent(opt_.parent_pid);
   }
@@ -413,8 +428,10 @@ antsar_Delivery WorldServer::delivery_for(size_t p) const {
 // copies, 2.7%); many processes behind are still at work (both cores
 // busy), and asking them costs the CPU they need. Measured with every
 // process behind asked: 20 agents at 300 per mille 68.8 -> 61.1 ticks/s
-// against no asking (4 runs each, in turns).
-void WorldServer::ask_stragglers(const std::function<bool(int)>& behind, bool with_delivery) {
+// against no asking (4 runs each, in turns). So a wait's first resend asks
+// only stragglers; from its second on, the asks being the only repair of
+// best-effort moves and batches, every process behind is asked.
+void WorldServer::ask_stragglers(const std::function<bool(int)>& behind, bool with_delivery, int resend) {
   const int per = out_.per_process;
   std::vector<size_t> late;
   for (size_t p = 0; p < deliver_.size(); ++p)
@@ -423,7 +440,7 @@ void WorldServer::ask_stragglers(const std::function<bool(int)>& behind, bool wi
         late.push_back(p);
         break;
       }
-  if (late.size() > std::max<size_t>(2, deliver_.size() / 4)) return;
+  if (resend <= 1 && late.size() > std::max<size_t>(2, deliver_.size() / 4)) return;
   for (size_t p : late) again_to(p, with_delivery);
 }
 
@@ -627,12 +644,13 @@ bool WorldServer::forward_pheromones(int64_t tick) {
                        "messages)", d.first, d.messages._length);
         return;
       }
+      batches_wait_.heard();
       const bool entries_ok = emu::valid_entries(d, cells);  // else each message's are checked on their own
       for (const antsar_Pheromone& m : dds::view(d.messages)) take_pheromone(m, d, entries_ok);
     });
     if (expected_.missing() == 0 || Clk::now() > deadline) break;
     // A process whose batch is missing may lack its view.
-    if (batches_wait_.due()) ask_stragglers([&](int i) { return expected_.wants(i); }, false);
+    if (batches_wait_.due()) ask_stragglers([&](int i) { return expected_.wants(i); }, false, batches_wait_.resends());
     pher_in_.wait_until(batches_wait_.wake(std::min(deadline, after_ms(50))));
     poll_status();
     // A sender whose liveliness is gone sends nothing more: stop waiting.
@@ -904,6 +922,7 @@ int WorldServer::run() {
   world_orders_.start_copies(p_);
   pher_in_.start_copies(p_);
   for (auto& w : deliver_) w->start_copies(p_);
+  if (opt_.asks_repair()) await_copies();
   run_start_ = Clk::now();
   std::vector<bool> sharing(n(), true);
   medium_.update(world_.positions(), sharing);  // tick 0: everyone at S

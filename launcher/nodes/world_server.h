@@ -222,8 +222,7 @@ class WorldServer {
     std::vector<std::vector<antsar_Pheromone>> msgs;      // per process's delivery (entries: to_process_)
     std::optional<OrdersSample> carried;                  // the deliveries' orders, if they carry them
   } sent_;
-  bool resending() const { return opt_.clock == Clock::Lockstep && opt_.copies() > 1; }
-  dds::Resend moves_wait_{resending()}, batches_wait_{resending()}, orders_wait_{resending()};
+  dds::Resend moves_wait_{opt_.asks_repair()}, batches_wait_{opt_.asks_repair()}, orders_wait_{opt_.asks_repair()};
   uint64_t resends_ = 0;  // writes again: a process's view (and delivery), or the relay's tick
   // Process p's Delivery of the last published view (slice: its storage),
   // and of the tick's pheromone messages (after forward_pheromones).
@@ -233,9 +232,13 @@ class WorldServer {
   // written) again, in that order: a copy goes on only after its writer's
   // earlier samples.
   void again_to(size_t p, bool with_delivery);
-  // again_to() every process with an agent behind(id), unless more than a
-  // quarter of them (at least 2) are.
-  void ask_stragglers(const std::function<bool(int)>& behind, bool with_delivery);
+  // again_to() every process with an agent behind(id), unless this is the
+  // wait's first resend and more than a quarter of them (at least 2) are.
+  void ask_stragglers(const std::function<bool(int)>& behind, bool with_delivery, int resend);
+  // With asks_repair(): waits (within --startup-ms) until the twins that
+  // carry the asks and their answers have matched every agent process:
+  // best-effort moves and batches have no other repair.
+  void await_copies();
   double neighbour_sum_ = 0, sharing_sum_ = 0;
   int64_t tick_ = 0;
   OrdersMsg last_orders_;

@@ -282,7 +282,9 @@ TEST(Emulation, DdsLevelLossIsSurvivedByReliableTopics) {
 // At 300 per mille most lockstep samples come by a best-effort copy
 // (dds::CopiedReader), which must hand each on once and in its writer's
 // order: a view overtaken by the next one, or a copy taken twice, would
-// make the run differ from antsar sim's (and say so).
+// make the run differ from antsar sim's (and say so). The moves and
+// batches are best-effort through and through: the world's asks are their
+// only repair.
 TEST(Emulation, HeavyDdsLossWithCopiesIsStillTheSimsRun) {
   json run;
   const int code = run_emulation({"--maze", write_file("umaze_c.txt", kUMaze), "--agents", "8", "--walls",
@@ -297,6 +299,22 @@ TEST(Emulation, HeavyDdsLossWithCopiesIsStillTheSimsRun) {
   // (dds::Resend, CopiedWriter::again). Over hundreds of ticks at 300 per
   // mille both happen (2.7% of samples lose all three copies).
   EXPECT_GT(run["emulation"]["resends"]["world"].get<int>(), 0);
+  EXPECT_GT(run["emulation"]["resends"]["agents"].get<int>(), 0);
+}
+
+// Packed processes under loss: each writes a move per agent it hosts, on
+// a best-effort stream whose reader takes them in any order, each once
+// (CopyOrder with gaps); a lost first move with its later ones come must
+// still be asked for and taken.
+TEST(Emulation, HeavyDdsLossInPackedProcessesIsStillTheSimsRun) {
+  json run;
+  const int code = run_emulation({"--maze", write_file("umaze_cp.txt", kUMaze), "--agents", "8",
+                                  "--agents-per-process", "4", "--walls", "penetrable", "--dds-loss", "300"},
+                                 82, run);
+  ASSERT_FALSE(run.is_null());
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(run["emulation"]["processes"], 2);
+  expect_same(run_sim({"--maze", temp("umaze_cp.txt"), "--agents", "8", "--walls", "penetrable"}), run);
   EXPECT_GT(run["emulation"]["resends"]["agents"].get<int>(), 0);
 }
 

@@ -85,6 +85,53 @@ TEST(CopyOrder, MadeUpWritersCannotGrowItWithoutBound) {
   EXPECT_TRUE(o.copy(kB, stamp(7, 2)));      // writers it follows go on as before
 }
 
+// With gaps (a best-effort main endpoint, launcher/dds/copies.h): any
+// order, each number once, whichever endpoint brought it.
+TEST(CopyOrder, WithGapsEachSampleGoesOnOnceInAnyOrder) {
+  CopyOrder o(true);
+  EXPECT_TRUE(o.gaps());
+  EXPECT_TRUE(o.copy(kA, stamp(1, 5)));      // a stream may start anywhere
+  EXPECT_TRUE(o.copy(kA, stamp(1, 7)));      // 6 lost so far
+  EXPECT_FALSE(o.reliable(kA, stamp(1, 7)));  // its main sample: already on
+  EXPECT_FALSE(o.copy(kA, stamp(1, 5)));
+  EXPECT_FALSE(o.had(kA, stamp(1, 6)));
+  EXPECT_TRUE(o.copy(kA, stamp(1, 6))) << "written again (the reader masks the again bit), the lost one goes on";
+  EXPECT_TRUE(o.had(kA, stamp(1, 6)));
+  EXPECT_FALSE(o.copy(kA, stamp(1, 6)));
+  EXPECT_TRUE(o.reliable(kA, stamp(1, 8)));
+  EXPECT_FALSE(o.copy(kA, stamp(1, 8)));
+  EXPECT_EQ(o.dropped(), 4u);
+}
+
+// A packed process writes one move per agent it hosts: a tick's first ones
+// may be lost and its last ones come. The window keeps kWindow numbers.
+TEST(CopyOrder, WithGapsTheWindowKeepsTheLastSixtyFourNumbers) {
+  CopyOrder o(true);
+  EXPECT_TRUE(o.reliable(kA, stamp(1, 1)));
+  EXPECT_TRUE(o.reliable(kA, stamp(1, 100)));
+  EXPECT_FALSE(o.copy(kA, stamp(1, 100 - CopyOrder::kWindow))) << "older than the window: dropped";
+  EXPECT_TRUE(o.had(kA, stamp(1, 100 - CopyOrder::kWindow)));
+  EXPECT_TRUE(o.copy(kA, stamp(1, 101 - CopyOrder::kWindow))) << "the oldest it keeps";
+  EXPECT_FALSE(o.had(kA, stamp(1, 99)));
+  EXPECT_TRUE(o.copy(kA, stamp(1, 99)));
+  EXPECT_TRUE(o.reliable(kA, stamp(1, 1000)));  // a leap clears the window
+  EXPECT_FALSE(o.had(kA, stamp(1, 999)));
+  EXPECT_TRUE(o.copy(kA, stamp(1, 999)));
+  EXPECT_FALSE(o.copy(kA, stamp(1, 999)));
+}
+
+TEST(CopyOrder, WithGapsUnstampedAndMadeUpWritersAreBoundedToo) {
+  CopyOrder o(true);
+  EXPECT_TRUE(o.reliable(kA, dds_time()));  // a writer without copies: passed as it is
+  EXPECT_FALSE(o.copy(kA, 0));
+  for (uint32_t s = 1; s <= CopyOrder::kMaxStreams; ++s) ASSERT_TRUE(o.copy(kB, stamp(s, 3)));
+  EXPECT_FALSE(o.copy(kA, stamp(1, 1)));
+  EXPECT_TRUE(o.reliable(kA, stamp(1, 1)));
+  EXPECT_TRUE(o.reliable(kA, stamp(1, 1))) << "untracked";
+  EXPECT_TRUE(o.copy(kB, stamp(7, 2)));
+  EXPECT_FALSE(o.copy(kB, stamp(7, 2)));
+}
+
 // 300 pings written through 30% packet loss with two best-effort copies
 // each: the reader hands on every one, once, in the order written. Two
 // processes, so the loss (Cyclone's XmitLossiness) applies between them.

@@ -92,5 +92,47 @@ TEST(Resend, OnlyTheLastWaitsCount) {
   EXPECT_EQ(r.first_gap(), 3ms);
 }
 
+// A burst of samples and then silence: what is missing is likely lost, so
+// the resend comes `quiet` after the last sample, long before the gap.
+TEST(Resend, QuietAfterSamplesBringsTheResendForward) {
+  Resend r(true, 200us, 20ms, 300us);
+  learn(r, {8ms, 8ms, 8ms, 8ms});  // first gap 12 ms
+  const Clock::time_point t{};
+  r.begin(t);
+  EXPECT_EQ(r.wake(t + 1h), t + 12ms) << "nothing heard yet: the gap";
+  r.heard(t + 1ms);
+  r.heard(t + 1100us);
+  EXPECT_EQ(r.wake(t + 1h), t + 1400us);
+  EXPECT_FALSE(r.due(t + 1399us));
+  EXPECT_TRUE(r.due(t + 1400us));
+  EXPECT_EQ(r.resends(), 1);
+  EXPECT_EQ(r.wake(t + 1h), t + 1400us + 12ms) << "a quiet resend keeps the gap, and needs new samples";
+  EXPECT_FALSE(r.due(t + 5ms));
+  r.heard(t + 6ms);
+  EXPECT_TRUE(r.due(t + 6300us));
+  EXPECT_EQ(r.resends(), 2);
+  EXPECT_TRUE(r.due(t + 6300us + 12ms)) << "then the gap";
+  EXPECT_EQ(r.wake(t + 1h), t + 6300us + 12ms + 20ms) << "doubled, within the ceiling";
+  EXPECT_EQ(r.count(), 3u);
+  r.end(t + 40ms);
+  r.begin(t + 1s);
+  EXPECT_EQ(r.resends(), 0) << "counted per wait";
+  r.heard(t + 1s);
+  EXPECT_FALSE(r.due(t + 1s + 299us));
+}
+
+TEST(Resend, OffOrNotWaitingSamplesBringNothing) {
+  Resend off(false);
+  const Clock::time_point t{};
+  off.begin(t);
+  off.heard(t);
+  EXPECT_FALSE(off.due(t + 1h));
+  Resend idle(true);
+  idle.heard(t);
+  EXPECT_FALSE(idle.due(t + 1h));
+  idle.begin(t + 1s);
+  EXPECT_FALSE(idle.due(t + 1s + 1ms)) << "a sample before the wait is not of it";
+}
+
 }  // namespace
 }  // namespace antsar::dds
