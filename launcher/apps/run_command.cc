@@ -56,7 +56,7 @@ struct RunSettings {
   int delay_ms = 0, jitter_ms = 0;
   uint64_t fault_seed = 1;
   int dds_loss = 0;
-  int dds_copies = 0;  // copies of each lockstep sample (0: 3 with --dds-loss 200 or more, else 1)
+  int dds_copies = 0;  // copies of each lockstep sample (0: ProcessOptions::auto_copies)
   std::vector<std::string> crashes;  // "AGENT@TICK"
   std::vector<std::string> stalls;   // "AGENT@TICK"
   std::vector<std::string> late;     // "AGENT@MS": its process starts MS ms after the others
@@ -898,8 +898,9 @@ void add_run_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--dds-copies", rs->dds_copies,
                   "copies of each lockstep sample (moves, views, pheromone batches, deliveries, orders): the "
-                  "reliable one and best-effort ones beside it, the first to arrive taken (0: 3 with --dds-loss "
-                  "200 or more, else 1)")
+                  "main one and best-effort ones beside it, the first to arrive taken (0: 1 without --dds-loss, "
+                  "else the fewest, at least 2, that all lose a sample at most 1% of the time: 2 up to 100 per "
+                  "mille, 3 to 215, 4 to 316)")
       ->check(CLI::Range(0, 8));
   const auto agent_at_tick = [](const std::string& v) -> std::string {
     return parse_agent_at_tick(v) ? "" : "expected AGENT@TICK (whole numbers, AGENT < 65536, TICK >= 1), got '" + v + "'";

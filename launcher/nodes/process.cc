@@ -43,8 +43,8 @@ void ProcessOptions::add_to(CLI::App& app) {
                  "process at its next one)")
       ->check(CLI::Range(0, 60000));
   app.add_option("--dds-copies", dds_copies,
-                 "copies of each lockstep sample: the reliable one and best-effort ones beside it (0: 3 with "
-                 "--dds-loss 200 or more, else 1)")
+                 "copies of each lockstep sample: the main one and best-effort ones beside it (0: 1 without "
+                 "--dds-loss, else the fewest, at least 2, that all lose a sample at most 1% of the time)")
       ->check(CLI::Range(0, 8));
   app.add_option("--discovery", discovery,
                  "star: agent processes discover only the world and the relay (started first); multicast: "
@@ -60,6 +60,19 @@ void ProcessOptions::add_to(CLI::App& app) {
 }
 
 Scenario ProcessOptions::scenario() const { return load_scenario(scenario_file); }
+
+int ProcessOptions::auto_copies(int permille) {
+  if (permille <= 0) return 1;
+  // loss^k <= 1/100 with loss = permille / 1000: permille^k <= 1000^k / 100
+  // (1000^6 < 2^64).
+  uint64_t lost = 1, all = 1;
+  for (int k = 1; k <= kMaxAutoCopies; ++k) {
+    lost *= static_cast<uint64_t>(std::min(permille, 1000));
+    all *= 1000;
+    if (k >= 2 && lost <= all / 100) return k;
+  }
+  return kMaxAutoCopies;
+}
 
 void watch_parent(int parent_pid) {
   if (parent_pid <= 0) return;

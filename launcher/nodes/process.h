@@ -30,7 +30,7 @@ struct ProcessOptions {
   int processes = 1;           // agent processes in the run (to wait for their endpoints)
   int heartbeat_ms = 0;        // Cyclone heartbeat interval (0: the shipped config's; under loss see participant_options)
   int spdp_ms = 0;             // Cyclone SPDP interval (0: the shipped config's 5 s, 1 s under loss)
-  int dds_copies = 0;          // copies of each lockstep sample (0: 3 under --dds-loss >= 200, else 1)
+  int dds_copies = 0;          // copies of each lockstep sample (0: auto_copies(dds_loss))
   // Star: the world and the relay are discovery hubs, agent processes
   // discover only them (dds::Discovery::Star); multicast: everyone everyone.
   dds::Discovery discovery = dds::Discovery::Star;
@@ -50,12 +50,19 @@ struct ProcessOptions {
   // before them may itself wait timeout_ms.
   int orders_wait_ms() const { return std::max(timeout_ms * 4, 20000); }
   // How many times each lockstep sample goes out (dds::CopiedWriter): the
-  // reliable one and copies - 1 best-effort copies. Measured: at 300 per
-  // mille three went 1.2-1.7x faster than one (10 and 20 agents); at 100,
-  // 1.2x with 10 agents but 0.8x with 20 (the copies' CPU then costs more
-  // than the repairs they save).
-  static constexpr int kAutoCopiesFromLoss = 200;  // per mille
-  int copies() const { return dds_copies > 0 ? dds_copies : dds_loss >= kAutoCopiesFromLoss ? 3 : 1; }
+  // main one and copies - 1 best-effort copies.
+  int copies() const { return dds_copies > 0 ? dds_copies : auto_copies(dds_loss); }
+  // Without loss 1; under loss the fewest copies, at least 2, that all
+  // lose a sample at most 1% of the time (loss^copies <= 0.01), at most
+  // kMaxAutoCopies: 2 up to 100 per mille, 3 to 215, 4 to 316. Measured
+  // with best-effort moves and batches (asks_repair), 20 agents, 3 runs
+  // each, medians, ticks/s: 10 per mille 82 with one copy, 414 with two;
+  // 50: 27 and 340; 100: 17.6 with one, 329 with two, 267 with three (10
+  // agents 26, 685, 636); 300: 76.5 with two, 217 with three, 244 with
+  // four. (One copy is the reliable stream alone, whose every lost sample
+  // waits for a heartbeat, 5 ms at the hubs under loss.)
+  static constexpr int kMaxAutoCopies = 6;
+  static int auto_copies(int permille);
   // Lockstep with copies: the world asks for what it waits for
   // (dds::Resend), and the agents' moves and batches, which it asks for,
   // go best-effort: the asks their only repair (no heartbeats, ACKNACKs or

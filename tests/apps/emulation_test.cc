@@ -262,10 +262,12 @@ TEST(Emulation, DelayJitterAndDuplicatesStillFinish) {
   EXPECT_TRUE(run["ok"].get<bool>());
 }
 
+// One copy: the reliable streams alone, their repair Cyclone's.
 TEST(Emulation, DdsLevelLossIsSurvivedByReliableTopics) {
   json run;
   const int code = run_emulation({"--maze", write_file("umaze_x.txt", kUMaze), "--agents", "6", "--walls",
-                                  "penetrable", "--dds-loss", "50", "--log-dir", temp("logs-194")},
+                                  "penetrable", "--dds-loss", "50", "--dds-copies", "1", "--log-dir",
+                                  temp("logs-194")},
                                  194, run);
   ASSERT_FALSE(run.is_null());
   EXPECT_EQ(code, 0);
@@ -274,7 +276,7 @@ TEST(Emulation, DdsLevelLossIsSurvivedByReliableTopics) {
     EXPECT_TRUE(fs::exists(temp("logs-194") + "/" + f)) << f;
   // Reliable topics retransmit: the result is still the fault-free one.
   expect_same(run_sim({"--maze", temp("umaze_x.txt"), "--agents", "6", "--walls", "penetrable"}), run);
-  EXPECT_EQ(run["emulation"]["dds_copies"], 1) << "below 200 per mille no copies unless asked for";
+  EXPECT_EQ(run["emulation"]["dds_copies"], 1);
   EXPECT_EQ(run["emulation"]["resends"]["world"], 0) << "without copies nothing is written again";
   EXPECT_EQ(run["emulation"]["resends"]["agents"], 0);
 }
@@ -292,7 +294,7 @@ TEST(Emulation, HeavyDdsLossWithCopiesIsStillTheSimsRun) {
                                  80, run);
   ASSERT_FALSE(run.is_null());
   EXPECT_EQ(code, 0);
-  EXPECT_EQ(run["emulation"]["dds_copies"], 3) << "from 200 per mille on, three copies by default";
+  EXPECT_EQ(run["emulation"]["dds_copies"], 4) << "at 300 per mille four copies by default (0.3^4 <= 1%)";
   expect_same(run_sim({"--maze", temp("umaze_c.txt"), "--agents", "8", "--walls", "penetrable"}), run);
   // A sample lost with its copies: the world, still waiting, writes its
   // own samples again and the process that had them answers with its own

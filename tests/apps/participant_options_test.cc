@@ -6,6 +6,7 @@
 #include <string>
 
 #include "launcher/dds/config.h"
+#include "launcher/dds/copies.h"
 #include "launcher/nodes/process.h"
 
 namespace antsar::emu {
@@ -56,6 +57,35 @@ TEST(ParticipantOptions, WithoutLossOrWhenGivenTheTimingIsLeftAlone) {
     EXPECT_EQ(c.heartbeat_interval, "20 ms");
     EXPECT_EQ(c.spdp_interval, "250 ms");
   }
+}
+
+// The copies of each lockstep sample: none without loss; under loss the
+// fewest, at least two, that all lose a sample at most 1% of the time.
+TEST(ProcessOptionsCopies, AsManyAsMakeAWholeLossRare) {
+  EXPECT_EQ(ProcessOptions::auto_copies(0), 1);
+  EXPECT_EQ(ProcessOptions::auto_copies(1), 2);
+  EXPECT_EQ(ProcessOptions::auto_copies(100), 2);   // 0.1^2 = 1%
+  EXPECT_EQ(ProcessOptions::auto_copies(101), 3);
+  EXPECT_EQ(ProcessOptions::auto_copies(215), 3);   // 0.215^3 < 1%
+  EXPECT_EQ(ProcessOptions::auto_copies(216), 4);
+  EXPECT_EQ(ProcessOptions::auto_copies(300), 4);
+  EXPECT_EQ(ProcessOptions::auto_copies(398), 5);
+  EXPECT_EQ(ProcessOptions::auto_copies(399), ProcessOptions::kMaxAutoCopies);
+  EXPECT_EQ(ProcessOptions::auto_copies(1000), ProcessOptions::kMaxAutoCopies);
+  ProcessOptions o;
+  EXPECT_EQ(o.copies(), 1);
+  EXPECT_FALSE(o.asks_repair());
+  o.dds_loss = 300;
+  EXPECT_EQ(o.copies(), 4);
+  EXPECT_TRUE(o.asks_repair());
+  EXPECT_TRUE(dds::best_effort(o.asked_for(dds::Qos().reliable()))) << "moves and batches: best-effort";
+  o.dds_copies = 1;
+  EXPECT_EQ(o.copies(), 1) << "asked for";
+  EXPECT_FALSE(o.asks_repair());
+  EXPECT_FALSE(dds::best_effort(o.asked_for(dds::Qos().reliable())));
+  o.dds_copies = 0;
+  o.clock = Clock::Free;
+  EXPECT_FALSE(o.asks_repair()) << "a free-running world waits for nothing, and asks for nothing";
 }
 
 }  // namespace
