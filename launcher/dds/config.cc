@@ -184,10 +184,12 @@ std::string config_xml(const ConfigOptions& o) {
     // ticks/s for 10, 20 stalled likewise; a 250 us heartbeat and 250 us
     // NACK re-sends in the agent processes only (the hubs at 1 ms): 75
     // ticks/s for 10 (no gain), 20 once 53 and once stalled.
-    // What did help is not here but in the lockstep streams: two
-    // best-effort copies of every sample beside the reliable one
-    // (dds::CopiedWriter, --dds-copies, 3 from 200 per mille by default), so
-    // a stage waits for a repair only when all three are lost. With copies,
+    // What did help is not here but in the lockstep streams: best-effort
+    // copies of every sample beside the main one (dds::CopiedWriter,
+    // --dds-copies; ProcessOptions::auto_copies under any loss), so a stage
+    // waits for a repair only when all are lost, and the agents' moves and
+    // batches best-effort throughout, repaired by the world's asks
+    // (ProcessOptions::asks_repair). With copies,
     // this repair timing against NACKs re-sent after 5 or 20 ms, or a 500 us
     // or 2 ms heartbeat, was no faster (2 ms slower) within the VM's noise.
     const std::string open = "<HeartbeatInterval>";
