@@ -27,7 +27,7 @@ AgentNode::AgentNode(const ProcessOptions& opt, const Scenario& s, int first, in
       moves_(p_, move_t_, opt.asked_for(mine(dds::topic_qos::move())), opt.copies()),
       status_(p_, status_t_, mine(dds::topic_qos::agent_status())),
       reports_(p_, report_t_, mine(dds::topic_qos::agent_report())),
-      home_out_(p_, home_t_, mine(dds::topic_qos::home_reports())),
+      home_out_(p_, home_t_, mine(dds::topic_qos::home_reports()), opt.copies()),
       rejoining_(rejoin) {
   if (count_of(s.faults, FaultSpec::Kind::Restart) > 0) {
     rejoin_t_.emplace(p_);
@@ -72,6 +72,7 @@ void AgentNode::await_peers() {
   deliveries_.start_copies(p_);
   pher_out_.start_copies(p_);
   moves_.start_copies(p_);
+  home_out_.start_copies(p_);
 }
 
 void AgentNode::write_status(bool force) {

@@ -195,7 +195,7 @@ class AgentNode {
   dds::CopiedWriter<antsar_Move> moves_;
   dds::Writer<antsar_AgentStatus> status_;
   dds::Writer<antsar_AgentReport> reports_;
-  dds::Writer<antsar_HomeReports> home_out_;
+  dds::CopiedWriter<antsar_HomeReports> home_out_;  // copies under loss: a lost report holds up the relay's orders
   std::set<int64_t> delivered_;  // ticks whose Delivery has arrived
   DdsRadio radio_{*this};
 

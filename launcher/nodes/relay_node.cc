@@ -24,7 +24,8 @@ RelayNode::RelayNode(const ProcessOptions& opt, int per_process, int resume)
       reports_topic_(p_),
       checkpoint_topic_(p_),
       ticks_(p_, tick_topic_, dds::topic_qos::lockstep_reader(dds::topic_qos::tick()), opt_.copies()),
-      home_in_(p_, reports_topic_, dds::topic_qos::lockstep_reader(dds::topic_qos::home_reports()).partition(kAnySender)),
+      home_in_(p_, reports_topic_, dds::topic_qos::lockstep_reader(dds::topic_qos::home_reports()).partition(kAnySender),
+               opt_.copies()),
       orders_(p_, orders_topic_, dds::topic_qos::orders(), opt_.copies()),
       world_orders_(p_, orders_topic_, dds::topic_qos::orders().partition(kWorldOrders), opt_.copies()),
       status_(p_, status_topic_, dds::topic_qos::agent_status().partition(kRelayPartition)),
@@ -72,6 +73,7 @@ void RelayNode::say_ready() {
   ticks_.start_copies(p_);
   orders_.start_copies(p_);
   world_orders_.start_copies(p_);
+  home_in_.start_copies(p_);
   antsar_AgentStatus ready{};
   ready.id = kRelayStatusId;
   ready.pid = static_cast<uint32_t>(getpid());

@@ -63,7 +63,7 @@ class RelayNode {
   dds::Topic<antsar_HomeReports> reports_topic_;
   dds::Topic<antsar_RelayCheckpoint> checkpoint_topic_;
   dds::CopiedReader<antsar_WorldTick> ticks_;
-  dds::Reader<antsar_HomeReports> home_in_;
+  dds::CopiedReader<antsar_HomeReports> home_in_;
   dds::CopiedWriter<antsar_Orders> orders_;        // to the world and every agent process
   dds::CopiedWriter<antsar_Orders> world_orders_;  // a lockstep tick without reports due: the world's alone
   dds::Writer<antsar_AgentStatus> status_;

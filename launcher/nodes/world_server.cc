@@ -329,9 +329,16 @@ void WorldServer::collect_moves(int64_t tick) {
     for (int i = 0; i < n() && all; ++i)
       if (alive_[i] && !have_move_[i]) all = false;
     if ((lockstep && all) || Clk::now() >= deadline) break;
-    // A process whose moves are missing may lack its view or delivery.
-    if (moves_wait_.due())
+    // A process whose moves are missing may lack its view or delivery, or,
+    // after a tick with reports due, the relay's orders, which went to it
+    // from the relay: the relay is asked too, and writes them again.
+    if (moves_wait_.due()) {
       ask_stragglers([&](int i) { return alive_[i] && !have_move_[i]; }, true, moves_wait_.resends());
+      if (reports_due_ && !relay_waiting_ && sent_.relay_stamp != 0) {
+        ticks_.again(sent_.relay, sent_.relay_stamp);
+        ++resends_;
+      }
+    }
     moves_.wait_until(moves_wait_.wake(std::min(deadline, after_ms(100))));
     watch_parent(opt_.parent_pid);
   }
@@ -481,7 +488,8 @@ bool WorldServer::await_orders(int64_t tick) {
   const bool lockstep = opt_.clock == Clock::Lockstep;
   auto deadline = after_ms(lockstep ? opt_.orders_wait_ms() : 0);
   bool got = false, waited = false;
-  orders_wait_.begin();
+  dds::Resend& wait = lockstep && reports_due_ ? reports_wait_ : orders_wait_;
+  wait.begin();
   while (true) {
     if (relay_waiting_) {
       waited = true;
@@ -509,19 +517,24 @@ bool WorldServer::await_orders(int64_t tick) {
     orders_.take(take);
     world_orders_.take(take);
     if (got || (!lockstep && !relay_waiting_) || Clk::now() > deadline) {
-      orders_wait_.end();
+      wait.end();
       return got;
     }
     // The relay may lack its tick (it then waits for it; a new relay is
-    // sent the checkpoint instead).
-    if (orders_wait_.due() && !relay_waiting_) {
+    // sent the checkpoint instead). With reports due, it may wait for the
+    // report of an agent process that lacks its delivery: every process
+    // is sent its view and delivery again (one that has them counts an
+    // ask and, waiting for the relay's orders, does not answer).
+    if (wait.due() && !relay_waiting_) {
       ticks_.again(sent_.relay, sent_.relay_stamp);
       ++resends_;
+      if (reports_due_)
+        for (size_t p = 0; p < deliver_.size(); ++p) again_to(p, true);
     }
     // The relay writes a lockstep tick's orders to the world alone when no
     // reports are due (RelayNode::on_tick).
     (lockstep && !reports_due_ ? world_orders_ : orders_)
-        .wait_until(orders_wait_.wake(std::min(deadline, after_ms(relay_waiting_ ? 20 : 100))));
+        .wait_until(wait.wake(std::min(deadline, after_ms(relay_waiting_ ? 20 : 100))));
     poll_status();
     watch_parent(opt_.parent_pid);
   }

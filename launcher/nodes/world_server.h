@@ -222,7 +222,11 @@ class WorldServer {
     std::vector<std::vector<antsar_Pheromone>> msgs;      // per process's delivery (entries: to_process_)
     std::optional<OrdersSample> carried;                  // the deliveries' orders, if they carry them
   } sent_;
-  dds::Resend moves_wait_{opt_.asks_repair()}, batches_wait_{opt_.asks_repair()}, orders_wait_{opt_.asks_repair()};
+  // orders_wait_: orders the deliveries carry (no reports due, quick);
+  // reports_wait_: those of a tick with reports due (the agents report to
+  // the relay first), timed apart.
+  dds::Resend moves_wait_{opt_.asks_repair()}, batches_wait_{opt_.asks_repair()}, orders_wait_{opt_.asks_repair()},
+      reports_wait_{opt_.asks_repair()};
   uint64_t resends_ = 0;  // writes again: a process's view (and delivery), or the relay's tick
   // Process p's Delivery of the last published view (slice: its storage),
   // and of the tick's pheromone messages (after forward_pheromones).
