@@ -18,7 +18,7 @@ constexpr const char* kDomains = "<domains><id_range><min>0</min><max>230</max><
 // The lockstep topics whose samples may have best-effort copies on a twin
 // topic (launcher/dds/copies.h: the name + "_copy"), allowed with them.
 bool copied(const std::string& topic) {
-  return topic == "Move" || topic == "Delivery" || topic == "Orders" || topic == "WorldTick";
+  return topic == "Move" || topic == "Delivery" || topic == "Orders" || topic == "WorldTick" || topic == "HomeReports";
 }
 
 // One <publish> or <subscribe> rule: topics in partitions (none: the

@@ -183,5 +183,19 @@ TEST(Policy, AnAgentProcessMayWriteOnlyInItsOwnPartition) {
   EXPECT_NE(permissions_xml("relay", "CN=x", "a", "b").find("<topic>antsar_Orders</topic>"), std::string::npos);
 }
 
+// Under loss every lockstep stream has a twin topic of copies
+// (launcher/dds/copies.h): allowed wherever its topic is, or the copies'
+// endpoints of a secure lossy run could not be made.
+TEST(Policy, TheCopiesTwinTopicsGoWithTheirTopics) {
+  const std::string agent = permissions_xml("agent-2", "CN=x", "a", "b");
+  const std::string publish = agent.substr(0, agent.find("<subscribe>"));
+  for (const char* t : {"Move", "Delivery", "HomeReports"})
+    EXPECT_NE(publish.find(std::string("<topic>antsar_") + t + "_copy</topic>"), std::string::npos) << t;
+  const std::string relay = permissions_xml("relay", "CN=x", "a", "b");
+  for (const char* t : {"Orders", "WorldTick", "HomeReports"})
+    EXPECT_NE(relay.find(std::string("<topic>antsar_") + t + "_copy</topic>"), std::string::npos) << t;
+  EXPECT_EQ(agent.find("antsar_AgentReport_copy"), std::string::npos) << "reports have no copies";
+}
+
 }  // namespace
 }  // namespace antsar::security
