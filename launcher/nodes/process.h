@@ -49,6 +49,12 @@ struct ProcessOptions {
   // them (the agents' reports), when a message is missing: the exchange
   // before them may itself wait timeout_ms.
   int orders_wait_ms() const { return std::max(timeout_ms * 4, 20000); }
+  // How long the relay waits for the world's next tick before it gives up.
+  int silence_after_tick_ms() const { return std::max(timeout_ms * 4, 30000); }
+  // How long the world waits, at a restart's tick, for a restarted agent's
+  // new process to be ready: within --startup-ms, and well within the
+  // relay's patience (the world sends no tick meanwhile).
+  int restart_wait_ms() const { return std::min(startup_ms, silence_after_tick_ms() / 2); }
   // How many times each lockstep sample goes out (dds::CopiedWriter): the
   // main one and copies - 1 best-effort copies.
   int copies() const { return dds_copies > 0 ? dds_copies : auto_copies(dds_loss); }

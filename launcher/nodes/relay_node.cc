@@ -158,13 +158,14 @@ bool RelayNode::on_tick(const antsar_WorldTick& t) {
 int RelayNode::run() {
   if (resume_ > 0) take_up();
   say_ready();
-  auto deadline = after_ms(opt_.startup_ms);
+  int silence_ms = opt_.startup_ms;  // before the first tick; then silence_after_tick_ms()
+  auto deadline = after_ms(silence_ms);
   bool done = false;
   while (!done) {
     watch_parent(opt_.parent_pid);
     if (!ticks_.wait_until(std::min(deadline, after_ms(500)))) {
       if (Clk::now() > deadline) {
-        spdlog::error("antsar-relay: no tick from the world for {} ms; giving up", opt_.startup_ms);
+        spdlog::error("antsar-relay: no tick from the world for {} ms; giving up", silence_ms);
         return 1;
       }
       continue;
@@ -177,7 +178,8 @@ int RelayNode::run() {
       asked_seen_ = ticks_.asked();
       if (sent_.sample) sent_.to->again(sent_.sample->sample(), sent_.stamp);
     }
-    deadline = after_ms(std::max(opt_.timeout_ms * 4, 30000));
+    silence_ms = opt_.silence_after_tick_ms();
+    deadline = after_ms(silence_ms);
   }
   orders_.wait_for_acks(std::chrono::seconds(2));
   world_orders_.wait_for_acks(std::chrono::seconds(2));

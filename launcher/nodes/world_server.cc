@@ -185,7 +185,7 @@ void WorldServer::declare_deaths(Clk::time_point tick_start) {
 
 // Restart faults due at the end of this tick: each dead agent they name
 // (every dead agent, for "restart dead") whose new process has said it is
-// ready (within --startup-ms) is alive again, searching, where it fell;
+// ready (within restart_wait_ms()) is alive again, searching, where it fell;
 // its process is told so by a Rejoin sample.
 void WorldServer::readmit(int64_t tick) {
   const bool disc = last_orders_.tick == tick && last_orders_.orders.discovered;
@@ -194,17 +194,30 @@ void WorldServer::readmit(int64_t tick) {
     const FaultSpec& f = s_.faults[k];
     if (f.kind != FaultSpec::Kind::Restart || restart_ticks_[k] >= 0 || !f.due(tick, disc, closed)) continue;
     restart_ticks_[k] = tick;
-    const auto deadline = after_ms(opt_.startup_ms);
+    const auto deadline = after_ms(opt_.restart_wait_ms());
     for (int a = 0; a < n(); ++a) {
       if (!f.restarts(a) || alive_[a]) continue;
+      // A new process says it is ready once it has seen its agents dead in
+      // a view and the relay's orders (AgentNode::standby); one that came
+      // up after this tick's were sent (a slow start, loss) sees the
+      // tick's view and delivery written again, every 200 ms, as new
+      // samples (the copies of an earlier write it would drop).
+      const size_t p = static_cast<size_t>(a / out_.per_process);
+      auto again_at = after_ms(200);
       while (!ready_[a] && Clk::now() < deadline) {
         status_.wait_until(std::min(deadline, after_ms(50)));
         poll_status();
         watch_parent(opt_.parent_pid);
+        if (Clk::now() >= again_at && !ready_[a]) {
+          again_at = after_ms(200);
+          antsar_WorldTick slice;
+          sent_.view_stamp[p] = deliver_[p]->write(view_for(p, slice));
+          if (sent_.delivery_stamp[p] != 0) sent_.delivery_stamp[p] = deliver_[p]->write(delivery_for(p));
+        }
       }
       if (!ready_[a]) {
         spdlog::warn("antsar-world: agent {} cannot be restarted at tick {}: no new process of it was ready within "
-                     "--startup-ms", a, tick);
+                     "{} ms", a, tick, opt_.restart_wait_ms());
         continue;
       }
       alive_[a] = true;

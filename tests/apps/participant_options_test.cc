@@ -88,5 +88,18 @@ TEST(ProcessOptionsCopies, AsManyAsMakeAWholeLossRare) {
   EXPECT_FALSE(o.asks_repair()) << "a free-running world waits for nothing, and asks for nothing";
 }
 
+// The world sends no tick while it waits for a restarted agent's process:
+// it must give up on it well before the relay gives up on the world.
+TEST(ProcessOptionsWaits, ARestartWaitEndsWellWithinTheRelaysPatience) {
+  ProcessOptions o;
+  EXPECT_EQ(o.silence_after_tick_ms(), 30000);
+  EXPECT_EQ(o.restart_wait_ms(), 15000);
+  o.timeout_ms = 20000;
+  EXPECT_EQ(o.silence_after_tick_ms(), 80000);
+  EXPECT_EQ(o.restart_wait_ms(), 40000);
+  o.startup_ms = 5000;
+  EXPECT_EQ(o.restart_wait_ms(), 5000) << "and within --startup-ms";
+}
+
 }  // namespace
 }  // namespace antsar::emu
