@@ -20,7 +20,7 @@
 // samples come in a burst, and what is missing after it is lost more often
 // than late. Such a resend keeps the gap (the next one is a gap later).
 // (Measured, 20 agents at 300 per mille with best-effort moves and
-// batches, 2 runs each: 142-162 ticks/s without it, 212-254 with 300 us.)
+// batches: 142-162 ticks/s without it, 233-244 with 300 us; 2-3 runs.)
 // Invariant: off (no copies), due() is never true and wake() is the limit
 // it is given.
 #pragma once

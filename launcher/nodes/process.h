@@ -73,8 +73,8 @@ struct ProcessOptions {
   // (dds::Resend), and the agents' moves and batches, which it asks for,
   // go best-effort: the asks their only repair (no heartbeats, ACKNACKs or
   // retransmissions of samples a copy brought already). Measured, 20
-  // agents at 300 per mille, 2 runs each with the quiet resend: reliable
-  // 135-152 ticks/s, best-effort 212-254.
+  // agents at 300 per mille, 3-5 runs each with the quiet resend: reliable
+  // 125-152 ticks/s, best-effort 233-244.
   bool asks_repair() const { return clock == Clock::Lockstep && copies() > 1; }
   // The QoS of a stream the world asks for: best-effort if asks_repair().
   dds::Qos asked_for(dds::Qos q) const {
