@@ -268,8 +268,6 @@ class CopiedReader {
   // Samples not handed on: a second copy, one out of order, or a copy
   // whose writer is unknown.
   uint64_t copies_dropped() const { return order_.dropped() + unknown_; }
-  // Whether its main endpoint is best-effort (samples go on with gaps).
-  bool gaps() const { return order_.gaps(); }
   // Copies written again (CopiedWriter::again) of samples handed on
   // already: each a writer asking, in lockstep, for what it waits for.
   uint64_t asked() const { return asked_; }

@@ -214,5 +214,9 @@ std::vector<PheromoneEntry> entries_of(const antsar_Delivery& d, const antsar_Ph
 
 using Clk = std::chrono::steady_clock;
 inline Clk::time_point after_ms(int ms) { return Clk::now() + std::chrono::milliseconds(ms); }
+// The time left until deadline (0 once it has passed).
+inline std::chrono::nanoseconds left_until(Clk::time_point deadline) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::max(deadline - Clk::now(), Clk::duration(0)));
+}
 
 }  // namespace antsar::emu

@@ -280,9 +280,7 @@ void WorldServer::await_ready() {
   // Ready statuses arrive once the agents have matched the world's writers;
   // the world's writers must also have matched the agents' readers (a
   // writer delivers only to readers it knows), or tick 0 could be lost.
-  const auto left = [&] {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::max(deadline - Clk::now(), Clk::duration(0)));
-  };
+  const auto left = [&] { return left_until(deadline); };
   const auto procs = static_cast<uint32_t>(opt_.processes);
   bool matched = ticks_.wait_for_readers(1, left()) && moves_.wait_for_writers(procs, left()) &&
                  pher_in_.wait_for_writers(procs, left());
@@ -295,9 +293,7 @@ void WorldServer::await_ready() {
 
 void WorldServer::await_copies() {
   const auto deadline = after_ms(opt_.startup_ms);
-  const auto left = [&] {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::max(deadline - Clk::now(), Clk::duration(0)));
-  };
+  const auto left = [&] { return left_until(deadline); };
   const auto procs = static_cast<uint32_t>(opt_.processes);
   bool matched = moves_.wait_for_twin_writers(procs, left()) && pher_in_.wait_for_twin_writers(procs, left());
   for (auto& w : deliver_) matched = matched && w->wait_for_twin_readers(1, left());
@@ -347,10 +343,7 @@ void WorldServer::collect_moves(int64_t tick) {
     // from the relay: the relay is asked too, and writes them again.
     if (moves_wait_.due()) {
       ask_stragglers([&](int i) { return alive_[i] && !have_move_[i]; }, true, moves_wait_.resends());
-      if (reports_due_ && !relay_waiting_ && sent_.relay_stamp != 0) {
-        ticks_.again(sent_.relay, sent_.relay_stamp);
-        ++resends_;
-      }
+      if (reports_due_ && !relay_waiting_) ask_relay();
     }
     moves_.wait_until(moves_wait_.wake(std::min(deadline, after_ms(100))));
     watch_parent(opt_.parent_pid);
@@ -464,6 +457,12 @@ void WorldServer::ask_stragglers(const std::function<bool(int)>& behind, bool wi
   for (size_t p : late) again_to(p, with_delivery);
 }
 
+void WorldServer::ask_relay() {
+  if (sent_.relay_stamp == 0) return;  // without copies nothing is written again
+  ticks_.again(sent_.relay, sent_.relay_stamp);
+  ++resends_;
+}
+
 void WorldServer::again_to(size_t p, bool with_delivery) {
   ++resends_;
   antsar_WorldTick slice;
@@ -539,8 +538,7 @@ bool WorldServer::await_orders(int64_t tick) {
     // is sent its view and delivery again (one that has them counts an
     // ask and, waiting for the relay's orders, does not answer).
     if (wait.due() && !relay_waiting_) {
-      ticks_.again(sent_.relay, sent_.relay_stamp);
-      ++resends_;
+      ask_relay();
       if (reports_due_)
         for (size_t p = 0; p < deliver_.size(); ++p) again_to(p, true);
     }

@@ -236,6 +236,8 @@ class WorldServer {
   // written) again, in that order: a copy goes on only after its writer's
   // earlier samples.
   void again_to(size_t p, bool with_delivery);
+  // Writes the relay's tick again (it then writes its orders again).
+  void ask_relay();
   // again_to() every process with an agent behind(id), unless this is the
   // wait's first resend and more than a quarter of them (at least 2) are.
   void ask_stragglers(const std::function<bool(int)>& behind, bool with_delivery, int resend);
