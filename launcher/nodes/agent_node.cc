@@ -197,7 +197,9 @@ void AgentNode::DdsRadio::write() {
 }
 
 void AgentNode::DdsRadio::again() {
-  if (stamp_ != 0) node_.pher_out_.again(sent_, stamp_);
+  if (stamp_ == 0) return;
+  node_.pher_out_.again(sent_, stamp_);
+  ++node_.resends_;
 }
 
 void AgentNode::DdsRadio::carry() {
@@ -382,7 +384,6 @@ void AgentNode::send_moves(int64_t tick) {
 bool AgentNode::asked_again() {
   if (deliveries_.asked() == asked_seen_) return false;
   asked_seen_ = deliveries_.asked();
-  ++resends_;
   return true;
 }
 
@@ -651,8 +652,10 @@ int AgentNode::run() {
     if (views_.empty()) {
       // The world may lack this process's moves: all of them again, in
       // their order (a copy goes on only after its writer's earlier ones).
-      if (asked_again())
+      if (asked_again() && !moves_sent_.empty()) {
         for (const auto& [m, stamp] : moves_sent_) moves_.again(m, stamp);
+        ++resends_;
+      }
       if (!deliveries_.wait_until(std::min(deadline, after_ms(rejoin_in_ ? 10 : 200))) && Clk::now() > deadline)
         throw std::runtime_error("the world went silent");
       continue;

@@ -231,7 +231,8 @@ class AgentNode {
   // its batch while it waits for its tick's delivery, its moves while it
   // waits for the next view. True once per such ask.
   bool asked_again();
-  uint64_t asked_seen_ = 0, resends_ = 0;
+  uint64_t asked_seen_ = 0;
+  uint64_t resends_ = 0;  // answers that wrote something again (a batch, or the moves)
   std::vector<std::pair<antsar_Move, dds_time_t>> moves_sent_;  // the last send_moves(), with their stamps
 };
 
