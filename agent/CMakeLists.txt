@@ -1,5 +1,6 @@
 add_library(antsar_agent
   model.cc
+  map_memory.cc
   pheromone_map.cc
   home_path.cc
   home_field.cc

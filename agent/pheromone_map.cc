@@ -235,8 +235,8 @@ void PheromoneMap::widen(uint32_t stamp, WideningReason reason) {
   if (wide_) return;
   v32_.assign(v16_.begin(), v16_.end());
   s32_.assign(s16_.begin(), s16_.end());
-  std::vector<uint16_t>().swap(v16_);
-  std::vector<uint16_t>().swap(s16_);
+  MapVector<uint16_t>().swap(v16_);
+  MapVector<uint16_t>().swap(s16_);
   wide_ = true;
   widening_ = {stamp, reason};
 }
@@ -390,7 +390,7 @@ int PheromoneMap::take(PheromoneInbox& inbox, uint32_t stamp) {
   inbox.sparse_.clear();
   // An inbox widened by one tick's offers goes back to its map's width.
   if (inbox.wide_ && !wide_) {
-    std::vector<float>().swap(inbox.b32_);
+    MapVector<float>().swap(inbox.b32_);
     inbox.b16_.assign(v16_.size(), 0);
     inbox.wide_ = false;
   }
@@ -407,7 +407,7 @@ PheromoneInbox::PheromoneInbox(const PheromoneMap& like)
 void PheromoneInbox::widen() {
   if (wide_) return;
   b32_.assign(b16_.begin(), b16_.end());
-  std::vector<uint16_t>().swap(b16_);
+  MapVector<uint16_t>().swap(b16_);
   wide_ = true;
 }
 

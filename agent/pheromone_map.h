@@ -32,6 +32,8 @@
 #include <string>
 #include <vector>
 
+#include "agent/map_memory.h"
+
 namespace antsar {
 
 struct PheromoneEntry {
@@ -221,13 +223,14 @@ class PheromoneMap {
   bool wide_ = false;
   // Per slot, in one of the two forms (the other is empty): the value and
   // the stamp of the latest change (0 = never).
-  std::vector<uint16_t> v16_, s16_;
-  std::vector<float> v32_;
-  std::vector<uint32_t> s32_;
-  std::vector<uint32_t> tile_stamp_; // per tile: the newest stamp of its cells
+  // (In map_memory's pool: see there.)
+  MapVector<uint16_t> v16_, s16_;
+  MapVector<float> v32_;
+  MapVector<uint32_t> s32_;
+  MapVector<uint32_t> tile_stamp_; // per tile: the newest stamp of its cells
   // The tiles ever changed as a list by stamp, newest first, so a catch-up
   // visits only the tiles it sends: -1 ends the list.
-  std::vector<int32_t> newer_, older_;
+  MapVector<int32_t> newer_, older_;
   int32_t newest_ = -1;
   uint64_t known_version_ = 0;
   MapWidening widening_;
@@ -267,9 +270,9 @@ class PheromoneInbox {
   std::shared_ptr<const PheromoneMap::Layout> layout_;
   int cells_ = 0;
   bool wide_ = false;
-  std::vector<uint16_t> b16_;       // per slot, narrow
-  std::vector<float> b32_;          // per slot, wide
-  std::vector<uint64_t> touched_;   // a bit per tile offered whole
+  MapVector<uint16_t> b16_;         // per slot, narrow
+  MapVector<float> b32_;            // per slot, wide
+  MapVector<uint64_t> touched_;     // a bit per tile offered whole
   std::vector<uint32_t> sparse_;    // slots offered one by one
 };
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "agent/controller.h"
+#include "agent/map_memory.h"
 #include "launcher/sim/exchange.h"
 #include "launcher/sim/medium.h"
 #include "launcher/sim/world_state.h"
@@ -78,7 +79,7 @@ class InProcessRadio final : public Radio {
   std::vector<uint32_t> shared_;  // per agent: the last tick it sent (0: never)
   // Every pair's exchange record (the stamp of its last catch-up), row j
   // holding what j's senders keep of j: a receiver's loop reads one row.
-  std::vector<uint32_t> cursors_;
+  MapVector<uint32_t> cursors_;  // in the maps' pool (map_memory.h): read at random, like them
   int64_t sent_ = 0, bytes_ = 0;
 };
 
