@@ -31,6 +31,7 @@ class Pool {
     if (!next_ || size > left_) {
       next_ = map(kChunk);
       left_ = kChunk;
+      current_ = reinterpret_cast<uintptr_t>(next_);
     }
     char* p = next_;
     next_ += size;
@@ -45,7 +46,7 @@ class Pool {
     const uintptr_t key = bytes > kChunk / 2 ? reinterpret_cast<uintptr_t>(ptr) : base(ptr);
     auto it = chunks_.find(key);
     if (it == chunks_.end() || --it->second.live > 0) return;
-    if (next_ && base(next_ - 1) == key && bytes <= kChunk / 2) {  // the newest chunk: kept, rewound
+    if (key == current_) {  // the chunk being filled: kept, rewound
       next_ = reinterpret_cast<char*>(key);
       left_ = kChunk;
       return;
@@ -107,7 +108,8 @@ class Pool {
 
   std::mutex mu_;
   std::unordered_map<uintptr_t, Chunk> chunks_;  // by first address
-  char* next_ = nullptr;                         // the bump pointer in the newest chunk
+  uintptr_t current_ = 0;                        // the chunk being filled (0: none)
+  char* next_ = nullptr;                         // its bump pointer
   size_t left_ = 0;
   size_t huge_ = 0;
 };
