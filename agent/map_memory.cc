@@ -21,7 +21,7 @@ constexpr size_t kOrdinaryChunks = 1;       // chunks not advised as huge
 class Pool {
  public:
   void* allocate(size_t bytes) {
-    const size_t size = (bytes + 63) / 64 * 64;
+    const size_t size = bytes == 0 ? 64 : (bytes + 63) / 64 * 64;  // never empty: apart, and inside its chunk
     std::lock_guard<std::mutex> lock(mu_);
     if (size > kChunk / 2) {
       char* p = map(size);

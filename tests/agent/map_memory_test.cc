@@ -18,12 +18,14 @@ namespace {
 TEST(MapMemory, BlocksAreAlignedApartAndWritable) {
   const MapMemoryStats before = map_memory_stats();
   std::vector<std::pair<char*, size_t>> blocks;
-  for (size_t bytes : {1u, 63u, 64u, 65u, 5000u, 128u, 3u})
+  for (size_t bytes : {1u, 63u, 64u, 0u, 65u, 5000u, 128u, 0u, 3u})
     blocks.push_back({static_cast<char*>(map_memory_allocate(bytes)), bytes});
   for (size_t k = 0; k < blocks.size(); ++k) {
     EXPECT_EQ(reinterpret_cast<uintptr_t>(blocks[k].first) % 64, 0u) << "block " << k;
     std::memset(blocks[k].first, static_cast<int>(k + 1), blocks[k].second);
   }
+  for (size_t k = 0; k + 1 < blocks.size(); ++k)  // even an empty one is a block of its own
+    for (size_t m = k + 1; m < blocks.size(); ++m) EXPECT_NE(blocks[k].first, blocks[m].first);
   for (size_t k = 0; k < blocks.size(); ++k)  // no block overwrote another
     for (size_t b = 0; b < blocks[k].second; ++b) ASSERT_EQ(blocks[k].first[b], static_cast<char>(k + 1));
   EXPECT_EQ(map_memory_stats().live_blocks, before.live_blocks + blocks.size());
