@@ -222,8 +222,8 @@ class PheromoneMap {
   int cells_ = 0;
   bool wide_ = false;
   // Per slot, in one of the two forms (the other is empty): the value and
-  // the stamp of the latest change (0 = never).
-  // (In map_memory's pool: see there.)
+  // the stamp of the latest change (0 = never). These arrays, the tiles'
+  // and the inbox's come from map_memory's pool (see there).
   MapVector<uint16_t> v16_, s16_;
   MapVector<float> v32_;
   MapVector<uint32_t> s32_;

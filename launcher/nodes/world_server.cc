@@ -210,9 +210,7 @@ void WorldServer::readmit(int64_t tick) {
         watch_parent(opt_.parent_pid);
         if (Clk::now() >= again_at && !ready_[a]) {
           again_at = after_ms(200);
-          antsar_WorldTick slice;
-          sent_.view_stamp[p] = deliver_[p]->write(view_for(p, slice));
-          if (sent_.delivery_stamp[p] != 0) sent_.delivery_stamp[p] = deliver_[p]->write(delivery_for(p));
+          write_anew_to(p);
         }
       }
       if (!ready_[a]) {
@@ -468,6 +466,12 @@ void WorldServer::again_to(size_t p, bool with_delivery) {
   antsar_WorldTick slice;
   deliver_[p]->again(view_for(p, slice), sent_.view_stamp[p]);
   if (with_delivery && sent_.delivery_stamp[p] != 0) deliver_[p]->again(delivery_for(p), sent_.delivery_stamp[p]);
+}
+
+void WorldServer::write_anew_to(size_t p) {
+  antsar_WorldTick slice;
+  sent_.view_stamp[p] = deliver_[p]->write(view_for(p, slice));
+  if (sent_.delivery_stamp[p] != 0) sent_.delivery_stamp[p] = deliver_[p]->write(delivery_for(p));
 }
 
 // The launcher says the relay ended and starts a new one: the new relay

@@ -236,6 +236,9 @@ class WorldServer {
   // written) again, in that order: a copy goes on only after its writer's
   // earlier samples.
   void again_to(size_t p, bool with_delivery);
+  // The same as new samples (new stamps): for a process that came up after
+  // the first write, which would drop the copies of a write it never had.
+  void write_anew_to(size_t p);
   // Writes the relay's tick again (it then writes its orders again).
   void ask_relay();
   // again_to() every process with an agent behind(id), unless this is the
