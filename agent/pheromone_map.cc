@@ -21,12 +21,15 @@ namespace {
 #define ANTSAR_TILE_KERNEL
 #endif
 
+// A 32-bit `since` for 16-bit stamps: every narrow stamp is <= 65535.
+uint16_t narrow_since(uint32_t since) { return static_cast<uint16_t>(std::min<uint32_t>(since, PheromoneMap::kNarrowMax)); }
+
 // Masked maximum over one tile: only cells changed since `since` are
 // offered. Returns how many were. S: stamps, V: values, B: the inbox.
 // Integer inboxes mask by AND and count in S, the one form GCC vectorises
 // for AVX2 and the baseline (no unsigned 16-bit compares there; a select
 // of a conditionally read value is control flow to it): written as the
-// float form, offer16 ran scalar, with a branch a cell, on AVX2.
+// float form, the narrow kernel ran scalar, with a branch a cell, on AVX2.
 template <class S, class V, class B>
 inline int offer_kernel(const S* __restrict st, const V* __restrict mine, B* __restrict best, S since) {
   if constexpr (std::is_integral_v<B>) {
@@ -77,8 +80,19 @@ inline uint32_t take_kernel(B* __restrict b, V* __restrict v, S* __restrict st, 
   return g | (f << 16);
 }
 
-ANTSAR_TILE_KERNEL int offer16(const uint16_t* st, const uint16_t* mine, uint16_t* best, uint16_t since) {
-  return offer_kernel(st, mine, best, since);
+// A whole narrow catch-up (16-bit map and inbox): the walk of the tiles
+// changed since `since`, newest first from tile t, with the kernel inlined,
+// so the loader's choice is made once a catch-up, not once a tile.
+ANTSAR_TILE_KERNEL int offer_list16(const uint16_t* st, const uint16_t* mine, uint16_t* best, uint64_t* touched,
+                                    const uint32_t* tile_stamp, const int32_t* older, int32_t t, uint32_t since) {
+  const uint16_t since16 = narrow_since(since);
+  int k = 0;
+  for (; t >= 0 && tile_stamp[t] > since; t = older[t]) {
+    const size_t first = static_cast<size_t>(t) * PheromoneMap::kTile;
+    k += offer_kernel(st + first, mine + first, best + first, since16);
+    touched[t / 64] |= uint64_t{1} << (t % 64);
+  }
+  return k;
 }
 ANTSAR_TILE_KERNEL int offer16_to32(const uint16_t* st, const uint16_t* mine, float* best, uint16_t since) {
   return offer_kernel(st, mine, best, since);
@@ -97,9 +111,6 @@ ANTSAR_TILE_KERNEL uint32_t take16_to32(uint16_t* b, float* v, uint32_t* st, uin
 ANTSAR_TILE_KERNEL uint32_t take32(float* b, float* v, uint32_t* st, uint32_t stamp) {
   return take_kernel(b, v, st, stamp);
 }
-
-// A 32-bit `since` for 16-bit stamps: every narrow stamp is <= 65535.
-uint16_t narrow_since(uint32_t since) { return static_cast<uint16_t>(std::min<uint32_t>(since, PheromoneMap::kNarrowMax)); }
 
 WideningReason widening_reason(float value, uint32_t stamp) {
   if (stamp > PheromoneMap::kNarrowMax) return WideningReason::StampAbove65535;
@@ -330,16 +341,17 @@ int PheromoneMap::offer_since(uint32_t since, PheromoneInbox& inbox) const {
     });
     return changed;
   }
+  if (!wide_ && !inbox.wide_)  // the common case, in one call
+    return offer_list16(s16_.data(), v16_.data(), inbox.b16_.data(), inbox.touched_.data(), tile_stamp_.data(),
+                        older_.data(), newest_, since);
   if (wide_ && !inbox.wide_) inbox.widen();
   const uint16_t since16 = narrow_since(since);
   for_each_tile_since(since, [&](size_t t) {
     const size_t first = t * kTile;
     if (wide_)
       changed += offer32(s32_.data() + first, v32_.data() + first, inbox.b32_.data() + first, since);
-    else if (inbox.wide_)
-      changed += offer16_to32(s16_.data() + first, v16_.data() + first, inbox.b32_.data() + first, since16);
     else
-      changed += offer16(s16_.data() + first, v16_.data() + first, inbox.b16_.data() + first, since16);
+      changed += offer16_to32(s16_.data() + first, v16_.data() + first, inbox.b32_.data() + first, since16);
     inbox.mark(t);
   });
   return changed;

@@ -1,5 +1,7 @@
 #include "launcher/sim/in_process_radio.h"
 
+#include <algorithm>
+
 #include "launcher/sim/parallel.h"
 #include "launcher/sim/result.h"
 #include "world/cell.h"
@@ -9,7 +11,7 @@ namespace antsar {
 InProcessRadio::InProcessRadio(std::vector<AgentController>& team, const Medium& medium, const WorldState& world,
                                int threads)
     : team_(team), medium_(medium), world_(world), threads_(threads), deposits_(world.grid().size()),
-      placed_(team.size(), 0), shared_(team.size(), 0), cursors_(team.size() * team.size(), 0) {
+      placed_(team.size(), 0), shared_(team.size(), 0), part_(team.size(), 0), cursors_(team.size() * team.size(), 0) {
   for (int x = 0; x < world.grid().width(); ++x) spread_x_.push_back(morton_code({x, 0}));
   for (int y = 0; y < world.grid().height(); ++y) spread_y_.push_back(morton_code({0, y}));
   inbox_.reserve(team_.size());
@@ -66,31 +68,40 @@ void InProcessRadio::rebuild_receivers() {
   for (const uint64_t k : order_) receivers_.push_back(static_cast<int>(k & 0xffffffffu));
 }
 
-// Per receiver: what its newcomers offer it (reads the senders' maps,
-// writes its inbox and that pair's exchange record), then the counts (a
-// catch-up per newcomer, a deposit per agent someone hears), then the
-// merges.
+// Sender by sender, in the receivers' order: a sender's tiles come from
+// memory once a tick and then from the cache for each of its newcomers (j
+// is new to i exactly when i is new to j: in range is symmetric). Writes
+// the inboxes, sizes and exchange records of part `part`'s receivers only,
+// so the parts can run at once (every sender's map is only read).
+void InProcessRadio::offer(int part) {
+  const uint32_t tick = tick_;
+  const int count = static_cast<int>(receivers_.size());
+  const bool all = parts_ == 1;
+  for (int k = 0; k < count; ++k) {
+    const int i = receivers_[k];
+    if (k + 1 < count) {  // the next sender's exchange records, ahead of need
+      const int next = receivers_[k + 1];
+      const uint32_t* ahead = cursors_.data() + static_cast<size_t>(next) * n();
+      for (int j : medium_.newcomers(next)) __builtin_prefetch(ahead + j);
+    }
+    const AgentController& sender = team_[i];
+    uint32_t* row = cursors_.data() + static_cast<size_t>(i) * n();
+    for (int j : medium_.newcomers(i))
+      if (all || part_[j] == part)
+        sizes_[j] += message_bytes(InProcessExchange::offer_kept(sender, row[j], tick, inbox_[j]));
+  }
+}
+
+// The catch-ups offered (offer()), then the counts (a catch-up per
+// newcomer, a deposit per agent someone hears), then the merges.
 void InProcessRadio::carry() {
   order_sharers();
   sizes_.assign(n(), 0);
-  const uint32_t tick = tick_;
   const int count = static_cast<int>(receivers_.size());
-  for_each_agent(count, threads_, [&](int k) {
-    const int j = receivers_[k];
-    PheromoneInbox& inbox = inbox_[j];
-    if (k + 1 < count) {  // the next receiver's exchange records, ahead of need
-      const int next = receivers_[k + 1];
-      const uint32_t* row = cursors_.data() + static_cast<size_t>(next) * n();
-      for (int i : medium_.newcomers(next)) {
-        __builtin_prefetch(row + i);
-        team_[i].map().prefetch();
-      }
-    }
-    int64_t b = 0;
-    uint32_t* row = cursors_.data() + static_cast<size_t>(j) * n();
-    for (int i : medium_.newcomers(j)) b += message_bytes(InProcessExchange::offer_kept(team_[i], row[i], tick, inbox));
-    sizes_[j] = b;
-  });
+  parts_ = std::max(1, std::min(threads_, count));
+  if (parts_ > 1)
+    for (int k = 0; k < count; ++k) part_[receivers_[k]] = static_cast<int>(static_cast<int64_t>(k) * parts_ / count);
+  for_each_agent(parts_, threads_, [&](int p) { offer(p); });
   for (int j : sharers_) {
     sent_ += static_cast<int64_t>(medium_.newcomers(j).size());
     bytes_ += sizes_[j];
@@ -120,7 +131,7 @@ void InProcessRadio::merge(int j) {
 
 void InProcessRadio::forget(int a) {
   inbox_[a] = PheromoneInbox(team_[a].map());
-  for (int j = 0; j < n(); ++j) cursors_[static_cast<size_t>(j) * n() + a] = 0;
+  for (int j = 0; j < n(); ++j) cursors_[static_cast<size_t>(a) * n() + j] = 0;
 }
 
 }  // namespace antsar

@@ -3,7 +3,8 @@
 // this tick's deposits per cell (the deposits heard at one cell reduce to
 // their maximum); each receiver's inbox is raised, tile by tile, to what
 // its newcomers' catch-ups would carry (each sender's cells changed since
-// the pair's last exchange). Every payload is read from the post-deposit
+// the pair's last exchange), sender by sender, so a sender's tiles are
+// fetched once for all its newcomers. Every payload is read from the post-deposit
 // maps before anyone merges (carry() offers the whole tick, then each
 // receiver takes its inbox and the deposits it hears), so the outcome does
 // not depend on the order of delivery. The maps and the message counts are
@@ -54,6 +55,7 @@ class InProcessRadio final : public Radio {
   // read from the controller: one cache line fewer per agent and tick.
   int id_of(const AgentController& a) const { return static_cast<int>(&a - team_.data()); }
   void order_sharers();
+  void offer(int part);
   void merge(int j);
   void rebuild_receivers();
   static constexpr uint32_t kResortTicks = 4;
@@ -77,8 +79,11 @@ class InProcessRadio final : public Radio {
   std::vector<int> receivers_;                    // their ids, in that order
   std::vector<uint32_t> placed_;  // per agent: the last tick it was in order_ (0: never)
   std::vector<uint32_t> shared_;  // per agent: the last tick it sent (0: never)
-  // Every pair's exchange record (the stamp of its last catch-up), row j
-  // holding what j's senders keep of j: a receiver's loop reads one row.
+  // carry()'s parts of the receivers (one per thread), each agent's part.
+  int parts_ = 1;
+  std::vector<int> part_;
+  // Every pair's exchange record (the stamp of its last catch-up), row i
+  // holding what sender i keeps of its receivers: a sender's loop reads one row.
   MapVector<uint32_t> cursors_;  // in the maps' pool (map_memory.h): read at random, like them
   int64_t sent_ = 0, bytes_ = 0;
 };

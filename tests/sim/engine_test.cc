@@ -37,6 +37,21 @@ TEST(Engine, ThreadCountDoesNotChangeTheResult) {
   EXPECT_EQ(result_json(run_scenario(s, one)), result_json(run_scenario(s, two)));
 }
 
+// The radio splits the receivers between the threads; a dense swarm makes
+// every part serve catch-ups from senders in the others.
+TEST(Engine, ThreadCountDoesNotChangeTheResultOfADenseSwarm) {
+  Scenario s;
+  s.preset = "M3";
+  s.agents = 300;
+  s.max_ticks = 300;
+  const std::string one = result_json(run_scenario(s));
+  for (const int threads : {2, 3}) {
+    RunOptions o;
+    o.threads = threads;
+    EXPECT_EQ(one, result_json(run_scenario(s, o))) << threads << " threads";
+  }
+}
+
 class EveryModel : public testing::TestWithParam<Model> {};
 
 TEST_P(EveryModel, FindsTheVictimAndClosesTheChainOnM1) {

@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
+#include <set>
 
 #include "launcher/sim/medium.h"
 #include "world/maze_io.h"
+#include "world/presets.h"
 
 namespace antsar {
 namespace {
@@ -65,6 +68,46 @@ TEST(Medium, NewcomersAreThoseNotInRangeAtThePreviousUpdate) {
   m.update(std::vector<Cell>{{1, 1}, {2, 1}, {4, 1}}, {true, false, true});
   EXPECT_EQ(heard(m, 0), (std::vector<int>{2}));
   EXPECT_TRUE(heard(m, 1).empty());
+}
+
+// The engine's radio serves catch-ups sender by sender and relies on this:
+// j is new to i exactly when i is new to j, and a newcomer is in range.
+// 150 agents wandering an M3 layout, a fifth of them sitting out at random.
+TEST(Medium, NewcomersAreSymmetricAndInRange) {
+  const Grid g = make_preset(*find_preset("M3"), 0);
+  std::vector<Cell> open;
+  for (int c = 0; c < g.size(); ++c)
+    if (g.open(g.cell(c))) open.push_back(g.cell(c));
+  for (const WallModel walls : {WallModel::Impenetrable, WallModel::Penetrable}) {
+    RadioParams r;
+    r.walls = walls;
+    LinkTable links(g, r);
+    const int n = 150;
+    Medium m(links, n);
+    std::mt19937 rng(5);
+    std::vector<Cell> pos(n);
+    for (auto& p : pos) p = open[rng() % open.size()];
+    int seen = 0;
+    for (int update = 0; update < 40; ++update) {
+      std::vector<bool> on(n);
+      for (int i = 0; i < n; ++i) on[i] = rng() % 5 != 0;
+      for (auto& p : pos) {  // a step to an open neighbour, or stay
+        const Cell next{p.x + static_cast<int>(rng() % 3) - 1, p.y + static_cast<int>(rng() % 3) - 1};
+        if (g.open(next)) p = next;
+      }
+      m.update(pos, on);
+      std::set<std::pair<int, int>> fresh;
+      for (int i = 0; i < n; ++i)
+        for (int j : m.newcomers(i)) {
+          fresh.insert({i, j});
+          const auto near = m.neighbours(i);
+          EXPECT_TRUE(std::binary_search(near.begin(), near.end(), j)) << i << " " << j;
+        }
+      for (const auto& [i, j] : fresh) EXPECT_TRUE(fresh.count({j, i})) << "update " << update << ": " << j << " new to " << i << " only";
+      seen += static_cast<int>(fresh.size());
+    }
+    EXPECT_GT(seen, 1000);  // the walk made plenty of newcomers
+  }
 }
 
 // Where an agent's deposits-heard come from: the occupied cells it links
