@@ -66,18 +66,18 @@ inline int count_kernel(const S* __restrict st, S since) {
 // and returns grown + 65536 x fresh (grown from zero) cell counts.
 template <class B, class V, class S>
 inline uint32_t take_kernel(B* __restrict b, V* __restrict v, S* __restrict st, S stamp) {
-  uint32_t g = 0, f = 0;
+  S g = 0, f = 0;  // at most kTile: counted in the stamps' lanes
   for (int i = 0; i < PheromoneMap::kTile; ++i) {
     const V bi = static_cast<V>(b[i]), vi = v[i];
     const S grows = bi > vi ? static_cast<S>(~S{0}) : S{0};
     const S zero = vi == V{0} ? S{1} : S{0};
-    g += grows & S{1};
-    f += grows & zero;
+    g = static_cast<S>(g + (grows & S{1}));
+    f = static_cast<S>(f + (grows & zero));
     v[i] = bi > vi ? bi : vi;
     st[i] = static_cast<S>((st[i] & static_cast<S>(~grows)) | (stamp & grows));
     b[i] = B{0};
   }
-  return g | (f << 16);
+  return static_cast<uint32_t>(g) | (static_cast<uint32_t>(f) << 16);
 }
 
 // A whole narrow catch-up (16-bit map and inbox): the walk of the tiles
