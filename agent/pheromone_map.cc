@@ -66,30 +66,49 @@ inline int count_kernel(const S* __restrict st, S since) {
 // and returns grown + 65536 x fresh (grown from zero) cell counts.
 template <class B, class V, class S>
 inline uint32_t take_kernel(B* __restrict b, V* __restrict v, S* __restrict st, S stamp) {
-  S g = 0, f = 0;  // at most kTile: counted in the stamps' lanes
+  // Written with "kept" (the cell does not grow), which for integers is an
+  // unsigned >=: a max and a compare on AVX2, where a > is three instructions.
+  S kept_count = 0, f = 0;  // at most kTile: counted in the stamps' lanes
   for (int i = 0; i < PheromoneMap::kTile; ++i) {
     const V bi = static_cast<V>(b[i]), vi = v[i];
-    const S grows = bi > vi ? static_cast<S>(~S{0}) : S{0};
+    const S kept = !(bi > vi) ? static_cast<S>(~S{0}) : S{0};
     const S zero = vi == V{0} ? S{1} : S{0};
-    g = static_cast<S>(g + (grows & S{1}));
-    f = static_cast<S>(f + (grows & zero));
+    kept_count = static_cast<S>(kept_count + (kept & S{1}));
+    f = static_cast<S>(f + (zero & static_cast<S>(~kept)));
     v[i] = bi > vi ? bi : vi;
-    st[i] = static_cast<S>((st[i] & static_cast<S>(~grows)) | (stamp & grows));
+    st[i] = static_cast<S>((st[i] & kept) | (stamp & static_cast<S>(~kept)));
     b[i] = B{0};
   }
-  return static_cast<uint32_t>(g) | (static_cast<uint32_t>(f) << 16);
+  const uint32_t g = PheromoneMap::kTile - static_cast<uint32_t>(kept_count);
+  return g | (static_cast<uint32_t>(f) << 16);
 }
 
 // A whole narrow catch-up (16-bit map and inbox): the walk of the tiles
 // changed since `since`, newest first from tile t, with the kernel inlined,
 // so the loader's choice is made once a catch-up, not once a tile.
-ANTSAR_TILE_KERNEL int offer_list16(const uint16_t* st, const uint16_t* mine, uint16_t* best, uint64_t* touched,
-                                    const uint32_t* tile_stamp, const int32_t* older, int32_t t, uint32_t since) {
-  const uint16_t since16 = narrow_since(since);
+ANTSAR_TILE_KERNEL int offer_list16(const uint16_t* __restrict st, const uint16_t* __restrict mine,
+                                    uint16_t* __restrict best, uint64_t* __restrict touched,
+                                    const uint32_t* __restrict tile_stamp, const int32_t* __restrict older, int32_t t,
+                                    uint32_t since) {
+  // Narrow stamps are <= 65535: nothing in a narrow map is newer than that.
+  if (since >= PheromoneMap::kNarrowMax) return 0;
+  // "Changed" as stamp >= since + 1: an unsigned >= is a max and a compare
+  // on AVX2, where a > is three instructions.
+  const auto from = static_cast<uint16_t>(since + 1);
   int k = 0;
   for (; t >= 0 && tile_stamp[t] > since; t = older[t]) {
     const size_t first = static_cast<size_t>(t) * PheromoneMap::kTile;
-    k += offer_kernel(st + first, mine + first, best + first, since16);
+    const uint16_t* s = st + first;
+    const uint16_t* m = mine + first;
+    uint16_t* b = best + first;
+    uint16_t n = 0;
+    for (int i = 0; i < PheromoneMap::kTile; ++i) {
+      const auto changed = static_cast<uint16_t>(s[i] >= from);
+      n = static_cast<uint16_t>(n + changed);
+      const auto v = static_cast<uint16_t>(m[i] & static_cast<uint16_t>(-changed));
+      b[i] = v > b[i] ? v : b[i];
+    }
+    k += n;
     touched[t / 64] |= uint64_t{1} << (t % 64);
   }
   return k;
