@@ -233,12 +233,6 @@ int AgentController::catch_up_into(int peer, uint32_t tick, PheromoneInbox& inbo
   return cursor ? catch_up_kept(*cursor, tick, inbox) : 0;
 }
 
-int AgentController::catch_up_kept(uint32_t& cursor, uint32_t tick, PheromoneInbox& inbox) const {
-  const int size = map_.offer_since(cursor, inbox);
-  cursor = deposit_stamp(tick);
-  return size;
-}
-
 int AgentController::receive(std::span<const PheromoneEntry> entries, uint32_t tick) {
   int ignored = 0;
   const uint32_t stamp = merge_stamp(tick);

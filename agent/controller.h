@@ -139,7 +139,11 @@ class AgentController {
  private:
   friend struct InProcessExchange;
   int catch_up_into(int peer, uint32_t tick, PheromoneInbox& inbox);
-  int catch_up_kept(uint32_t& cursor, uint32_t tick, PheromoneInbox& inbox) const;
+  int catch_up_kept(uint32_t& cursor, uint32_t tick, PheromoneInbox& inbox) const {
+    const int size = map_.offer_since(cursor, inbox);
+    cursor = deposit_stamp(tick);
+    return size;
+  }
   void take(PheromoneInbox& inbox, uint32_t tick) { map_.take(inbox, merge_stamp(tick)); }
   void hear(uint32_t cell, float value, uint32_t tick) {
     if (value > 0.0f) map_.merge(static_cast<int>(cell), value, merge_stamp(tick));

@@ -83,36 +83,6 @@ inline uint32_t take_kernel(B* __restrict b, V* __restrict v, S* __restrict st, 
   return g | (static_cast<uint32_t>(f) << 16);
 }
 
-// A whole narrow catch-up (16-bit map and inbox): the walk of the tiles
-// changed since `since`, newest first from tile t, with the kernel inlined,
-// so the loader's choice is made once a catch-up, not once a tile.
-ANTSAR_TILE_KERNEL int offer_list16(const uint16_t* __restrict st, const uint16_t* __restrict mine,
-                                    uint16_t* __restrict best, uint64_t* __restrict touched,
-                                    const uint32_t* __restrict tile_stamp, const int32_t* __restrict older, int32_t t,
-                                    uint32_t since) {
-  // Narrow stamps are <= 65535: nothing in a narrow map is newer than that.
-  if (since >= PheromoneMap::kNarrowMax) return 0;
-  // "Changed" as stamp >= since + 1: an unsigned >= is a max and a compare
-  // on AVX2, where a > is three instructions.
-  const auto from = static_cast<uint16_t>(since + 1);
-  int k = 0;
-  for (; t >= 0 && tile_stamp[t] > since; t = older[t]) {
-    const size_t first = static_cast<size_t>(t) * PheromoneMap::kTile;
-    const uint16_t* s = st + first;
-    const uint16_t* m = mine + first;
-    uint16_t* b = best + first;
-    uint16_t n = 0;
-    for (int i = 0; i < PheromoneMap::kTile; ++i) {
-      const auto changed = static_cast<uint16_t>(s[i] >= from);
-      n = static_cast<uint16_t>(n + changed);
-      const auto v = static_cast<uint16_t>(m[i] & static_cast<uint16_t>(-changed));
-      b[i] = v > b[i] ? v : b[i];
-    }
-    k += n;
-    touched[t / 64] |= uint64_t{1} << (t % 64);
-  }
-  return k;
-}
 ANTSAR_TILE_KERNEL int offer16_to32(const uint16_t* st, const uint16_t* mine, float* best, uint16_t since) {
   return offer_kernel(st, mine, best, since);
 }
@@ -156,6 +126,41 @@ std::shared_ptr<const PheromoneMap::Layout> make_tile_layout(int width, int heig
 }
 
 }  // namespace
+
+namespace map_kernels {
+
+// A whole narrow catch-up (16-bit map and inbox): the walk of the tiles
+// changed since `since`, newest first from tile t, with the kernel inlined,
+// so the loader's choice is made once a catch-up, not once a tile.
+ANTSAR_TILE_KERNEL int offer_list16(const uint16_t* __restrict st, const uint16_t* __restrict mine,
+                                    uint16_t* __restrict best, uint64_t* __restrict touched,
+                                    const uint32_t* __restrict tile_stamp, const int32_t* __restrict older, int32_t t,
+                                    uint32_t since) {
+  // Narrow stamps are <= 65535: nothing in a narrow map is newer than that.
+  if (since >= PheromoneMap::kNarrowMax) return 0;
+  // "Changed" as stamp >= since + 1: an unsigned >= is a max and a compare
+  // on AVX2, where a > is three instructions.
+  const auto from = static_cast<uint16_t>(since + 1);
+  int k = 0;
+  for (; t >= 0 && tile_stamp[t] > since; t = older[t]) {
+    const size_t first = static_cast<size_t>(t) * PheromoneMap::kTile;
+    const uint16_t* s = st + first;
+    const uint16_t* m = mine + first;
+    uint16_t* b = best + first;
+    uint16_t n = 0;
+    for (int i = 0; i < PheromoneMap::kTile; ++i) {
+      const auto changed = static_cast<uint16_t>(s[i] >= from);
+      n = static_cast<uint16_t>(n + changed);
+      const auto v = static_cast<uint16_t>(m[i] & static_cast<uint16_t>(-changed));
+      b[i] = v > b[i] ? v : b[i];
+    }
+    k += n;
+    touched[t / 64] |= uint64_t{1} << (t % 64);
+  }
+  return k;
+}
+
+}  // namespace map_kernels
 
 std::shared_ptr<const PheromoneMap::Layout> PheromoneMap::tile_layout(int width, int height) {
   static std::mutex mu;
@@ -347,7 +352,7 @@ int PheromoneMap::count_since(uint32_t since) const {
   return n;
 }
 
-int PheromoneMap::offer_since(uint32_t since, PheromoneInbox& inbox) const {
+int PheromoneMap::offer_since_slow(uint32_t since, PheromoneInbox& inbox) const {
   int changed = 0;
   if (inbox.layout_ != layout_) {  // another grid: cell by cell
     for_each_tile_since(since, [&](size_t t) {
@@ -360,9 +365,6 @@ int PheromoneMap::offer_since(uint32_t since, PheromoneInbox& inbox) const {
     });
     return changed;
   }
-  if (!wide_ && !inbox.wide_)  // the common case, in one call
-    return offer_list16(s16_.data(), v16_.data(), inbox.b16_.data(), inbox.touched_.data(), tile_stamp_.data(),
-                        older_.data(), newest_, since);
   if (wide_ && !inbox.wide_) inbox.widen();
   const uint16_t since16 = narrow_since(since);
   for_each_tile_since(since, [&](size_t t) {

@@ -51,6 +51,14 @@ inline bool valid_entry(const PheromoneEntry& e, uint32_t cells) {
 
 class PheromoneInbox;
 
+namespace map_kernels {
+// A whole catch-up from a 16-bit map into a 16-bit inbox of its layout
+// (pheromone_map.cc): offers every cell changed since `since` in the tiles
+// listed from tile t on (by `older`), marks them touched, returns the count.
+int offer_list16(const uint16_t* stamps, const uint16_t* values, uint16_t* best, uint64_t* touched,
+                 const uint32_t* tile_stamp, const int32_t* older, int32_t t, uint32_t since);
+}  // namespace map_kernels
+
 // The instruction set the map's tile kernels run on here, picked at load
 // time: "x86-64-v4 (AVX-512)", "x86-64-v3 (AVX2)", "x86-64 (SSE2)" or
 // "portable C++" on other architectures.
@@ -144,7 +152,7 @@ class PheromoneMap {
   // this grid) to the value of every cell changed after `since`, and
   // returns the catch-up's size (count_since(since)). take() then merges
   // the inbox as receiving every payload offered to it would.
-  int offer_since(uint32_t since, PheromoneInbox& inbox) const;
+  int offer_since(uint32_t since, PheromoneInbox& inbox) const;  // inline below
   // Merges everything offered to `inbox` (cell-wise maximum, changes
   // stamped `stamp`) and empties it. Returns how many cells grew.
   int take(PheromoneInbox& inbox, uint32_t stamp);
@@ -217,6 +225,8 @@ class PheromoneMap {
     for (int32_t t = newest_; t >= 0 && tile_stamp_[t] > since; t = older_[t]) fn(static_cast<size_t>(t));
   }
 
+  int offer_since_slow(uint32_t since, PheromoneInbox& inbox) const;
+
   friend class PheromoneInbox;
   std::shared_ptr<const Layout> layout_;
   int cells_ = 0;
@@ -275,5 +285,13 @@ class PheromoneInbox {
   MapVector<uint64_t> touched_;     // a bit per tile offered whole
   std::vector<uint32_t> sparse_;    // slots offered one by one
 };
+
+// Inline: the engine offers every catch-up through it; the common case (a
+// narrow map into a narrow inbox of its layout) is one kernel call.
+inline int PheromoneMap::offer_since(uint32_t since, PheromoneInbox& inbox) const {
+  if (wide_ || inbox.wide_ || inbox.layout_ != layout_) return offer_since_slow(since, inbox);
+  return map_kernels::offer_list16(s16_.data(), v16_.data(), inbox.b16_.data(), inbox.touched_.data(),
+                                   tile_stamp_.data(), older_.data(), newest_, since);
+}
 
 }  // namespace antsar
