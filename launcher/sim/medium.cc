@@ -7,7 +7,7 @@ namespace antsar {
 Medium::Medium(const LinkTable& links, int agents)
     : links_(&links), n_(agents), words_((static_cast<size_t>(std::max(agents, 0)) + 63) / 64),
       cell_now_(agents, -1), cell_before_(agents, -1), slot_now_(links.grid().size(), -1),
-      slot_before_(links.grid().size(), -1), heard_(agents, 0), fresh_begin_(agents + 1, 0), now_(agents) {
+      slot_before_(links.grid().size(), -1), heard_(agents, 0), fresh_begin_(agents + 1, 0), now_(agents), nobody_(words_, 0) {
   links_ = nullptr;
   relink(links);
 }
@@ -72,13 +72,19 @@ void Medium::link_pass(size_t cells) {
 template <size_t W>
 void Medium::newcomer_pass() {
   const size_t words = W ? W : words_;
-  fresh_.clear();
+  // Written through a pointer, room for a whole team ensured per agent (an
+  // agent has fewer than n_ newcomers): fresh_ is longer than its use,
+  // which fresh_begin_ bounds.
+  size_t at = 0;
   for (int i = 0; i < n_; ++i) {
-    fresh_begin_[i] = fresh_.size();
+    fresh_begin_[i] = at;
     heard_[i] = 0;
     const Word* now = range_of(i, cell_now_, slot_now_, range_now_);
     if (!now) continue;
     const Word* before = range_of(i, cell_before_, slot_before_, range_before_);
+    if (!before) before = nobody_.data();
+    if (fresh_.size() < at + static_cast<size_t>(n_)) fresh_.resize(std::max(2 * fresh_.size(), at + n_));
+    int* out = fresh_.data() + at;
     const size_t own = static_cast<size_t>(i / 64);
     const Word self = Word{1} << (i % 64);
     Word others = 0;
@@ -86,14 +92,16 @@ void Medium::newcomer_pass() {
       const Word mine = w == own ? self : 0;
       const Word here = now[w] & ~mine;
       others |= here;
-      Word bits = here & ~(before ? before[w] : 0);
+      Word bits = here & ~before[w];
       while (bits) {
-        fresh_.push_back(static_cast<int>(w * 64) + __builtin_ctzll(bits));
+        *out++ = static_cast<int>(w * 64) + __builtin_ctzll(bits);
         bits &= bits - 1;
       }
     }
+    at = static_cast<size_t>(out - fresh_.data());
     heard_[i] = others != 0;
   }
+  fresh_begin_[n_] = at;
 }
 
 void Medium::update(std::span<const Cell> positions, const std::vector<bool>& participating) {
@@ -139,7 +147,6 @@ void Medium::update(std::span<const Cell> positions, const std::vector<bool>& pa
     link_pass<0>(cells);
     newcomer_pass<0>();
   }
-  fresh_begin_[n_] = fresh_.size();
   lists_built_ = false;
 }
 

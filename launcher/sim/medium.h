@@ -80,6 +80,7 @@ class Medium {
   std::vector<int> fresh_;
   std::vector<size_t> fresh_begin_;
   mutable std::vector<std::vector<int>> now_;
+  std::vector<Word> nobody_;  // all zero: the range before of an agent that was not in the medium
   mutable bool lists_built_ = false;
 };
 
