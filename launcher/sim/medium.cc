@@ -83,7 +83,9 @@ void Medium::newcomer_pass() {
     if (!now) continue;
     const Word* before = range_of(i, cell_before_, slot_before_, range_before_);
     if (!before) before = nobody_.data();
-    if (fresh_.size() < at + static_cast<size_t>(n_)) fresh_.resize(std::max(2 * fresh_.size(), at + n_));
+    // Grown by a quarter (resize writes every element: doubling would
+    // fault in twice the pages the first, all-newcomers tick needs).
+    if (fresh_.size() < at + static_cast<size_t>(n_)) fresh_.resize(at + n_ + at / 4);
     int* out = fresh_.data() + at;
     const size_t own = static_cast<size_t>(i / 64);
     const Word self = Word{1} << (i % 64);
