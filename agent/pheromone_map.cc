@@ -24,35 +24,20 @@ namespace {
 // A 32-bit `since` for 16-bit stamps: every narrow stamp is <= 65535.
 uint16_t narrow_since(uint32_t since) { return static_cast<uint16_t>(std::min<uint32_t>(since, PheromoneMap::kNarrowMax)); }
 
-// Masked maximum over one tile: only cells changed since `since` are
-// offered. Returns how many were. S: stamps, V: values, B: the inbox.
-// Integer inboxes mask by AND and count in S, the one form GCC vectorises
-// for AVX2 and the baseline (no unsigned 16-bit compares there; a select
-// of a conditionally read value is control flow to it): written as the
-// float form, the narrow kernel ran scalar, with a branch a cell, on AVX2.
+// Masked maximum over one tile into a 32-bit inbox: only cells changed
+// since `since` are offered. Returns how many were. S: stamps, V: values,
+// B: the inbox. (The 16-bit inbox's kernel is offer_list16 below.)
 template <class S, class V, class B>
 inline int offer_kernel(const S* __restrict st, const V* __restrict mine, B* __restrict best, S since) {
-  if constexpr (std::is_integral_v<B>) {
-    S k = 0;  // at most kTile: fits any stamp width
-    for (int i = 0; i < PheromoneMap::kTile; ++i) {
-      const S changed = static_cast<S>(st[i] > since);
-      k = static_cast<S>(k + changed);
-      const B v = static_cast<B>(static_cast<B>(mine[i]) & static_cast<B>(-changed));
-      const B b = best[i];
-      best[i] = v > b ? v : b;
-    }
-    return static_cast<int>(k);
-  } else {
-    int k = 0;
-    for (int i = 0; i < PheromoneMap::kTile; ++i) {
-      const bool changed = st[i] > since;
-      k += changed;
-      const B v = changed ? static_cast<B>(mine[i]) : B{0};
-      const B b = best[i];
-      best[i] = v > b ? v : b;
-    }
-    return k;
+  int k = 0;
+  for (int i = 0; i < PheromoneMap::kTile; ++i) {
+    const bool changed = st[i] > since;
+    k += changed;
+    const B v = changed ? static_cast<B>(mine[i]) : B{0};
+    const B b = best[i];
+    best[i] = v > b ? v : b;
   }
+  return k;
 }
 
 template <class S>
@@ -131,7 +116,12 @@ namespace map_kernels {
 
 // A whole narrow catch-up (16-bit map and inbox): the walk of the tiles
 // changed since `since`, newest first from tile t, with the kernel inlined,
-// so the loader's choice is made once a catch-up, not once a tile.
+// so the loader's choice is made once a catch-up, not once a tile. The
+// inbox is raised by an AND mask and the count kept in 16-bit lanes, the
+// one form GCC vectorises for AVX2 and the baseline (no unsigned 16-bit
+// compares there; a select of a conditionally read value is control flow
+// to it): written as the float form, it ran scalar, with a branch a cell,
+// on AVX2.
 ANTSAR_TILE_KERNEL int offer_list16(const uint16_t* __restrict st, const uint16_t* __restrict mine,
                                     uint16_t* __restrict best, uint64_t* __restrict touched,
                                     const uint32_t* __restrict tile_stamp, const int32_t* __restrict older, int32_t t,

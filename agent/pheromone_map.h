@@ -157,20 +157,6 @@ class PheromoneMap {
   // stamped `stamp`) and empties it. Returns how many cells grew.
   int take(PheromoneInbox& inbox, uint32_t stamp);
   int known_count() const;
-  // A hint that a catch-up from this map comes soon: asks the cache for the
-  // map's own fields and its newest tile.
-  void prefetch() const {
-    __builtin_prefetch(this);
-    __builtin_prefetch(reinterpret_cast<const char*>(this) + 64);
-    if (newest_ < 0) return;
-    const size_t first = static_cast<size_t>(newest_) * kTile;
-    if (wide_) {
-      __builtin_prefetch(s32_.data() + first);
-    } else {
-      __builtin_prefetch(s16_.data() + first);
-      __builtin_prefetch(v16_.data() + first);
-    }
-  }
   // Changes whenever the set of known (non-zero) cells changes: a cache of
   // anything derived from that set (the way home) is valid while it holds.
   uint64_t known_version() const { return known_version_; }

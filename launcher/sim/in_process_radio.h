@@ -4,10 +4,10 @@
 // their maximum); each receiver's inbox is raised, tile by tile, to what
 // its newcomers' catch-ups would carry (each sender's cells changed since
 // the pair's last exchange), sender by sender, so a sender's tiles are
-// fetched once for all its newcomers. Every payload is read from the post-deposit
-// maps before anyone merges (carry() offers the whole tick, then each
-// receiver takes its inbox and the deposits it hears), so the outcome does
-// not depend on the order of delivery. The maps and the message counts are
+// fetched once for all its newcomers. Every payload is read from the
+// post-deposit maps before anyone merges (carry() offers the whole tick,
+// then each receiver takes its inbox and the deposits it hears), so the
+// outcome does not depend on the order of delivery. The maps and the message counts are
 // those of sending every payload in full (tests/sim/exchange_test.cc).
 //
 // An InProcessRadio keeps references to the team, the medium and the world
