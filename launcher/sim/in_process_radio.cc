@@ -121,7 +121,9 @@ void InProcessRadio::carry() {
 void InProcessRadio::merge(int j) {
   AgentController& a = team_[j];
   const uint32_t tick = tick_;
-  InProcessExchange::take(a, inbox_[j], tick);
+  // Only a newcomer's catch-ups fill an inbox (j heard from i exactly when
+  // i is new to j): without one, the take has nothing to merge.
+  if (!medium_.newcomers(j).empty()) InProcessExchange::take(a, inbox_[j], tick);
   const CellDeposits* deposits = deposits_.data();  // held in a register across the merges
   for (int c : medium_.occupied_in_range(j)) {
     const CellDeposits& d = deposits[c];

@@ -237,5 +237,24 @@ TEST(PheromoneMap, CatchUpValuesFollowScaling) {
   EXPECT_EQ(empty.values(), m.values());
 }
 
+// A catch-up of more tiles than the offer kernel's 16-bit lane counters
+// hold between their sums (8,000 tiles of 64 changed cells): 1000 x 600
+// cells, 9,375 tiles, every cell changed.
+TEST(PheromoneMap, CatchUpOfTheWholeOfAVeryLargeMapCountsEveryCell) {
+  const int w = 1000, h = 600;
+  PheromoneMap m(w, h);
+  for (int c = 0; c < w * h; ++c) m.deposit(c, 1.0f, 1 + static_cast<uint32_t>(c % 3));
+  m.deposit(7, 1.0f, 3);
+  ASSERT_FALSE(m.wide());
+  PheromoneMap other(w, h);
+  PheromoneInbox inbox(other);
+  EXPECT_EQ(m.offer_since(0, inbox), w * h);
+  EXPECT_EQ(other.take(inbox, 9), w * h);
+  EXPECT_EQ(other.values(), m.values());
+  PheromoneInbox later(other);
+  EXPECT_EQ(m.offer_since(2, later), m.count_since(2));
+  EXPECT_EQ(m.count_since(2), w * h / 3 + 1);
+}
+
 }  // namespace
 }  // namespace antsar
