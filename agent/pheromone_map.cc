@@ -9,11 +9,6 @@
 
 #include "world/cell.h"
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#include <immintrin.h>
-#define ANTSAR_AVX2_TAKE 1
-#endif
-
 namespace antsar {
 namespace {
 
@@ -146,8 +141,6 @@ constexpr int kLaneRoom = 8000;
 
 namespace map_kernels {
 
-bool portable_take = false;
-
 // A whole narrow catch-up (16-bit map and inbox): the walk of the tiles
 // changed since `since`, newest first from tile t, with the kernel inlined,
 // so the loader's choice is made once a catch-up, not once a tile. The
@@ -191,59 +184,6 @@ ANTSAR_TILE_KERNEL int offer_list16(const uint16_t* __restrict st, const uint16_
   }
   return k - lane_sum(count);
 }
-
-#if ANTSAR_AVX2_TAKE
-// A whole narrow take (16-bit inbox into a 16-bit map of its layout) on
-// AVX2, written with intrinsics (GCC's vectoriser, left to itself, sums
-// two counters a tile and spends a third more instructions): merges every
-// touched tile and empties it. On return a tile's touched bit is set
-// exactly if some cell of it grew. Returns the cells grown, plus 2^32 if
-// any grew from 0.
-__attribute__((target("avx2"))) uint64_t take_all16_avx2(uint16_t* __restrict best, uint16_t* __restrict value,
-                                                         uint16_t* __restrict st, uint64_t* __restrict touched,
-                                                         size_t words, uint16_t stamp) {
-  const __m256i now = _mm256_set1_epi16(static_cast<short>(stamp)), zero = _mm256_setzero_si256();
-  const __m256i ones = _mm256_cmpeq_epi16(zero, zero);
-  __m256i kept_count = zero, fresh = zero;  // kept cells add -1 to a lane: at most 4 a tile
-  int64_t tiles = 0, kept = 0;
-  int room = kLaneRoom;
-  for (size_t w = 0; w < words; ++w) {
-    uint64_t bits = touched[w], grew = 0;
-    while (bits) {
-      const int bit = __builtin_ctzll(bits);
-      bits &= bits - 1;
-      const size_t first = (w * 64 + static_cast<size_t>(bit)) * PheromoneMap::kTile;
-      __m256i kept_all = ones;
-      auto* const b = reinterpret_cast<__m256i*>(best + first);
-      auto* const v = reinterpret_cast<__m256i*>(value + first);
-      auto* const s = reinterpret_cast<__m256i*>(st + first);
-#pragma GCC unroll 4
-      for (int q = 0; q < PheromoneMap::kTile / 16; ++q) {
-        const __m256i bi = _mm256_loadu_si256(b + q), vi = _mm256_loadu_si256(v + q);
-        const __m256i nv = _mm256_max_epu16(vi, bi);
-        const __m256i k = _mm256_cmpeq_epi16(nv, vi);  // the cell does not grow
-        _mm256_storeu_si256(v + q, nv);
-        _mm256_storeu_si256(s + q, _mm256_blendv_epi8(now, _mm256_loadu_si256(s + q), k));
-        _mm256_storeu_si256(b + q, zero);
-        kept_all = _mm256_and_si256(kept_all, k);
-        fresh = _mm256_or_si256(fresh, _mm256_andnot_si256(k, _mm256_cmpeq_epi16(vi, zero)));
-        kept_count = _mm256_add_epi16(kept_count, k);
-      }
-      if (!_mm256_testc_si256(kept_all, ones)) grew |= uint64_t{1} << bit;
-      ++tiles;
-      if (--room == 0) {
-        kept -= lane_sum(reinterpret_cast<I16x16>(kept_count));
-        kept_count = zero;
-        room = kLaneRoom;
-      }
-    }
-    touched[w] = grew;
-  }
-  kept -= lane_sum(reinterpret_cast<I16x16>(kept_count));
-  const uint64_t grown = static_cast<uint64_t>(tiles * PheromoneMap::kTile - kept);
-  return grown | (_mm256_testz_si256(fresh, fresh) ? 0 : uint64_t{1} << 32);
-}
-#endif
 
 }  // namespace map_kernels
 #pragma GCC diagnostic pop
@@ -468,23 +408,6 @@ int PheromoneMap::take(PheromoneInbox& inbox, uint32_t stamp) {
   if (inbox.layout_ != layout_) return 0;
   if (!wide_ && stamp > kNarrowMax && !inbox.empty()) widen(stamp, WideningReason::StampAbove65535);
   int grown = 0;
-#if ANTSAR_AVX2_TAKE
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (!wide_ && !inbox.wide_ && avx2 && !map_kernels::portable_take) {  // one call, then the grown tiles move up
-    const uint64_t gf = map_kernels::take_all16_avx2(inbox.b16_.data(), v16_.data(), s16_.data(),
-                                                     inbox.touched_.data(), inbox.touched_.size(),
-                                                     static_cast<uint16_t>(stamp));
-    grown = static_cast<int>(gf & 0xffffffffu);
-    if (gf >> 32) ++known_version_;
-    for (size_t w = 0; w < inbox.touched_.size(); ++w) {
-      for (uint64_t bits = inbox.touched_[w]; bits; bits &= bits - 1) {
-        const auto t = static_cast<uint32_t>(w * 64 + static_cast<size_t>(__builtin_ctzll(bits)));
-        if (stamp > tile_stamp_[t]) raise(t, stamp);
-      }
-      inbox.touched_[w] = 0;
-    }
-  }
-#endif
   // A narrow map offered values it may not hold: cell by cell, each merge
   // widening the map if it must.
   const bool one_by_one = !wide_ && inbox.wide_;

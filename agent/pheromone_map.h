@@ -57,9 +57,6 @@ namespace map_kernels {
 // listed from tile t on (by `older`), marks them touched, returns the count.
 int offer_list16(const uint16_t* stamps, const uint16_t* values, uint16_t* best, uint64_t* touched,
                  const uint32_t* tile_stamp, const int32_t* older, int32_t t, uint32_t since);
-// True makes take() use its portable tile kernels where it would use the
-// AVX2 one (for tests that check both; not thread-safe to change).
-extern bool portable_take;
 }  // namespace map_kernels
 
 // The instruction set the map's tile kernels run on here, picked at load

@@ -256,42 +256,5 @@ TEST(PheromoneMap, CatchUpOfTheWholeOfAVeryLargeMapCountsEveryCell) {
   EXPECT_EQ(m.count_since(2), w * h / 3 + 1);
 }
 
-// take() gives the same maps, stamps, recency and counts with either of its
-// tile kernels (AVX2 and portable; the same one twice without AVX2): many
-// senders' random catch-ups into one receiver, over 200 ticks.
-TEST(PheromoneMap, BothTakeKernelsGiveTheSameMaps) {
-  const int w = 40, h = 33;
-  Rng rng(77);
-  std::vector<PheromoneMap> senders(6, PheromoneMap(w, h));
-  PheromoneMap a(w, h), b(w, h);
-  for (uint32_t tick = 1; tick <= 200; ++tick) {
-    for (auto& s : senders)
-      for (int k = 0; k < 20; ++k) s.deposit(static_cast<int>(rng.below(w * h)), 1.0f, tick);
-    a.deposit(static_cast<int>(rng.below(w * h)), 1.0f, tick);
-    b = a;
-    PheromoneInbox ia(a), ib(b);
-    const auto since = static_cast<uint32_t>(rng.below(tick));
-    for (const auto& s : senders) {
-      s.offer_since(since, ia);
-      s.offer_since(since, ib);
-    }
-    const uint64_t known_a = a.known_version(), known_b = b.known_version();
-    const int count_before = a.known_count();
-    map_kernels::portable_take = true;
-    const int grown_b = b.take(ib, tick + 1);
-    map_kernels::portable_take = false;
-    const int grown_a = a.take(ia, tick + 1);
-    ASSERT_EQ(grown_a, grown_b) << "tick " << tick;
-    // The known cells' version moves exactly when a cell becomes known.
-    ASSERT_EQ(a.known_version() != known_a, a.known_count() != count_before) << "tick " << tick;
-    ASSERT_EQ(b.known_version() != known_b, b.known_count() != count_before) << "tick " << tick;
-    ASSERT_EQ(a.values(), b.values()) << "tick " << tick;
-    ASSERT_EQ(a.known_count(), b.known_count());
-    for (uint32_t s : {0u, since, tick - 1, tick})
-      ASSERT_EQ(all_changes(a, s), all_changes(b, s)) << "tick " << tick << " since " << s;
-    ASSERT_TRUE(ia.empty() && ib.empty());
-  }
-}
-
 }  // namespace
 }  // namespace antsar

@@ -219,21 +219,6 @@ TEST(PheromoneMapOracle, RandomHistoriesInTheNarrowForm) {
     ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 1, false, true)) << w << " x " << h;
 }
 
-// The same with take()'s portable tile kernels where it would use its
-// AVX2 one (on a machine without AVX2 both runs use the portable ones).
-TEST(PheromoneMapOracle, RandomHistoriesInTheNarrowFormWithThePortableTake) {
-  struct Restore {
-    ~Restore() { map_kernels::portable_take = false; }
-  } restore;
-  map_kernels::portable_take = true;
-  uint64_t seed = 50;
-  for (auto [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {8, 8}, {9, 8}, {17, 3}, {27, 27}, {51, 51}}) {
-    ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 1, false, true)) << w << " x " << h;
-    const auto compact = PheromoneMap::compact_layout(w, h, some_cells(seed, w * h));
-    ASSERT_NO_FATAL_FAILURE(run_history(seed++, w, h, 65535 - 500, false, true, compact)) << w << " x " << h;
-  }
-}
-
 // Stamps cross 65,535 in the middle of the history (tick 32,768 of a run):
 // the maps widen there and stay exact on both sides of it.
 TEST(PheromoneMapOracle, StampsCrossingTheNarrowLimitWiden) {
