@@ -110,33 +110,6 @@ std::shared_ptr<const PheromoneMap::Layout> make_tile_layout(int width, int heig
   return l;
 }
 
-// 16 lanes of 16 bits (GCC/Clang vector extensions: one AVX2 register, two
-// SSE2 ones, or what the target has), for kernels that keep values in
-// registers across tiles, which the vectoriser does not do by itself.
-// (Vectors are passed by value only inline, inside this file, so GCC's
-// warning about their ABI without AVX does not apply, up to the end of
-// map_kernels.)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
-using U16x16 = uint16_t __attribute__((vector_size(32)));
-using I16x16 = int16_t __attribute__((vector_size(32)));
-template <class V, class T>
-inline V load(const T* p) {
-  V v;
-  __builtin_memcpy(&v, p, sizeof v);
-  return v;
-}
-template <class T, class V>
-inline void store(T* p, V v) { __builtin_memcpy(p, &v, sizeof v); }
-inline int lane_sum(I16x16 v) {
-  int s = 0;
-  for (int i = 0; i < 16; ++i) s += v[i];
-  return s;
-}
-// Tiles a lane counter takes before it is summed: each adds at most 4 (one
-// a vector of the tile) to a lane of at most 32,767.
-constexpr int kLaneRoom = 8000;
-
 }  // namespace
 
 namespace map_kernels {
@@ -144,11 +117,11 @@ namespace map_kernels {
 // A whole narrow catch-up (16-bit map and inbox): the walk of the tiles
 // changed since `since`, newest first from tile t, with the kernel inlined,
 // so the loader's choice is made once a catch-up, not once a tile. The
-// inbox is raised by an AND mask (a select of a conditionally read value is
-// control flow to GCC: written as the float form, it ran scalar, with a
-// branch a cell, on AVX2), and the count is kept in 16-bit lanes across the
-// tiles, summed once a catch-up: summed once a tile, as the vectoriser
-// does, it was a sixth of the kernel's instructions.
+// inbox is raised by an AND mask and the count kept in 16-bit lanes, the
+// one form GCC vectorises for AVX2 and the baseline (no unsigned 16-bit
+// compares there; a select of a conditionally read value is control flow
+// to it): written as the float form, it ran scalar, with a branch a cell,
+// on AVX2.
 ANTSAR_TILE_KERNEL int offer_list16(const uint16_t* __restrict st, const uint16_t* __restrict mine,
                                     uint16_t* __restrict best, uint64_t* __restrict touched,
                                     const uint32_t* __restrict tile_stamp, const int32_t* __restrict older, int32_t t,
@@ -157,36 +130,27 @@ ANTSAR_TILE_KERNEL int offer_list16(const uint16_t* __restrict st, const uint16_
   if (since >= PheromoneMap::kNarrowMax) return 0;
   // "Changed" as stamp >= since + 1: an unsigned >= is a max and a compare
   // on AVX2, where a > is three instructions.
-  const U16x16 from = U16x16{} + static_cast<uint16_t>(since + 1);
-  // The count: each changed cell adds -1 (its mask) to its lane, and the
-  // lanes are summed once a catch-up, or before a lane could overflow.
-  I16x16 count = {};
-  int k = 0, room = kLaneRoom;
+  const auto from = static_cast<uint16_t>(since + 1);
+  int k = 0;
   for (; t >= 0 && tile_stamp[t] > since; t = older[t]) {
     const size_t first = static_cast<size_t>(t) * PheromoneMap::kTile;
     const uint16_t* s = st + first;
     const uint16_t* m = mine + first;
     uint16_t* b = best + first;
-#pragma GCC unroll 4
-    for (int i = 0; i < PheromoneMap::kTile; i += 16) {
-      const I16x16 changed = load<U16x16>(s + i) >= from;
-      const U16x16 v = load<U16x16>(m + i) & reinterpret_cast<U16x16>(changed);
-      const U16x16 bi = load<U16x16>(b + i);
-      store(b + i, v > bi ? v : bi);
-      count += changed;
+    uint16_t n = 0;
+    for (int i = 0; i < PheromoneMap::kTile; ++i) {
+      const auto changed = static_cast<uint16_t>(s[i] >= from);
+      n = static_cast<uint16_t>(n + changed);
+      const auto v = static_cast<uint16_t>(m[i] & static_cast<uint16_t>(-changed));
+      b[i] = v > b[i] ? v : b[i];
     }
+    k += n;
     touched[t / 64] |= uint64_t{1} << (t % 64);
-    if (--room == 0) {
-      k -= lane_sum(count);
-      count = I16x16{};
-      room = kLaneRoom;
-    }
   }
-  return k - lane_sum(count);
+  return k;
 }
 
 }  // namespace map_kernels
-#pragma GCC diagnostic pop
 
 std::shared_ptr<const PheromoneMap::Layout> PheromoneMap::tile_layout(int width, int height) {
   static std::mutex mu;

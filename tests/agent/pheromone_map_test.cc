@@ -237,9 +237,9 @@ TEST(PheromoneMap, CatchUpValuesFollowScaling) {
   EXPECT_EQ(empty.values(), m.values());
 }
 
-// A catch-up of more tiles than the offer kernel's 16-bit lane counters
-// hold between their sums (8,000 tiles of 64 changed cells): 1000 x 600
-// cells, 9,375 tiles, every cell changed.
+// A narrow map far beyond a maze's size: 1000 x 600 cells, 9,375 tiles,
+// every cell changed. A catch-up's count passes 16 bits (the kernels count
+// a tile in 16 bits) and stays exact, the whole and a part of it.
 TEST(PheromoneMap, CatchUpOfTheWholeOfAVeryLargeMapCountsEveryCell) {
   const int w = 1000, h = 600;
   PheromoneMap m(w, h);
