@@ -103,7 +103,12 @@ void AgentNode::take_pheromones() {
     // A delivery is taken whole or not at all: one malformed message (an
     // unknown id, a tick that cannot exist yet, a cell outside the map, a
     // sequence longer than the map) drops it, counted and logged.
-    bool ok = d.run == opt_.run && d.first == first_ && d.tick >= 1 && d.tick <= tick_ + 1 &&
+    // A tick exists once the world has sent its view: a process behind the
+    // world (paused, or slow) still has views to act on, and takes their
+    // ticks' deliveries now (each is kept for its tick) rather than wait
+    // out every such tick's orders, which would keep it behind for good.
+    const int64_t newest = views_.empty() ? tick_ : std::max(tick_, views_.back().tick);
+    bool ok = d.run == opt_.run && d.first == first_ && d.tick >= 1 && d.tick <= newest + 1 &&
               d.messages._length <= static_cast<uint32_t>(4 * s_.agents * count_ + 16);
     const auto cells = static_cast<uint32_t>(width_ * height_);
     const bool entries_ok = emu::valid_entries(d, cells);  // else each message's are checked on their own

@@ -357,6 +357,7 @@ void pause_mid_run(const std::string& process, int domain, json& run) {
   const std::vector<std::string> flags = {"--preset", "M3", "--agents", "6", "--max-ticks", "6000", "--walls",
                                           "penetrable"};
   const std::string json_path = temp("pause-" + std::to_string(domain) + ".json");
+  std::remove(json_path.c_str());  // a result of an earlier run must not pass for this one's
   std::vector<std::string> args = {bin("antsar"), "run", "--domain", std::to_string(domain), "--json", json_path,
                                    "--quiet", "--timeout-ms", "300"};
   args.insert(args.end(), flags.begin(), flags.end());
@@ -368,12 +369,24 @@ void pause_mid_run(const std::string& process, int domain, json& run) {
     target = test::processes_with(needles);
   }
   ASSERT_FALSE(target.empty()) << process;  // the world, or the first agent process seen
+  const std::string run_folder = test::run_folder_of(domain);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // into the run
   kill(target[0], SIGSTOP);
   std::this_thread::sleep_for(std::chrono::milliseconds(800));
   kill(target[0], SIGCONT);
-  test::wait_for(p, std::chrono::seconds(120));
+  // The run ends by itself, soon: a process that was paused catches up
+  // (before it did not, and every later tick waited out the deadline).
+  const auto resumed = std::chrono::steady_clock::now();
+  const int code = test::wait_for(p, std::chrono::seconds(120));
+  const double after = std::chrono::duration<double>(std::chrono::steady_clock::now() - resumed).count();
+  EXPECT_NE(code, -1) << "the run did not end within 120 s";
+  EXPECT_LT(after, 60.0) << "the run went on " << after << " s after the pause";
   EXPECT_TRUE(test::none_left(domain));
+  // A paused process can end the run as broken (its folder kept); a run
+  // killed at the timeout leaves its folder too.
+  if (test::remove_kept_run_folder(test::slurp(temp("pause-" + std::to_string(domain) + ".log"))).empty() &&
+      code == -1 && run_folder.rfind("/tmp/antsar-run-", 0) == 0)
+    fs::remove_all(run_folder);
   const std::string text = test::slurp(json_path);
   ASSERT_FALSE(text.empty()) << "no result";
   run = json::parse(text);
