@@ -7,8 +7,9 @@
 // fetched once for all its newcomers. Every payload is read from the
 // post-deposit maps before anyone merges (carry() offers the whole tick,
 // then each receiver takes its inbox and the deposits it hears), so the
-// outcome does not depend on the order of delivery. The maps and the message counts are
-// those of sending every payload in full (tests/sim/exchange_test.cc).
+// outcome does not depend on the order of delivery. The maps and the
+// message counts are those of sending every payload in full
+// (tests/sim/exchange_test.cc).
 //
 // An InProcessRadio keeps references to the team, the medium and the world
 // it is given: all three must outlive it.
