@@ -54,6 +54,17 @@ if(ANTSAR_BENCH)
   add_executable(antsar_bench bench/engine_bench.cc)
   target_link_libraries(antsar_bench PRIVATE antsar_sim benchmark::benchmark)
   target_include_directories(antsar_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  add_executable(antsar_sharing_bound bench/sharing_bound.cc)
+  target_link_libraries(antsar_sharing_bound PRIVATE antsar_sim)
+  target_include_directories(antsar_sharing_bound PRIVATE ${PROJECT_SOURCE_DIR})
+  # A second, minimal implementation of the exchange must send the engine's
+  # messages and bytes on the engine's own trajectories (it exits 1 if not),
+  # with its AVX2 kernels (where the CPU has them) and its plain loops.
+  add_test(NAME SharingBound.MinimalSharingSendsTheEnginesMessagesAndBytes COMMAND antsar_sharing_bound --rounds 1)
+  add_test(NAME SharingBound.PortableLoopsSendTheEnginesMessagesAndBytes
+    COMMAND antsar_sharing_bound --rounds 1 --portable)
+  set_tests_properties(SharingBound.MinimalSharingSendsTheEnginesMessagesAndBytes
+    SharingBound.PortableLoopsSendTheEnginesMessagesAndBytes PROPERTIES TIMEOUT 300)
 endif()
 
 # Fuzzing (tests/fuzz): the libFuzzer targets need clang, so they are built

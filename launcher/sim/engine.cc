@@ -231,6 +231,10 @@ RunResult Engine::run() {
     if (cuts_.any()) use_links(cuts_.at(tick));
     move(t);
     if (scenario_.sharing) share(t);
+    if (options_.on_tick) {
+      if (!scenario_.sharing) participating_.assign(n(), false);
+      options_.on_tick(tick, world_.positions(), participating_);
+    }
     const Orders orders = mission_.after_tick(tick, world_.positions(), alive_, reports_);
     carry_out(orders, tick);
     note_map_storage(tick);

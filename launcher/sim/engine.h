@@ -5,10 +5,13 @@
 #pragma once
 
 #include <functional>
+#include <span>
+#include <vector>
 
 #include "launcher/sim/mission.h"
 #include "launcher/sim/result.h"
 #include "launcher/sim/scenario.h"
+#include "world/cell.h"
 
 namespace antsar {
 
@@ -30,6 +33,10 @@ struct RunOptions {
   // of the compact layout of the maze's open cells (storage only: the
   // results are the same).
   bool plain_map_layout = false;
+  // Called after each tick's exchange with the agents' cells (agent i's is
+  // positions[i]) and who shared that tick (none with sharing off): for a
+  // tool that records or replays trajectories (tests/bench/sharing_bound.cc).
+  std::function<void(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& sharing)> on_tick;
 };
 
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});

@@ -87,7 +87,9 @@ TEST_P(Equivalence, LockstepRunEqualsSimFieldForField) {
   // the tick of discovery on (reports due) they come from the relay.
   const int64_t carried = run["emulation"]["orders_carried_ticks"].get<int64_t>();
   EXPECT_GT(carried, 0);
-  if (run["found"].get<bool>()) EXPECT_LT(carried, run["ticks"].get<int64_t>());
+  if (run["found"].get<bool>()) {
+    EXPECT_LT(carried, run["ticks"].get<int64_t>());
+  }
 }
 
 const std::vector<std::string> kM1_10 = {"--preset", "M1", "--agents", "10", "--max-ticks", "1500"};
