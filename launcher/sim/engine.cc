@@ -252,6 +252,7 @@ RunResult Engine::run() {
       options_.progress(p);
     }
   }
+  if (options_.on_end) options_.on_end(team_);
   for (int i = 0; i < n(); ++i) {
     AgentAccount& a = accounts_[i];
     a.state = team_[i].state();

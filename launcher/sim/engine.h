@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "agent/controller.h"
 #include "launcher/sim/mission.h"
 #include "launcher/sim/result.h"
 #include "launcher/sim/scenario.h"
@@ -37,6 +38,9 @@ struct RunOptions {
   // positions[i]) and who shared that tick (none with sharing off): for a
   // tool that records or replays trajectories (tests/bench/sharing_bound.cc).
   std::function<void(int64_t tick, std::span<const Cell> positions, const std::vector<bool>& sharing)> on_tick;
+  // Called once at the end of the run with the team (agent i is team[i]),
+  // their maps as they ended.
+  std::function<void(std::span<const AgentController> team)> on_end;
 };
 
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});

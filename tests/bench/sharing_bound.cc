@@ -9,8 +9,9 @@
 // agent restarts and no value falls); every receiver's inbox in one array,
 // its marks in another; the gains merged after all receivers; the medium
 // is the engine's. Nothing else runs: no decisions, no moves, no mission.
-// Its message and byte counts must equal the engine's run for run (else it
-// exits 1), so it does the engine's whole sharing work.
+// Its message and byte counts and every agent's final map must equal the
+// engine's run for run (else it exits 1), so it does the engine's whole
+// sharing work.
 //
 // The engine with sharing off, over the same ticks, gives the cost of
 // everything but sharing; the sum of the two costs is the bound: what the
@@ -140,6 +141,11 @@ class MinimalSharing {
   }
 
   int64_t sent() const { return sent_; }
+  // Agent a's value of grid cell `cell` (0 for a wall's: never sent).
+  float value(int a, int cell) const {
+    const uint32_t s = slot_[cell];
+    return s < slots_ ? static_cast<float>(values(a)[s]) : 0.0f;
+  }
   int64_t bytes() const { return bytes_; }
 
  private:
@@ -335,11 +341,12 @@ double time_run(const Scenario& s, const RunOptions& o, RunResult* out) {
 int run(int rounds, bool portable) {
   const Case cases[] = {
       {"iAA M3, 100 agents, until discovery", "M3", 100, 100000, true, "5.5"},
-      {"iAA M5, 600 agents, 1000 ticks", "M5", 600, 1000, false, "2.0"},
-      {"iAA M3, 600 agents, 400 ticks", "M3", 600, 400, false, "1.2-1.7"},
+      {"iAA M5, 600 agents", "M5", 600, 1000, false, "2.0"},
+      {"iAA M3, 600 agents", "M3", 600, 400, false, "1.2-1.7"},
   };
-  std::printf("| case | engine | engine, sharing off | minimal sharing alone | bound: both | reference |\n");
-  std::printf("|---|---|---|---|---|---|\n");
+  std::printf("| case | engine | engine, sharing off | minimal sharing alone | bound: both | engine / bound |"
+              " reference |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
   const char* isa = "";
   for (const Case& c : cases) {
     // The engine's trajectory, recorded once.
@@ -349,6 +356,10 @@ int run(int rounds, bool portable) {
     rec.on_tick = [&](int64_t, std::span<const Cell> pos, const std::vector<bool>& sharing) {
       path.insert(path.end(), pos.begin(), pos.end());
       everyone_shares = everyone_shares && std::find(sharing.begin(), sharing.end(), false) == sharing.end();
+    };
+    std::vector<std::vector<float>> maps;  // the engine's, as the run ended
+    rec.on_end = [&](std::span<const AgentController> team) {
+      for (const AgentController& a : team) maps.push_back(a.map().values());
     };
     const Scenario on = scenario_of(c, true, c.max_ticks);
     RunResult truth;
@@ -381,15 +392,24 @@ int run(int rounds, bool portable) {
                      static_cast<long long>(truth.messages.sent), static_cast<long long>(truth.messages.bytes));
         return 1;
       }
+      for (int a = 0; a < c.agents; ++a)
+        for (int cell = 0; cell < grid.size(); ++cell)
+          if (m.value(a, cell) != maps[a][cell]) {
+            std::fprintf(stderr, "%s: agent %d's map holds %g at cell %d, the engine's %g\n", c.name, a,
+                         m.value(a, cell), cell, maps[a][cell]);
+            return 1;
+          }
     }
     const double e = median(engine), s = median(steps), m = median(sharing);
-    std::printf("| %s (%lld ticks) | %.2f | %.2f | %.2f | %.2f | %s |\n", c.name, static_cast<long long>(ticks), e, s,
-                m, 1.0 / (1.0 / s + 1.0 / m), c.reference);
+    const double bound = 1.0 / (1.0 / s + 1.0 / m);
+    std::printf("| %s (%lld ticks) | %.2f | %.2f | %.2f | %.2f | %.2f | %s |\n", c.name, static_cast<long long>(ticks),
+                e, s, m, bound, e / bound, c.reference);
     std::fflush(stdout);
   }
   std::printf("\nM agent-steps/s, medians of %d rounds (each round: the engine, the engine with sharing off,\n"
               "the minimal sharing; whole runs, set-up included). Bound: 1 / (1 / sharing off + 1 / minimal\n"
-              "sharing). Minimal sharing kernels: %s. Messages and bytes equal to the engine's in every round.\n",
+              "sharing). Minimal sharing kernels: %s. Messages, bytes and every agent's final map equal to the\n"
+              "engine's in every round.\n",
               rounds, isa);
   return 0;
 }
@@ -408,7 +428,7 @@ int main(int argc, char** argv) {
                   "own trajectory, against the engine with sharing on and off. Prints a Markdown table.\n"
                   "  --rounds N   rounds per case, medians reported (default 5, 1..1000)\n"
                   "  --portable   the minimal sharing's plain loops, not its AVX2 kernels\n"
-                  "Exits 1 if the minimal sharing's message or byte count differs from the engine's.\n",
+                  "Exits 1 if the minimal sharing's messages, bytes or final maps differ from the engine's.\n",
                   argv[0]);
       return 0;
     }
