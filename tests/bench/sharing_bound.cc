@@ -115,6 +115,7 @@ class MinimalSharing {
     for (int i = 0; i < n_; ++i) {
       const int cell = positions[i].y * width_ + positions[i].x;
       const uint32_t s = slot_[cell];
+      if (s >= slots_) throw std::runtime_error("an agent on a wall's cell");
       uint16_t& v = values(i)[s];
       if (v == 0xffff) throw std::runtime_error("a value past 65,535");
       ++v;
