@@ -58,8 +58,9 @@ if(ANTSAR_BENCH)
   target_link_libraries(antsar_sharing_bound PRIVATE antsar_sim)
   target_include_directories(antsar_sharing_bound PRIVATE ${PROJECT_SOURCE_DIR})
   # A second, minimal implementation of the exchange must send the engine's
-  # messages and bytes on the engine's own trajectories (it exits 1 if not),
-  # with its AVX2 kernels (where the CPU has them) and its plain loops.
+  # messages and bytes and end with the engine's maps on the engine's own
+  # trajectories (it exits 1 if not), with its AVX2 kernels (where the CPU
+  # has them) and its plain loops.
   add_test(NAME SharingBound.MinimalSharingSendsTheEnginesMessagesAndBytes COMMAND antsar_sharing_bound --rounds 1)
   add_test(NAME SharingBound.PortableLoopsSendTheEnginesMessagesAndBytes
     COMMAND antsar_sharing_bound --rounds 1 --portable)

@@ -360,10 +360,11 @@ void pause_mid_run(const std::string& process, int domain, json& run) {
                                           "penetrable"};
   const std::string json_path = temp("pause-" + std::to_string(domain) + ".json");
   std::remove(json_path.c_str());  // a result of an earlier run must not pass for this one's
+  const std::string log_path = temp("pause-" + std::to_string(domain) + ".log");
   std::vector<std::string> args = {bin("antsar"), "run", "--domain", std::to_string(domain), "--json", json_path,
                                    "--quiet", "--timeout-ms", "300"};
   args.insert(args.end(), flags.begin(), flags.end());
-  test::Proc p = test::start(args, temp("pause-" + std::to_string(domain) + ".log"));
+  test::Proc p = test::start(args, log_path);
   const std::vector<std::string> needles = {process, "--domain " + std::to_string(domain) + " "};
   std::vector<pid_t> target;
   for (int i = 0; i < 500 && target.empty(); ++i) {
@@ -386,7 +387,7 @@ void pause_mid_run(const std::string& process, int domain, json& run) {
   EXPECT_TRUE(test::none_left(domain));
   // A paused process can end the run as broken (its folder kept); a run
   // killed at the timeout leaves its folder too.
-  if (test::remove_kept_run_folder(test::slurp(temp("pause-" + std::to_string(domain) + ".log"))).empty() &&
+  if (test::remove_kept_run_folder(test::slurp(log_path)).empty() &&
       code == -1 && run_folder.rfind("/tmp/antsar-run-", 0) == 0)
     fs::remove_all(run_folder);
   const std::string text = test::slurp(json_path);
