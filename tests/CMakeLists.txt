@@ -49,6 +49,18 @@ if(Python3_FOUND AND TARGET antsar)
   set_tests_properties(DockerFiles.NameOnlyRolesAndFlagsAntsarRunAccepts PROPERTIES TIMEOUT 120)
 endif()
 
+# Every DDS domain id in the tests belongs to one test (ctest -j runs them
+# side by side); the fixture's clash shows the check can fail.
+if(Python3_FOUND)
+  add_test(NAME Domains.EveryTestHasItsOwnDomain
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/lint/domains_check.py ${PROJECT_SOURCE_DIR}/tests)
+  add_test(NAME Domains.TheCheckFindsTwoTestsOnOneDomain
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/lint/domains_check.py
+            ${PROJECT_SOURCE_DIR}/tests/lint/fixtures/clash)
+  set_tests_properties(Domains.TheCheckFindsTwoTestsOnOneDomain PROPERTIES
+    PASS_REGULAR_EXPRESSION "domain 108 is used by 2 tests: two_tests.cc:First[.]UsesOneHundredAndEight [(]line 3[)], two_tests.cc:Second[.]UsesItToo [(]line 6[)]\ndomain 109 is used by 2 tests: two_tests.cc:Second[.]UsesItToo [(]line 7[)], two_tests.cc:Third[.]UsesItOnlyHere [(]line 10[)]\n2 domains, 2 shared")
+endif()
+
 if(ANTSAR_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(antsar_bench bench/engine_bench.cc)

@@ -115,13 +115,13 @@ TEST_F(Cluster, ThreeHostsWithUnicastPeersGiveTheSimResult) {
 }
 
 TEST(Interface, AWrongInterfaceIsRefusedBeforeAnythingStarts) {
-  test::Proc p = test::start({test::bin("antsar"), "run", "--agents", "3", "--interface", "nosuch0", "--domain", "169"},
+  test::Proc p = test::start({test::bin("antsar"), "run", "--agents", "3", "--interface", "nosuch0", "--domain", "154"},
                              testing::TempDir() + "interface_bad.log");
   EXPECT_EQ(test::wait_for(p, std::chrono::seconds(30)), 2);
   EXPECT_NE(test::slurp(testing::TempDir() + "interface_bad.log")
                 .find("--interface nosuch0: no such network interface with an IPv4 address here (there are: "),
             std::string::npos);
-  EXPECT_TRUE(test::none_left(169));
+  EXPECT_TRUE(test::none_left(154));
 }
 
 }  // namespace

@@ -125,7 +125,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Emulation, DepthProcedureScenarioReallyUsesIt) {
   json run;
   const int code =
-      run_emulation({"--maze", write_file("umaze_d.txt", kUMaze), "--agents", "20", "--seed", "1"}, 188, run);
+      run_emulation({"--maze", write_file("umaze_d.txt", kUMaze), "--agents", "20", "--seed", "1"}, 157, run);
   ASSERT_EQ(code, 0);
   EXPECT_TRUE(run["ok"].get<bool>());
   EXPECT_GT(run["phase2"]["ticks"].get<int>(), 0);
@@ -137,7 +137,7 @@ TEST(Emulation, DepthProcedureScenarioReallyUsesIt) {
 TEST(Emulation, AgentsPerProcessGiveTheSameResult) {
   const std::vector<std::string> flags = {"--preset", "M1", "--agents", "12", "--max-ticks", "1500", "--model", "iAA-R"};
   json run;
-  run_emulation(with(flags, {"--agents-per-process", "4"}), 189, run);
+  run_emulation(with(flags, {"--agents-per-process", "4"}), 159, run);
   ASSERT_FALSE(run.is_null());
   EXPECT_EQ(run["emulation"]["processes"], 3);
   expect_same(run_sim(flags), run);

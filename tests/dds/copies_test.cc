@@ -247,10 +247,10 @@ TEST(CopiedStream, WrittenAgainIsAnAskWhereTheSampleCameAndTheSampleWhereItDidNo
   EXPECT_EQ(r.asked(), 3u);
 }
 
-// Its own domain: the test above writes the same ping on 184, and ctest
+// Its own domain (108): the test above writes the same ping on 184, and ctest
 // runs the two side by side.
 TEST(CopiedStream, WithoutCopiesNothingIsWrittenAgain) {
-  Participant p(kDomainBase + 85);
+  Participant p(kDomainBase + 8);
   Topic<antsar_test_Ping> t(p);
   CopiedWriter<antsar_test_Ping> w(p, t, TopicTraits<antsar_test_Ping>::qos(), 1);
   CopiedReader<antsar_test_Ping> r(p, t, TopicTraits<antsar_test_Ping>::qos(), 1);

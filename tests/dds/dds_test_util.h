@@ -34,6 +34,9 @@ struct TopicTraits<antsar_test_Ping> {
 
 namespace antsar::dds::testing {
 
+// Each test takes domains of its own, kDomainBase + N or a number of its
+// own, since ctest runs tests side by side: tests/lint/domains_check.py
+// (ctest Domains.*) fails when two tests write the same one.
 inline constexpr dds_domainid_t kDomainBase = 100;
 
 using namespace std::chrono_literals;

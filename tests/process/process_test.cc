@@ -22,7 +22,8 @@
 namespace antsar {
 namespace {
 
-// Domains 78-98 are free in the test suite's plan; this suite takes 86-88.
+// This suite takes domains 86 and 87 (tests/lint/domains_check.py holds
+// every test to domains of its own).
 constexpr int kDomain = 86;
 
 TEST(DomainClaim, ASecondClaimOfAHeldDomainFailsAndNamesTheHolder) {
