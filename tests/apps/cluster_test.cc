@@ -105,13 +105,13 @@ class Cluster : public testing::Test {
 };
 
 TEST_F(Cluster, ThreeHostsWithMulticastDiscoveryGiveTheSimResult) {
-  EXPECT_EQ(run_across(165, {"--discovery", "multicast"}).dump(1), test::sim_result(kScenario, "cluster_sim").dump(1));
+  EXPECT_EQ(run_across(165, {"--discovery", "multicast"}).dump(1), test::sim_result(kScenario, "cluster_sim_multicast").dump(1));
 }
 
 TEST_F(Cluster, ThreeHostsWithUnicastPeersGiveTheSimResult) {
   // Multicast off; every process asks the world's and the relay's ports on
   // host 1 (star discovery, as on a network without multicast).
-  EXPECT_EQ(run_across(166, {"--discovery", "star", "--peers", "10.202.0.1"}).dump(1), test::sim_result(kScenario, "cluster_sim").dump(1));
+  EXPECT_EQ(run_across(166, {"--discovery", "star", "--peers", "10.202.0.1"}).dump(1), test::sim_result(kScenario, "cluster_sim_star").dump(1));
 }
 
 TEST(Interface, AWrongInterfaceIsRefusedBeforeAnythingStarts) {
