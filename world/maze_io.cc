@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -139,11 +138,7 @@ std::string format_maze(const Grid& grid) {
 }
 
 void save_maze(const Grid& grid, const std::string& path) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path + ": cannot open file for writing");
-  out << format_maze(grid);
-  out.flush();
-  if (!out) throw std::runtime_error(path + ": write error");
+  write_text_file(path, format_maze(grid));
 }
 
 }  // namespace antsar

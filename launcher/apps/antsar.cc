@@ -15,6 +15,7 @@
 #include "world/complexity.h"
 #include "world/maze_io.h"
 #include "world/presets.h"
+#include "world/text_file.h"
 
 namespace {
 

@@ -35,6 +35,7 @@
 #include "launcher/security/pki.h"
 #include "launcher/security/policy.h"
 #include "launcher/sim/svg.h"
+#include "world/text_file.h"
 
 namespace antsar {
 namespace {
@@ -167,7 +168,11 @@ void add_process_figures(const std::string& json_file, const std::vector<Child>&
                                 {"agent_process_rss_mb_max", rss_max},
                                 {"agent_process_rss_mb_mean", agents ? rss_sum / agents : 0.0},
                                 {"world_rss_mb", world_rss}};
-  std::ofstream(json_file) << j.dump(2) << "\n";
+  try {
+    write_text_file(json_file, j.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "antsar run: %s\n", e.what());
+  }
 }
 
 std::optional<AgentAtTick> parse_agent_at_tick(const std::string& v) {
@@ -607,7 +612,11 @@ int Launch::died(const char* name, const std::string& role, int status) const {
                             {"found", false},
                             {"reason", role + " died"},
                             {"emulation", {{role + "_status", describe(status)}}}};
-  std::ofstream(json_file_) << j.dump(2) << "\n";
+  try {
+    write_text_file(json_file_, j.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "antsar run: %s\n", e.what());
+  }
   if (rs_.json == "-") std::cout << j.dump(2) << "\n";
   return 1;
 }

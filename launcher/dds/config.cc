@@ -2,13 +2,13 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
 #include <arpa/inet.h>
-#include <unistd.h>
+
+#include "world/text_file.h"
 
 namespace antsar::dds {
 
@@ -204,18 +204,7 @@ std::string config_xml(const ConfigOptions& o) {
 }
 
 std::string write_config_file(const std::string& path, int permille_loss) {
-  const std::string xml = config_xml(permille_loss);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-    f << xml;
-    if (!f.flush()) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
-  }
+  write_text_file(path, config_xml(permille_loss));
   return "file://" + path;
 }
 

@@ -15,7 +15,7 @@
 #include "launcher/process/network.h"
 #include "launcher/security/policy.h"
 #include "launcher/security/pki.h"
-#include "launcher/sim/svg.h"  // write_text_file
+#include "world/text_file.h"
 
 namespace antsar::emu {
 

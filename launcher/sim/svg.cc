@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
-#include <stdexcept>
 
 namespace antsar {
 namespace {
@@ -127,13 +125,6 @@ std::string run_svg(const Grid& g, const RunResult& r) {
     << "\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#555\">heat: visits; green: moving; "
        "orange: stopped off the route; purple: relay route; blue: released</text>\n</svg>\n";
   return o.str();
-}
-
-void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << text;
-  if (!out.flush()) throw std::runtime_error(path + ": write failed");
 }
 
 }  // namespace antsar

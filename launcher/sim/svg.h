@@ -12,7 +12,4 @@ namespace antsar {
 std::string maze_svg(const Grid& grid);
 std::string run_svg(const Grid& grid, const RunResult& result);
 
-// Writes text to path; throws std::runtime_error naming the path on failure.
-void write_text_file(const std::string& path, const std::string& text);
-
 }  // namespace antsar

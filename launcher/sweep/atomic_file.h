@@ -1,6 +1,6 @@
-// Writing a sweep output whole or not at all: the text goes to PATH.tmp,
-// which then replaces PATH, so a reader (or a resumed sweep) never sees a
-// half-written runs.csv, summary, chart or report.
+// Writing a sweep output whole or not at all (world/text_file.h's
+// write_text_file): a reader, or a resumed sweep, never sees a half-written
+// runs.csv, summary, chart or report.
 #pragma once
 
 #include <filesystem>

@@ -15,8 +15,8 @@
 #include "launcher/process/child_process.h"
 #include "launcher/sim/route_repair.h"
 #include "launcher/sim/scenario.h"
-#include "launcher/sim/svg.h"
 #include "launcher/sweep/engine_backend.h"
+#include "world/text_file.h"
 
 namespace antsar::sweep {
 namespace {

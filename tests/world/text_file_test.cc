@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "world/maze_io.h"
 
@@ -44,6 +46,75 @@ TEST(TextFile, AMazeFileIsCappedAtTheLargestGrid) {
     EXPECT_EQ(std::string(e.what()),
               "/dev/zero: larger than " + std::to_string(kMaxMazeFileBytes) + " bytes, the limit for this file");
   }
+}
+
+namespace fs = std::filesystem;
+
+// Names of the files in dir whose name starts with prefix.
+std::vector<std::string> files_starting(const fs::path& dir, const std::string& prefix) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) out.push_back(e.path().filename().string());
+  return out;
+}
+
+TEST(TextFile, AWrittenFileHoldsTheNewTextWholeAndNoTemporaryIsLeft) {
+  const fs::path dir = fs::temp_directory_path() / ("antsar_text_file_write_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "result.json").string();
+  write_text_file(path, "a much longer first text\n");
+  write_text_file(path, "short\n");
+  EXPECT_EQ(read_text_file(path, 100).text, "short\n") << "none of the longer old text is left";
+  EXPECT_EQ(files_starting(dir, ""), std::vector<std::string>{"result.json"});
+  fs::remove_all(dir);
+}
+
+TEST(TextFile, AFileThatCannotBeWrittenIsNamedWithTheReason) {
+  try {
+    write_text_file("/nonexistent/antsar/result.json", "x");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/antsar/result.json: cannot write (No such file or directory)");
+  }
+}
+
+// A device or a symlink is written through, never replaced by a file.
+TEST(TextFile, ADeviceOrASymlinkIsWrittenInPlace) {
+  write_text_file("/dev/null", "nothing\n");
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_TRUE(files_starting("/dev", "null.tmp").empty());
+  const fs::path dir = fs::temp_directory_path() / ("antsar_text_file_link_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  fs::create_symlink(dir / "target.txt", dir / "link.txt");
+  write_text_file((dir / "link.txt").string(), "through\n");
+  EXPECT_TRUE(fs::is_symlink(dir / "link.txt"));
+  EXPECT_EQ(read_text_file((dir / "target.txt").string(), 100).text, "through\n");
+  fs::remove_all(dir);
+}
+
+// A script that reads a result while it is rewritten sees one text or the
+// other, never a part of one.
+TEST(TextFile, AReaderSeesTheOldTextOrTheNewNeverAPart) {
+  const fs::path dir = fs::temp_directory_path() / ("antsar_text_file_race_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "result.json").string();
+  const std::string a(1 << 20, 'a'), b(1 << 19, 'b');
+  write_text_file(path, a);
+  std::atomic<bool> done{false};
+  std::thread writer([&] {
+    for (int i = 0; i < 200; ++i) write_text_file(path, i % 2 ? a : b);
+    done = true;
+  });
+  int reads = 0, parts = 0;
+  while (!done) {
+    const TextFile f = read_text_file(path, 2 << 20);
+    ++reads;
+    if (f.text != a && f.text != b) ++parts;
+  }
+  writer.join();
+  EXPECT_EQ(parts, 0) << "of " << reads << " reads";
+  EXPECT_GT(reads, 0);
+  fs::remove_all(dir);
 }
 
 }  // namespace
