@@ -6,4 +6,4 @@
 find_package(OpenSSL REQUIRED)
 add_library(antsar_security pki.cc policy.cc certs_command.cc)
 target_include_directories(antsar_security PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(antsar_security PUBLIC antsar_process CLI11::CLI11 PRIVATE OpenSSL::Crypto)
+target_link_libraries(antsar_security PUBLIC antsar_process CLI11::CLI11 PRIVATE antsar_world OpenSSL::Crypto)

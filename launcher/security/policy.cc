@@ -1,13 +1,11 @@
 #include "launcher/security/policy.h"
 
-#include <sys/stat.h>
-
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "launcher/dds/partitions.h"
 #include "launcher/security/pki.h"
+#include "world/text_file.h"
 
 namespace antsar::security {
 namespace fs = std::filesystem;
@@ -66,12 +64,7 @@ std::string rules_of(const std::string& identity) {
 }
 
 void write_file(const fs::path& p, const std::string& text, bool secret = false) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(p.string() + ": cannot be written");
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(p.string() + ": cannot be written");
-  if (secret) ::chmod(p.c_str(), 0600);
+  write_text_file(p.string(), text, secret ? FileAccess::OwnerOnly : FileAccess::Default);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "world/text_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <atomic>
 #include <filesystem>
@@ -89,6 +90,23 @@ TEST(TextFile, ADeviceOrASymlinkIsWrittenInPlace) {
   write_text_file((dir / "link.txt").string(), "through\n");
   EXPECT_TRUE(fs::is_symlink(dir / "link.txt"));
   EXPECT_EQ(read_text_file((dir / "target.txt").string(), 100).text, "through\n");
+  fs::remove_all(dir);
+}
+
+// A private key is its owner's alone from the moment it exists, and stays
+// so when it replaces a readable file.
+TEST(TextFile, AnOwnerOnlyFileIsReadableByItsOwnerAlone) {
+  const fs::path dir = fs::temp_directory_path() / ("antsar_text_file_mode_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const mode_t old = ::umask(0);
+  const std::string open_file = (dir / "open.txt").string(), key = (dir / "key.pem").string();
+  write_text_file(open_file, "anyone\n");
+  write_text_file(key, "readable first\n");
+  write_text_file(key, "secret\n", FileAccess::OwnerOnly);
+  ::umask(old);
+  EXPECT_EQ(fs::status(open_file).permissions(), fs::perms(0666));
+  EXPECT_EQ(fs::status(key).permissions(), fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_EQ(read_text_file(key, 100).text, "secret\n");
   fs::remove_all(dir);
 }
 
