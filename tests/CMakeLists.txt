@@ -67,7 +67,7 @@ if(ANTSAR_BENCH)
   target_link_libraries(antsar_bench PRIVATE antsar_sim benchmark::benchmark)
   target_include_directories(antsar_bench PRIVATE ${PROJECT_SOURCE_DIR})
   add_executable(antsar_sharing_bound bench/sharing_bound.cc)
-  target_link_libraries(antsar_sharing_bound PRIVATE antsar_sim)
+  target_link_libraries(antsar_sharing_bound PRIVATE antsar_sim CLI11::CLI11)
   target_include_directories(antsar_sharing_bound PRIVATE ${PROJECT_SOURCE_DIR})
   # A second, minimal implementation of the exchange must send the engine's
   # messages and bytes and end with the engine's maps on the engine's own

@@ -17,7 +17,7 @@
 // everything but sharing; the sum of the two costs is the bound: what the
 // engine would reach if its sharing were as lean as this.
 //
-// Run: build/bin/antsar_sharing_bound [--rounds N]
+// Run: build/bin/antsar_sharing_bound [--rounds N] [--portable]
 #include <sys/mman.h>
 
 #include <algorithm>
@@ -35,6 +35,8 @@
 #if defined(__x86_64__)
 #include <immintrin.h>
 #endif
+
+#include <CLI/CLI.hpp>
 
 #include "agent/pheromone_map.h"
 #include "launcher/sim/engine.h"
@@ -418,37 +420,19 @@ int run(int rounds, bool portable) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"Measures a bound on the in-process engine's speed on the three sharing cases of antsar_bench: the\n"
+               "engine's sharing written minimally (see tests/bench/sharing_bound.cc) and replayed on the engine's\n"
+               "own trajectory, against the engine with sharing on and off. Prints a Markdown table.\n"
+               "Exits 1 if the minimal sharing's messages, bytes or final maps differ from the engine's."};
   int rounds = 5;
   bool portable = false;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    if (a == "-h" || a == "--help") {
-      std::printf("Usage: %s [--rounds N] [--portable]\n"
-                  "Measures a bound on the in-process engine's speed on the three sharing cases of antsar_bench: the\n"
-                  "engine's sharing written minimally (see tests/bench/sharing_bound.cc) and replayed on the engine's\n"
-                  "own trajectory, against the engine with sharing on and off. Prints a Markdown table.\n"
-                  "  --rounds N   rounds per case, medians reported (default 5, 1..1000)\n"
-                  "  --portable   the minimal sharing's plain loops, not its AVX2 kernels\n"
-                  "Exits 1 if the minimal sharing's messages, bytes or final maps differ from the engine's.\n",
-                  argv[0]);
-      return 0;
-    }
-    if (a == "--portable") {
-      portable = true;
-      continue;
-    }
-    if (a == "--rounds" && k + 1 < argc) {
-      char* end = nullptr;
-      const long v = std::strtol(argv[++k], &end, 10);
-      if (*end != '\0' || v < 1 || v > 1000) {
-        std::fprintf(stderr, "--rounds: expected a whole number from 1 to 1000, got '%s'\n", argv[k]);
-        return 2;
-      }
-      rounds = static_cast<int>(v);
-      continue;
-    }
-    std::fprintf(stderr, "unknown argument '%s' (try --help)\n", a.c_str());
-    return 2;
+  app.add_option("--rounds", rounds, "rounds per case, medians reported")->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_flag("--portable", portable, "the minimal sharing's plain loops, not its AVX2 kernels");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; bad input: 2 (1 is a mismatch)
   }
   try {
     return run(rounds, portable);
