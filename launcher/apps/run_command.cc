@@ -135,6 +135,16 @@ struct AgentAtTick {
 // nullopt unless both are whole numbers, the agent 0..65535 and the tick >= 1.
 std::optional<AgentAtTick> parse_agent_at_tick(const std::string& v);
 
+// Writes a result JSON whole; a failure is said on stderr (the run's own
+// outcome is the exit code).
+void write_result(const std::string& path, const nlohmann::json& j) {
+  try {
+    write_text_file(path, j.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "antsar run: %s\n", e.what());
+  }
+}
+
 // Adds what only the launcher sees (the children's CPU time and peak RSS) to
 // the result JSON under emulation.launcher.
 void add_process_figures(const std::string& json_file, const std::vector<Child>& kids, double wall) {
@@ -168,11 +178,7 @@ void add_process_figures(const std::string& json_file, const std::vector<Child>&
                                 {"agent_process_rss_mb_max", rss_max},
                                 {"agent_process_rss_mb_mean", agents ? rss_sum / agents : 0.0},
                                 {"world_rss_mb", world_rss}};
-  try {
-    write_text_file(json_file, j.dump(2) + "\n");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "antsar run: %s\n", e.what());
-  }
+  write_result(json_file, j);
 }
 
 std::optional<AgentAtTick> parse_agent_at_tick(const std::string& v) {
@@ -612,11 +618,7 @@ int Launch::died(const char* name, const std::string& role, int status) const {
                             {"found", false},
                             {"reason", role + " died"},
                             {"emulation", {{role + "_status", describe(status)}}}};
-  try {
-    write_text_file(json_file_, j.dump(2) + "\n");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "antsar run: %s\n", e.what());
-  }
+  write_result(json_file_, j);
   if (rs_.json == "-") std::cout << j.dump(2) << "\n";
   return 1;
 }
