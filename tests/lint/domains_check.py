@@ -34,8 +34,9 @@ def uses(path):
     parameter, for a make_tuple case) holds the number; before a file's
     first test, the file."""
     text = path.read_text()
-    starts = [0] + [m.start() for m in TEST_START.finditer(text)]
-    names = [path.name] + [f"{path.name}:{'.'.join(g for g in m.groups() if g)}" for m in TEST_START.finditer(text)]
+    tests = list(TEST_START.finditer(text))
+    starts = [0] + [m.start() for m in tests]
+    names = [path.name] + [f"{path.name}:{'.'.join(g for g in m.groups() if g)}" for m in tests]
     consts = {m.group(1): int(m.group(2)) for m in re.finditer(r"constexpr\s+int\s+(k\w*Domain\w*)\s*=\s*(\d+)\s*;", text)}
     forms = FORMS + [(re.escape(k) + r"\s*\+\s*(\d+)", v) for k, v in consts.items()]
     out = []
